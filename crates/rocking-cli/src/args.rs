@@ -256,7 +256,7 @@ pub struct AnalysisArgs {
     /// Rocking law: nonlinear (default), linear (the paper's Eq. 5), housner (blocks).
     #[arg(long, value_enum)]
     pub law: Option<LawArg>,
-    /// Time step [s] (default 0.0025, the paper's).
+    /// Time step [s] (default: chosen from the model's fastest mode and the excitation, and printed).
     #[arg(long, value_name = "S")]
     pub dt: Option<f64>,
     /// Coefficient of restitution: momentum (default), paper (Eq. 9 as printed), or a number in (0, 1].
@@ -289,6 +289,9 @@ pub struct SimulateArgs {
     /// Write history.csv, events.csv and summary.json into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Run again at dt/2 and print every peak at both steps with its relative change.
+    #[arg(long)]
+    pub check_convergence: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -361,4 +364,7 @@ pub struct CompareArgs {
     /// Write table.csv, table.json and every run's files into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Run every level again at dt/2 and print every peak at both steps with its relative change.
+    #[arg(long)]
+    pub check_convergence: bool,
 }

@@ -8,6 +8,7 @@ mod commands;
 mod error;
 mod model_source;
 mod motion;
+mod timestep;
 
 use clap::Parser;
 use std::process::ExitCode;

@@ -16,7 +16,7 @@
 //! law = "nonlinear"
 //! restitution = "momentum"
 //! overturn_angle = "alpha"
-//! dt = 0.0025
+//! dt = 6.25e-4            # optional: without it the program chooses one
 //! gravity = 9.81
 //! damping = { sticking_horizontal = 0.0, sticking_vertical = 0.0, rocking_axial = 0.0 }
 //! ```
@@ -60,7 +60,7 @@
 //! | `law` | rocking law: `"nonlinear"`, `"linear"` or `"housner"` (blocks only) | - | default `"nonlinear"` |
 //! | `restitution` | `"momentum"` (γ = 1 − 2Mb²/I_o), `"paper"` (Eq. 9 as printed, A-frame only) or a number | - | number in (0, 1]; default `"momentum"` |
 //! | `overturn_angle` | `"alpha"` (centre of mass over the pivot) or `"theta-cr"` (atan(b/h)) | - | default `"alpha"` |
-//! | `dt` | time step | s | finite, > 0; default 0.0025 |
+//! | `dt` | time step | s | finite, > 0; default: none, [`ModelFile::dt`] is `None` and the program chooses one from the model and the excitation (`rocking::analysis::timestep`) |
 //! | `gravity` | gravitational acceleration g (sets the structure's g) | m/s² (`m/s^2`) | finite, > 0; default 9.81 |
 //! | `damping` | table of modal damping ratios `sticking_horizontal` (ζ1), `sticking_vertical` (ζ2), `rocking_axial` (ζv) | - | each in [0, 1); default 0 |
 //!
@@ -93,8 +93,22 @@ use toml_edit::{ImDocument, Item, TableLike, Value};
 pub struct ModelFile {
     /// The structure, SI units, with `gravity` set from `analysis.gravity`.
     pub structure: Structure,
-    /// The analysis options.
+    /// The analysis options. Without `dt` in the file, `analysis.dt` is
+    /// `Analysis::default().dt` until the program resolves it ([`ModelFile::dt`] is `None`).
     pub analysis: Analysis,
+    /// The time step the file gives, if it gives one.
+    pub dt: Option<GivenDt>,
+}
+
+/// A time step given in a model file, with where it is given.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GivenDt {
+    /// The step \[s\], finite, > 0.
+    pub value: f64,
+    /// `FILE:LINE` (or `FILE`) where it is given, for messages about it.
+    pub location: String,
+    /// The value as written in the file.
+    pub raw: String,
 }
 
 /// What is wrong with a model file: one line, `FILE:LINE: message` or `FILE: message`.
@@ -266,7 +280,8 @@ struct RawAnalysis {
     law: Law,
     restitution: Restitution,
     overturn_angle: OverturnAngle,
-    dt: f64,
+    /// `None` when the file does not give one.
+    dt: Option<f64>,
     gravity: f64,
     damping: Damping,
 }
@@ -280,7 +295,7 @@ impl Default for RawAnalysis {
             law: d.law,
             restitution: d.restitution,
             overturn_angle: d.overturn_angle,
-            dt: d.dt,
+            dt: None,
             gravity: DEFAULT_GRAVITY,
             damping: d.damping,
         }
@@ -494,13 +509,28 @@ impl<'a> Parser<'a> {
             law: raw.law,
             restitution: raw.restitution,
             overturn_angle: raw.overturn_angle,
-            dt: raw.dt,
+            dt: raw.dt.unwrap_or(Analysis::default().dt),
             damping: raw.damping,
         };
         analysis.validate().map_err(|e| self.model_error(e))?;
         self.combinations(&structure, &analysis, stiff)?;
         System::new(&structure, &analysis).map_err(|e| self.model_error(e))?;
-        Ok(ModelFile { structure, analysis })
+        let dt = raw.dt.map(|value| GivenDt {
+            value,
+            location: self
+                .err(self.lines.get("analysis.dt").copied(), None, String::new())
+                .location,
+            raw: self
+                .raw
+                .get("analysis.dt")
+                .cloned()
+                .unwrap_or_else(|| value.to_string()),
+        });
+        Ok(ModelFile {
+            structure,
+            analysis,
+            dt,
+        })
     }
 
     /// Options that do not apply to this structure, reported at their key.
@@ -690,7 +720,7 @@ impl<'a> Parser<'a> {
                         }
                     }
                 }
-                "dt" => a.dt = self.number(&e, &DT.expected())?,
+                "dt" => a.dt = Some(self.number(&e, &DT.expected())?),
                 "gravity" => a.gravity = self.number(&e, &GRAVITY.expected())?,
                 "damping" => {
                     let expected = format!("a table of damping ratios {{ {} }}", DAMPING_KEYS.join(", "));

@@ -29,8 +29,11 @@ column_capacity = 3.36e5    # P_cr [N], one column
 [analysis]
 gravity = 9.81              # g [m/s^2]
 # Defaults: kind = "flexible", law = "nonlinear", restitution = "momentum",
-# overturn_angle = "alpha", dt = 0.0025 s (use dt <= 2.5e-4 s for the flexible kind),
+# overturn_angle = "alpha",
 # damping = { sticking_horizontal = 0.0, sticking_vertical = 0.0, rocking_axial = 0.0 }.
+# No dt: each run chooses one from the model's fastest mode and the excitation, so that
+# its peaks change by less than 0.5 % when dt is halved, and prints it. A dt given here
+# (or with --dt) is used as given, if the integrator is stable with it.
 "#;
 
 const PAPER_MODEL_WIDE: &str = r#"# paper-model-wide: the scaled model of Chen, Liao, Lee & Wang (2006), Table I, on the
@@ -50,8 +53,11 @@ column_capacity = 3.36e5    # P_cr [N], one column
 [analysis]
 gravity = 9.81              # g [m/s^2]
 # Defaults: kind = "flexible", law = "nonlinear", restitution = "momentum",
-# overturn_angle = "alpha", dt = 0.0025 s (use dt <= 2.5e-4 s for the flexible kind),
+# overturn_angle = "alpha",
 # damping = { sticking_horizontal = 0.0, sticking_vertical = 0.0, rocking_axial = 0.0 }.
+# No dt: each run chooses one from the model's fastest mode and the excitation, so that
+# its peaks change by less than 0.5 % when dt is halved, and prints it. A dt given here
+# (or with --dt) is used as given, if the integrator is stable with it.
 "#;
 
 const PAPER_PROTOTYPE: &str = r#"# paper-prototype: the prototype pier of Chen, Liao, Lee & Wang (2006), Table I.
@@ -68,8 +74,11 @@ column_stiffness = 8.4e8    # k = EA/R [N/m] of one column, as Table I lists it
 [analysis]
 gravity = 9.81              # g [m/s^2]
 # Defaults: kind = "flexible", law = "nonlinear", restitution = "momentum",
-# overturn_angle = "alpha", dt = 0.0025 s,
+# overturn_angle = "alpha",
 # damping = { sticking_horizontal = 0.0, sticking_vertical = 0.0, rocking_axial = 0.0 }.
+# No dt: each run chooses one from the model's fastest mode and the excitation, so that
+# its peaks change by less than 0.5 % when dt is halved, and prints it. A dt given here
+# (or with --dt) is used as given, if the integrator is stable with it.
 "#;
 
 const PRESETS: [(&str, &str); 3] = [

@@ -6,8 +6,11 @@ use crate::commands::simulate::{partial_name, warn_if_coarse, write_atomically};
 use crate::error::bad;
 use crate::model_source;
 use crate::motion;
+use crate::timestep::{self, Step};
 use anyhow::{Context, Result};
-use rocking::analysis::{compare, fixed_twin, Level, Outcome, Peaks, Reductions, Twin};
+use rocking::analysis::convergence::peak_changes;
+use rocking::analysis::timestep::{at_dt, ExcitationScales};
+use rocking::analysis::{compare, fixed_twin, Level, NoHistory, Outcome, Peaks, Reductions, Twin};
 use rocking::dynamics::System;
 use rocking::excitation::{GroundMotion, Record};
 use rocking::model::Kind;
@@ -110,7 +113,7 @@ pub fn run(a: &CompareArgs) -> Result<()> {
         ));
     }
     let sys = System::new(&m.structure, &m.analysis).with_context(|| format!("model {name}"))?;
-    let conventional = fixed_twin(&sys).map_err(|e| {
+    fixed_twin(&sys).map_err(|e| {
         bad(format!(
             "model {name}: the fixed-base twin needs an elastic A-frame with a column stiffness ({e})"
         ))
@@ -139,6 +142,19 @@ pub fn run(a: &CompareArgs) -> Result<()> {
     details["end_s"] = json!(base.end_time());
     details["tail_s"] = json!(tail);
     let motion_at = |pga_g: f64| base.clone().scaled_to_pga(pga_g * g);
+    // The step for the faster of the two twins: the flexible pier's modes include the
+    // fixed-base pier's; the rigid pier's do not.
+    let scales = ExcitationScales::sampled(base.dt());
+    let fixed = fixed_twin(&sys)?;
+    let (_, fixed_step) = timestep::resolve(&fixed, &scales, a.analysis.dt, m.dt.as_ref())?;
+    let (sys, step) = timestep::resolve(&sys, &scales, a.analysis.dt, m.dt.as_ref())?;
+    let (sys, step) = if fixed_step.dt < step.dt {
+        (at_dt(&sys, fixed_step.dt)?, fixed_step)
+    } else {
+        (sys, step)
+    };
+    let conventional = fixed_twin(&sys)?;
+    eprintln!("{}", step.line());
     warn_if_coarse(&sys);
 
     // Observers: every run's files under DIR/<pga>/<twin>/, created before the runs start.
@@ -162,9 +178,12 @@ pub fn run(a: &CompareArgs) -> Result<()> {
         }
     }
     print_table(&name, &what, time_scale, &sys, &results);
+    if a.check_convergence {
+        check_convergence(&sys, &results, levels, motion_at, tail)?;
+    }
 
     if let Some(out) = &a.out {
-        write_outputs(out, &sys, &conventional, &results, &details)?;
+        write_outputs(out, &sys, &conventional, &results, &details, &step)?;
         println!(
             "wrote {}/{{table.csv, table.json}} and each run's files under {}/<pga>/<conventional|rocking>/",
             out.display(),
@@ -180,6 +199,7 @@ fn write_outputs(
     conventional: &System,
     results: &[Level<Option<Csv>>],
     details: &Value,
+    step: &Step,
 ) -> Result<()> {
     for l in results {
         for (twin, run, s) in [
@@ -191,6 +211,7 @@ fn write_outputs(
             let mut ex = details.clone();
             ex["pga_g"] = json!(l.level);
             value["excitation"] = ex;
+            value["time_step"] = step.json();
             let text = serde_json::to_string_pretty(&value)?;
             write_atomically(&dir.join("summary.json"), |w| writeln!(w, "{text}"))?;
             for name in ["history.csv", "events.csv"] {
@@ -240,6 +261,33 @@ fn write_outputs(
         csv.push('\n');
     }
     write_atomically(&out.join("table.csv"), |w| w.write_all(csv.as_bytes()))?;
+    Ok(())
+}
+
+/// Runs every level again at dt/2 and prints each run's peaks at both steps.
+fn check_convergence<M>(
+    sys: &System,
+    results: &[Level<Option<Csv>>],
+    levels: &[f64],
+    motion_at: M,
+    tail: f64,
+) -> Result<()>
+where
+    M: Fn(f64) -> Result<Record, rocking::ModelError> + Sync,
+{
+    let dt = sys.analysis().dt;
+    let half = at_dt(sys, dt / 2.0)?;
+    let fine = compare(&half, levels, motion_at, tail, |_, _| None::<NoHistory>)?;
+    for (l, f) in results.iter().zip(&fine) {
+        for (twin, coarse, fine) in [
+            (Twin::Conventional, &l.conventional.summary, &f.conventional.summary),
+            (Twin::Rocking, &l.rocking.summary, &f.rocking.summary),
+        ] {
+            let title = format!("PGA = {} g, {}", l.level, twin.name());
+            let changes = peak_changes(&coarse.peaks, &fine.peaks);
+            timestep::print_convergence(&title, dt, &changes, [coarse.outcome.name(), fine.outcome.name()]);
+        }
+    }
     Ok(())
 }
 

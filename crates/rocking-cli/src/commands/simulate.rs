@@ -4,7 +4,10 @@ use crate::args::SimulateArgs;
 use crate::error::bad;
 use crate::model_source;
 use crate::motion;
+use crate::timestep::{self, Step};
 use anyhow::{Context, Result};
+use rocking::analysis::convergence::peak_changes;
+use rocking::analysis::timestep::{at_dt, ExcitationScales};
 use rocking::analysis::{simulate, Initial, NoHistory, Outcome, Summary};
 use rocking::dynamics::System;
 use rocking::excitation::{GroundMotion, Harmonic, Pulse, PulseShape, Quiet};
@@ -28,6 +31,8 @@ pub struct Excitation {
     pub description: String,
     /// What the excitation is, for summary.json.
     pub details: Value,
+    /// The time scales that the time step must resolve.
+    pub scales: ExcitationScales,
 }
 
 pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
@@ -68,6 +73,7 @@ pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
             tail
         );
         return Ok(Excitation {
+            scales: ExcitationScales::sampled(played.dt()),
             ground: Box::new(played),
             initial: Initial::AtRest,
             default_duration: end + tail,
@@ -83,6 +89,7 @@ pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
         let end = played.end_time();
         let pga_played = played.pga() / g;
         return Ok(Excitation {
+            scales: ExcitationScales::sampled(played.dt()),
             ground: Box::new(played),
             initial: Initial::AtRest,
             default_duration: end + tail,
@@ -112,6 +119,7 @@ pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
             default_duration: FREE_ROCKING_LIMIT,
             description: format!("free rocking from θ0 = {ratio}·θcr = {theta0:.6} rad"),
             details: json!({"type": "free", "theta0_rad": theta0, "theta0_over_theta_cr": ratio}),
+            scales: ExcitationScales::none(),
         });
     }
     if let Some(theta0) = a.free_rad {
@@ -121,6 +129,7 @@ pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
             default_duration: FREE_ROCKING_LIMIT,
             description: format!("free rocking from θ0 = {theta0} rad"),
             details: json!({"type": "free", "theta0_rad": theta0}),
+            scales: ExcitationScales::none(),
         });
     }
     if let Some(h) = a.harmonic {
@@ -135,6 +144,7 @@ pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
             ),
             details: json!({"type": "harmonic", "amplitude_g": h.amp_g, "frequency_hz": h.freq_hz,
                 "duration_s": h.duration_s, "phase_rad": h.phase_rad}),
+            scales: ExcitationScales::periodic(1.0 / h.freq_hz),
         });
     }
     if let Some(p) = a.pulse {
@@ -151,6 +161,7 @@ pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
             default_duration: end + DEFAULT_TAIL,
             description: format!("{name} pulse, {} g, period {} s", p.amp_g, p.period_s),
             details: json!({"type": "pulse", "shape": name, "amplitude_g": p.amp_g, "period_s": p.period_s}),
+            scales: ExcitationScales::periodic(p.period_s),
         });
     }
     Err(bad("no excitation given"))
@@ -197,7 +208,7 @@ pub fn partial_name(path: &Path) -> PathBuf {
 
 /// Runs `sys` and, with `out`, writes history.csv, events.csv and summary.json there. The
 /// files appear complete or not at all.
-pub fn run_and_write(sys: &System, ex: &Excitation, duration: f64, out: Option<&Path>) -> Result<Summary> {
+pub fn run_and_write(sys: &System, ex: &Excitation, duration: f64, out: Option<&Path>, step: &Step) -> Result<Summary> {
     let Some(dir) = out else {
         return Ok(simulate(sys, &*ex.ground, ex.initial, duration, &mut NoHistory)?);
     };
@@ -215,6 +226,7 @@ pub fn run_and_write(sys: &System, ex: &Excitation, duration: f64, out: Option<&
         }
         let mut value = summary_json(&summary, sys);
         value["excitation"] = ex.details.clone();
+        value["time_step"] = step.json();
         let json = serde_json::to_string_pretty(&value)?;
         write_atomically(&dir.join("summary.json"), |w| writeln!(w, "{json}"))?;
         fs::rename(&hp, &hist)?;
@@ -233,13 +245,23 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     model_source::apply(&mut m, &a.analysis)?;
     let sys = System::new(&m.structure, &m.analysis).with_context(|| format!("model {name}"))?;
     let ex = excitation(a, &sys)?;
+    let (sys, step) = timestep::resolve(&sys, &ex.scales, a.analysis.dt, m.dt.as_ref())?;
+    eprintln!("{}", step.line());
     let duration = a.duration.unwrap_or(ex.default_duration);
     if !(duration.is_finite() && duration >= 0.0) {
         return Err(bad(format!("--duration {duration}: expected a finite number >= 0 [s]")));
     }
     warn_if_coarse(&sys);
-    let summary = run_and_write(&sys, &ex, duration, a.out.as_deref())?;
+    let summary = run_and_write(&sys, &ex, duration, a.out.as_deref(), &step)?;
     print_summary(&name, &sys, &ex.description, &summary);
+    if a.check_convergence {
+        let half = at_dt(&sys, step.dt / 2.0)?;
+        let fine = simulate(&half, &*ex.ground, ex.initial, duration, &mut NoHistory)?;
+        let title = format!("{name}, kind {}", sys.analysis().kind.name());
+        let changes = peak_changes(&summary.peaks, &fine.peaks);
+        let outcomes = [summary.outcome.name(), fine.outcome.name()];
+        timestep::print_convergence(&title, step.dt, &changes, outcomes);
+    }
     if let Some(dir) = &a.out {
         println!("wrote {}/{{history.csv, events.csv, summary.json}}", dir.display());
     }

@@ -1,11 +1,13 @@
 //! Analyses: the shared simulation loop, why a run ended, what it found.
 
 pub mod compare;
+pub mod convergence;
 pub mod observer;
 pub mod outcome;
 pub mod simulate;
 pub mod summary;
 pub mod sweep;
+pub mod timestep;
 
 pub use compare::{compare, fixed_twin, reductions, Level, Reductions, Twin, TwinRun};
 pub use observer::{EventRecord, History, NoHistory, Observer};
@@ -13,3 +15,4 @@ pub use outcome::Outcome;
 pub use simulate::{simulate, Initial};
 pub use summary::{Peaks, Stats, Summary};
 pub use sweep::sweep;
+pub use timestep::{auto_dt, AutoStep, ExcitationScales};
