@@ -228,7 +228,15 @@ fn preset_prints_a_model_file_that_reads_back() {
 #[test]
 fn coarse_dt_is_warned_about() {
     // ω2·dt = 2π·55.3·0.0025 = 0.87 > 0.5 for the flexible paper model.
-    let o = rocking(&["simulate", "--preset", "paper-model", "--harmonic", "0.05,3,0.1"]);
+    let o = rocking(&[
+        "simulate",
+        "--preset",
+        "paper-model",
+        "--harmonic",
+        "0.05,3,0.1",
+        "--dt",
+        "0.0025",
+    ]);
     assert!(o.status.success());
     let e = stderr(&o);
     assert!(e.contains("warning: dt = 0.0025 s is coarse"), "{e}");
