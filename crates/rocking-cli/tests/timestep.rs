@@ -13,7 +13,7 @@ const PAPER_MODEL_AUTO_DT: f64 = 3.125e-4;
 #[test]
 fn the_automatic_step_is_printed_and_written_into_the_summary() {
     let bound = 0.15 / (std::f64::consts::TAU * 55.3263);
-    assert!(PAPER_MODEL_AUTO_DT <= bound && 2.0 * PAPER_MODEL_AUTO_DT > bound);
+    assert!((PAPER_MODEL_AUTO_DT..2.0 * PAPER_MODEL_AUTO_DT).contains(&bound));
     let dir = out_dir("auto-dt");
     let o = rocking_ok(&[
         "simulate",
