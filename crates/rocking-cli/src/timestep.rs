@@ -119,7 +119,8 @@ pub fn print_convergence(title: &str, dt: f64, changes: &[PeakChange], outcomes:
             outcomes[0], outcomes[1]
         );
     }
-    for c in changes {
+    // Peaks that are 0 in both runs (θ of a fixed-base pier) say nothing.
+    for c in changes.iter().filter(|c| c.coarse != 0.0 || c.fine != 0.0) {
         println!(
             "  {:<24} {:>12.6} {:>12.6} {:>9.3} %",
             c.label,

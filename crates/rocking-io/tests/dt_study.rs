@@ -77,6 +77,7 @@ fn the_automatic_step_converges_on_the_readme_cases() {
                     auto.dt,
                     100.0 * c
                 );
+                eprintln!("{case} ({})", auto.reason());
                 if c > worst.0 {
                     worst = (c, case.clone());
                 }

@@ -175,7 +175,8 @@ pub struct Analysis {
     pub restitution: Restitution,
     /// Overturning angle (default `alpha`).
     pub overturn_angle: OverturnAngle,
-    /// Time step dt \[s\], finite, > 0; default 0.0025 (the paper's).
+    /// Time step dt \[s\], finite, > 0; default 0.0025 (the paper's), which is not converged
+    /// for the elastic kinds: [`crate::analysis::timestep::auto_dt`] chooses one that is.
     pub dt: f64,
     /// Modal damping ratios (default 0).
     pub damping: Damping,
