@@ -22,8 +22,10 @@ use rocking::model::{Analysis, Kind, Structure};
 ///   the block at 0.2 g, where a_up = g·b/h = 0.2 g exactly;
 /// * OM/OM_cr of `paper-model-wide` flexible under the synthetic motion of seed 42, which
 ///   flips between 1.000 and 1.01-1.08 from one dt to the next while every other peak
-///   converges to 1e-8 (the number of impacts varies from 104 to 192: short stick-rock
-///   sequences whose transitions set that peak).
+///   converges to 1e-8. Its peak is the sticking frame's OM at the instant of an uplift
+///   (5.5 % above OM_cr at dt = 1.5625e-4 s: the stick → rock switch of the model, see the
+///   README's "What the model does not cover"), and which of the short stick-rock
+///   sequences occur (104 to 192 impacts) changes with any perturbation.
 const SENSITIVE: [(&str, Kind, &str, Option<&str>); 6] = [
     ("paper-model-wide", Kind::Flexible, "synthetic 1 @0.2 g", None),
     ("paper-model-wide", Kind::Flexible, "synthetic 1 @0.34 g", None),
