@@ -5,6 +5,7 @@
 use crate::error::bad;
 use anyhow::Result;
 use rocking::analysis::convergence::{largest_change, PeakChange};
+use rocking::analysis::fixed_twin;
 use rocking::analysis::timestep::{at_dt, auto_dt, check, AutoStep, ExcitationScales};
 use rocking::dynamics::System;
 use rocking_io::model_file::GivenDt;
@@ -102,6 +103,24 @@ pub fn resolve(
             source: Source::Auto(auto),
         },
     ))
+}
+
+/// [`resolve`] for the rocking pier `sys` of a comparison and its fixed-base twin: the step
+/// of the faster of the two (the flexible pier's modes include the fixed-base pier's; the
+/// rigid pier's do not), a given one checked for both.
+pub fn resolve_twins(
+    sys: &System,
+    scales: &ExcitationScales,
+    cli_dt: Option<f64>,
+    file: Option<&GivenDt>,
+) -> Result<(System, Step)> {
+    let (_, fixed) = resolve(&fixed_twin(sys)?, scales, cli_dt, file)?;
+    let (sys, step) = resolve(sys, scales, cli_dt, file)?;
+    if fixed.dt < step.dt {
+        Ok((at_dt(&sys, fixed.dt)?, fixed))
+    } else {
+        Ok((sys, step))
+    }
 }
 
 /// Prints `changes` between dt and dt/2 under `title` on stdout, and a warning on stderr

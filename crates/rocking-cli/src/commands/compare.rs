@@ -142,17 +142,8 @@ pub fn run(a: &CompareArgs) -> Result<()> {
     details["end_s"] = json!(base.end_time());
     details["tail_s"] = json!(tail);
     let motion_at = |pga_g: f64| base.clone().scaled_to_pga(pga_g * g);
-    // The step for the faster of the two twins: the flexible pier's modes include the
-    // fixed-base pier's; the rigid pier's do not.
     let scales = ExcitationScales::sampled(base.dt());
-    let fixed = fixed_twin(&sys)?;
-    let (_, fixed_step) = timestep::resolve(&fixed, &scales, a.analysis.dt, m.dt.as_ref())?;
-    let (sys, step) = timestep::resolve(&sys, &scales, a.analysis.dt, m.dt.as_ref())?;
-    let (sys, step) = if fixed_step.dt < step.dt {
-        (at_dt(&sys, fixed_step.dt)?, fixed_step)
-    } else {
-        (sys, step)
-    };
+    let (sys, step) = timestep::resolve_twins(&sys, &scales, a.analysis.dt, m.dt.as_ref())?;
     let conventional = fixed_twin(&sys)?;
     eprintln!("{}", step.line());
     warn_if_coarse(&sys);
