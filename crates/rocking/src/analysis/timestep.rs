@@ -19,7 +19,9 @@
 //! z³ − 24z² + 288z − 1152 ≤ 0: z ≤ 6.6900800 and ωh ≤ [`RKN4_STABILITY_LIMIT`] = 2.5865189
 //! (the other side gives 2.964; det ≥ −1 gives 2.884). Beyond it an eigenvalue is real and
 //! below −1: the numerical solution grows by that factor every step. Modal damping moves
-//! the limit little for the ratios allowed (< 1); the limit is applied as is.
+//! the limit little for the ratios allowed (< 1); the limit is applied as is. A rigid
+//! structure has no oscillating mode; the same bound is applied to p, the rate of the
+//! rocking's exponential departure from the rest position.
 //!
 //! # Resolving the excitation
 //!
@@ -42,7 +44,9 @@
 //!
 //! The targets were measured (`crates/rocking-io/examples/dt_study.rs`): on every preset
 //! and a block, under every motion the README shows, every peak changes by less than 0.5 %
-//! when the automatic dt is halved (the test `timestep_study` of the binary checks it).
+//! when the automatic dt is halved (at most 0.25 %; `crates/rocking-io/tests/dt_study.rs`
+//! checks it). Responses that barely rock, with a peak ground acceleration near the uplift
+//! threshold, change with any perturbation, dt included, at every dt (listed there).
 
 use crate::dynamics::System;
 use crate::error::ModelError;
@@ -65,8 +69,8 @@ pub const ACCURACY_OMEGA_DT: f64 = 0.15;
 
 /// Grid steps per period of a harmonic or pulse for the automatic step \[-\]. The peak of a
 /// sine sampled at T/80 is within 1 − cos(π/80) = 0.08 % of its true peak; a harmonic that
-/// stops at a non-zero phase between grid points costs first-order convergence (the
-/// fixed-base prototype at 5.53 Hz changed by 0.5 % when 2.5e-3 s, T/72, was halved).
+/// stops at a non-zero phase (a jump of ẍg) converges at first order only (the fixed-base
+/// prototype under 10 s at 5.53 Hz changed by 0.5 % when 2.5e-3 s, T/72, was halved).
 pub const SAMPLES_PER_PERIOD: f64 = 80.0;
 
 /// Grid steps per sample interval of a sampled motion for the automatic step \[-\]. A
