@@ -1,9 +1,8 @@
 //! Writers of results: the history and event CSV files, streamed as a run goes; the
 //! summary as JSON; the derived constants of a structure as JSON or as a table.
 //!
-//! Numbers are written with Rust's shortest round-trip formatting (`{}`, or `{:e}` for very
-//! small and very large magnitudes), so that reading a
-//! file back gives the same `f64` bit for bit. Accelerations are written in multiples of the
+//! Numbers are written with the shortest digits that read back to the same `f64` bit for
+//! bit (the `zmij` crate; exponent form for very small and very large magnitudes). Accelerations are written in multiples of the
 //! model's g; everything else is SI.
 
 use std::f64::consts::PI;
@@ -83,15 +82,12 @@ pub fn peaks_json(p: &Peaks) -> Value {
     })
 }
 
-/// Shortest round-trip digits; in exponent form (`-9.66e-8`) for magnitudes below 1e-4 or
-/// from 1e15 up, where the plain form would spell out many zeros.
+/// Shortest round-trip digits (the Żmij algorithm of the `zmij` crate: reading the field
+/// back gives the same `f64` bit for bit); exponent form (`-9.66e-8`) for small and large
+/// magnitudes, as the crate chooses. A non-finite value is written `NaN`, `inf` or `-inf`.
 fn push_f64(line: &mut String, x: f64) {
-    let a = x.abs();
-    if a != 0.0 && !(1e-4..1e15).contains(&a) {
-        let _ = write!(line, "{x:e}");
-    } else {
-        let _ = write!(line, "{x}");
-    }
+    let mut buf = zmij::Buffer::new();
+    line.push_str(buf.format(x));
 }
 
 fn push_opt(line: &mut String, x: Option<f64>) {
