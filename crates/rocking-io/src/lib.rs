@@ -4,6 +4,7 @@
 //! CSV/JSON writers of results. Readers work on any `BufRead`, writers on any `Write`;
 //! only the command-line program opens paths.
 
+pub mod history_columns;
 pub mod model_file;
 pub mod output;
 pub mod presets;

@@ -13,6 +13,8 @@ use rocking::analysis::{EventRecord, Observer, Outcome, Peaks, Summary};
 use rocking::dynamics::{Sample, System};
 use rocking::model::Structure;
 use rocking::units::to_g;
+
+use crate::history_columns::{Column, Field, ALL};
 use serde_json::{json, Map, Value};
 
 /// The header of `history.csv`.
@@ -90,12 +92,6 @@ fn push_f64(line: &mut String, x: f64) {
     line.push_str(buf.format(x));
 }
 
-fn push_opt(line: &mut String, x: Option<f64>) {
-    if let Some(x) = x {
-        push_f64(line, x);
-    }
-}
-
 /// Streams `history.csv`, one row per [`Sample`], to any `W: Write` in constant memory.
 ///
 /// Columns ([`HISTORY_HEADER`]): time \[s\], ground acceleration \[g\], phase
@@ -107,43 +103,39 @@ fn push_opt(line: &mut String, x: Option<f64>) {
 pub struct HistoryCsv<W: Write> {
     sink: Sink<W>,
     gravity: f64,
+    columns: Vec<Column>,
 }
 
 impl<W: Write> HistoryCsv<W> {
     /// Writes the header to `out`. Accelerations are divided by `gravity`, the model's g
     /// \[m/s²\] ([`System::gravity`]), finite and > 0.
     pub fn new(out: W, gravity: f64) -> Self {
+        Self::with_columns(out, gravity, ALL.to_vec())
+    }
+
+    /// As [`HistoryCsv::new`], writing only `columns`, in that order (at least one).
+    pub fn with_columns(out: W, gravity: f64, columns: Vec<Column>) -> Self {
+        let header: Vec<&str> = columns.iter().map(|c| c.name()).collect();
         HistoryCsv {
-            sink: Sink::new(out, HISTORY_HEADER),
+            sink: Sink::new(out, &header.join(",")),
             gravity,
+            columns,
         }
     }
 
     /// Writes one row.
     pub fn write_sample(&mut self, s: &Sample) {
-        let g = self.gravity;
         let l = &mut self.sink.line;
-        push_f64(l, s.t);
-        l.push(',');
-        push_f64(l, to_g(s.ground_accel, g));
-        l.push(',');
-        l.push_str(s.phase.name());
-        for x in [s.theta, s.theta_dot, s.u1, s.u2] {
-            l.push(',');
-            push_f64(l, x);
+        for (i, c) in self.columns.iter().enumerate() {
+            if i > 0 {
+                l.push(',');
+            }
+            match c.field(s, self.gravity) {
+                Field::Number(x) => push_f64(l, x),
+                Field::Missing => {}
+                Field::Text(t) => l.push_str(t),
+            }
         }
-        l.push(',');
-        push_opt(l, s.v);
-        l.push(',');
-        push_f64(l, s.u1);
-        l.push(',');
-        push_f64(l, to_g(s.deck_accel, g));
-        l.push(',');
-        push_opt(l, s.axial_force_left);
-        l.push(',');
-        push_opt(l, s.axial_force_right);
-        l.push(',');
-        push_f64(l, s.overturning_moment);
         self.sink.emit();
     }
 
@@ -220,6 +212,14 @@ impl<H: Write, E: Write> CsvObserver<H, E> {
     pub fn new(history: H, events: E, gravity: f64) -> Self {
         CsvObserver {
             history: HistoryCsv::new(history, gravity),
+            events: EventsCsv::new(events),
+        }
+    }
+
+    /// As [`CsvObserver::new`], the history with only `columns`.
+    pub fn with_columns(history: H, events: E, gravity: f64, columns: Vec<Column>) -> Self {
+        CsvObserver {
+            history: HistoryCsv::with_columns(history, gravity, columns),
             events: EventsCsv::new(events),
         }
     }

@@ -495,3 +495,14 @@ fn summary_json_of_a_run_that_is_cut_short() {
     assert!(j["rest_time_s"].is_null());
     assert!(j["overturn_time_s"].is_null());
 }
+
+/// The full header is the names of every column, in order.
+#[test]
+fn the_history_header_names_every_column() {
+    let names: Vec<&str> = rocking_io::history_columns::ALL.iter().map(|c| c.name()).collect();
+    assert_eq!(names.join(","), rocking_io::output::HISTORY_HEADER);
+    let cols = rocking_io::history_columns::parse_columns("t_s, theta_rad").unwrap();
+    assert_eq!(cols.len(), 2);
+    let e = rocking_io::history_columns::parse_columns("t_s,theta").unwrap_err();
+    assert!(e.to_string().contains("`theta`") && e.to_string().contains("theta_dot_rad_s"));
+}

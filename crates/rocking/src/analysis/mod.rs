@@ -1,6 +1,7 @@
 //! Analyses: the shared simulation loop, why a run ended, what it found.
 
 pub mod compare;
+pub mod decimate;
 pub mod observer;
 pub mod outcome;
 pub mod simulate;
@@ -8,6 +9,7 @@ pub mod summary;
 pub mod sweep;
 
 pub use compare::{compare, fixed_twin, reductions, Level, Reductions, Twin, TwinRun};
+pub use decimate::EveryNth;
 pub use observer::{EventRecord, History, NoHistory, Observer};
 pub use outcome::Outcome;
 pub use simulate::{simulate, Initial};
