@@ -17,14 +17,18 @@ pub enum Command {
     /// Print every derived constant of a model (frequencies, u_c, N0, I_o, γ, a_up, ...).
     Info(InfoArgs),
     /// Run one analysis and write its history, events and summary.
+    #[command(allow_negative_numbers = true)]
     Simulate(SimulateArgs),
     /// Tabulate the coefficient of restitution against the aspect ratio h/b (the paper's Fig. 4).
+    #[command(allow_negative_numbers = true)]
     Restitution(RestitutionArgs),
     /// Print a built-in model as a TOML file to start from (no NAME: list them).
     Preset(PresetArgs),
     /// Describe a ground-motion record: npts, dt, PGA, PGV, PGD, Arias intensity, D5-95.
+    #[command(allow_negative_numbers = true)]
     RecordInfo(RecordInfoArgs),
     /// The rocking pier against its fixed-base twin at several PGA levels (the paper's Table II).
+    #[command(allow_negative_numbers = true)]
     Compare(CompareArgs),
 }
 
@@ -60,7 +64,7 @@ pub struct ExcitationArgs {
     #[arg(long, value_name = "THETA0", allow_hyphen_values = true)]
     pub free_rad: Option<f64>,
     /// Harmonic ground acceleration A·g·sin(2πft + φ) for 0 ≤ t ≤ duration.
-    #[arg(long, value_name = "AMP_G,FREQ_HZ,DURATION_S[,PHASE_RAD]", value_parser = parse_harmonic)]
+    #[arg(long, value_name = "AMP_G,FREQ_HZ,DURATION_S[,PHASE_RAD]", value_parser = parse_harmonic, allow_hyphen_values = true)]
     pub harmonic: Option<HarmonicSpec>,
     /// A single pulse: one-sine, one-cosine or Ricker, amplitude in g, period in s.
     #[arg(long, value_name = "sine|cosine|ricker,AMP_G,PERIOD_S", value_parser = parse_pulse)]
@@ -70,7 +74,7 @@ pub struct ExcitationArgs {
     pub record: Option<PathBuf>,
     /// A synthetic Clough-Penzien motion (firm soil, Saragoni-Hart envelope, dt 0.005 s);
     /// default PGA 0.3 g, duration 20 s.
-    #[arg(long, value_name = "SEED[,PGA_G[,DURATION_S]]", value_parser = parse_synthetic)]
+    #[arg(long, value_name = "SEED[,PGA_G[,DURATION_S]]", value_parser = parse_synthetic, allow_hyphen_values = true)]
     pub synthetic: Option<SyntheticSpec>,
 }
 
@@ -89,6 +93,9 @@ pub struct RecordArgs {
     /// The channel of a multi-channel file (COSMOS, CSMIP), from 1.
     #[arg(long, value_name = "N")]
     pub channel: Option<usize>,
+    /// The column of a values file with several columns, from 1.
+    #[arg(long, value_name = "N")]
+    pub column: Option<usize>,
     /// Multiply every time by F (0.125 plays a 0.02 s record at 0.0025 s, for a scale model).
     #[arg(long, value_name = "F")]
     pub time_scale: Option<f64>,
@@ -103,6 +110,8 @@ pub struct SyntheticSpec {
     pub seed: u64,
     pub pga_g: f64,
     pub duration_s: f64,
+    /// Whether the PGA was given (`SEED,PGA`), not the default.
+    pub pga_given: bool,
 }
 
 /// Default PGA of a synthetic motion [g].
@@ -123,15 +132,25 @@ fn parse_synthetic(s: &str) -> Result<SyntheticSpec, String> {
     if rest.len() > 2 {
         return Err(format!("expected {WHAT}"));
     }
-    let v = if rest.is_empty() {
-        vec![]
-    } else {
-        numbers(&rest.join(","), WHAT)?
+    // An empty field keeps its default: `42,,30` is 30 s at the default PGA.
+    let field = |i: usize| -> Result<Option<f64>, String> {
+        match rest.get(i).map(|p| p.trim()) {
+            None | Some("") => Ok(None),
+            Some(p) => numbers(p, WHAT).map(|v| Some(v[0])),
+        }
     };
+    let (pga, duration) = (field(0)?, field(1)?);
+    if let Some(p) = pga.filter(|p| *p <= 0.0) {
+        return Err(format!("the PGA {p} g must be > 0 (expected {WHAT})"));
+    }
+    if let Some(d) = duration.filter(|d| *d <= 0.0) {
+        return Err(format!("the duration {d} s must be > 0 (expected {WHAT})"));
+    }
     Ok(SyntheticSpec {
         seed,
-        pga_g: v.first().copied().unwrap_or(SYNTHETIC_PGA_G),
-        duration_s: v.get(1).copied().unwrap_or(SYNTHETIC_DURATION_S),
+        pga_g: pga.unwrap_or(SYNTHETIC_PGA_G),
+        duration_s: duration.unwrap_or(SYNTHETIC_DURATION_S),
+        pga_given: pga.is_some(),
     })
 }
 
@@ -151,6 +170,12 @@ fn parse_pga_list(s: &str) -> Result<PgaList, String> {
     let v = numbers(s, "PGA levels in g, comma-separated")?;
     if let Some(bad) = v.iter().find(|x| **x <= 0.0) {
         return Err(format!("{bad}: a PGA level must be > 0 [g]"));
+    }
+    // Levels are compared as numbers: 0.2 and 0.20 are the same level (and folder).
+    for (i, x) in v.iter().enumerate() {
+        if v[..i].contains(x) {
+            return Err(format!("{x} g is given twice: each PGA level once"));
+        }
     }
     Ok(PgaList(v))
 }
@@ -191,6 +216,15 @@ fn parse_harmonic(s: &str) -> Result<HarmonicSpec, String> {
             v.len()
         ));
     }
+    if v[0] < 0.0 {
+        return Err(format!("the amplitude {} g must be >= 0 (expected {WHAT})", v[0]));
+    }
+    if v[1] <= 0.0 {
+        return Err(format!("the frequency {} Hz must be > 0 (expected {WHAT})", v[1]));
+    }
+    if v[2] < 0.0 {
+        return Err(format!("the duration {} s must be >= 0 (expected {WHAT})", v[2]));
+    }
     Ok(HarmonicSpec {
         amp_g: v[0],
         freq_hz: v[1],
@@ -218,6 +252,12 @@ fn parse_pulse(s: &str) -> Result<PulseSpec, String> {
             "expected sine|cosine|ricker,AMP_G,PERIOD_S; got {} numbers",
             v.len()
         ));
+    }
+    if v[0] < 0.0 {
+        return Err(format!("the amplitude {} g must be >= 0", v[0]));
+    }
+    if v[1] <= 0.0 {
+        return Err(format!("the period {} s must be > 0", v[1]));
     }
     Ok(PulseSpec {
         shape,
@@ -277,18 +317,23 @@ pub struct SimulateArgs {
     pub analysis: AnalysisArgs,
     #[command(flatten)]
     pub record: RecordArgs,
-    /// Scale the record or synthetic motion to this peak ground acceleration [g].
+    /// Scale the record or synthetic motion to this peak ground acceleration [g] (> 0).
     #[arg(long, value_name = "G", conflicts_with = "scale")]
     pub pga: Option<f64>,
-    /// Multiply the record's accelerations by F.
+    /// Multiply the record's or synthetic motion's accelerations by F (> 0).
     #[arg(long, value_name = "F")]
     pub scale: Option<f64>,
     /// Simulated time [s]; default: the excitation's length + 5 s (free rocking: until rest, at most 60 s).
     #[arg(long, value_name = "S")]
     pub duration: Option<f64>,
-    /// Write history.csv, events.csv and summary.json into this folder.
+    /// Write history.csv, events.csv and summary.json into this folder (the files of an
+    /// earlier run there are replaced).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub history: crate::history::HistoryArgs,
+    #[command(flatten)]
+    pub budget: crate::budget::BudgetArgs,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -340,8 +385,9 @@ pub struct MotionArgs {
     /// A recorded accelerogram.
     #[arg(long, value_name = "FILE")]
     pub record: Option<PathBuf>,
-    /// A synthetic Clough-Penzien motion; its own PGA is replaced by each --pga level.
-    #[arg(long, value_name = "SEED[,PGA_G[,DURATION_S]]", value_parser = parse_synthetic)]
+    /// A synthetic Clough-Penzien motion (default duration 20 s); each --pga level sets its
+    /// PGA, so the spec gives none.
+    #[arg(long, value_name = "SEED[,,DURATION_S]", value_parser = parse_synthetic, allow_hyphen_values = true)]
     pub synthetic: Option<SyntheticSpec>,
 }
 
@@ -354,11 +400,16 @@ pub struct CompareArgs {
     #[command(flatten)]
     pub record: RecordArgs,
     /// The PGA levels [g], comma-separated, e.g. 0.2,0.34,0.5.
-    #[arg(long, value_name = "LIST", value_parser = parse_pga_list, required = true)]
+    #[arg(long, value_name = "LIST", value_parser = parse_pga_list, required = true, allow_hyphen_values = true)]
     pub pga: PgaList,
     #[command(flatten)]
     pub analysis: AnalysisArgs,
-    /// Write table.csv, table.json and every run's files into this folder.
+    /// Write table.csv, table.json and every run's files into this folder (the files and
+    /// level folders of an earlier run there are replaced).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub history: crate::history::HistoryArgs,
+    #[command(flatten)]
+    pub budget: crate::budget::BudgetArgs,
 }

@@ -14,8 +14,10 @@ use std::path::Path;
 /// Free vibration after a motion, by default [s].
 pub const DEFAULT_TAIL: f64 = 5.0;
 
-/// Reads a record file with the options given.
-pub fn read(path: &Path, a: &RecordArgs) -> Result<GroundRecord> {
+/// Reads a record file with the options given; values in g are multiples of `gravity`
+/// \[m/s²\], the model's g. Says on stderr which channel of a multi-channel file was
+/// taken, and warns when it is vertical.
+pub fn read(path: &Path, a: &RecordArgs, gravity: f64) -> Result<GroundRecord> {
     let shown = path.display().to_string();
     let file = File::open(path).map_err(|e| bad(format!("{shown}: cannot open the record: {e}")))?;
     let opts = ReadOptions {
@@ -23,8 +25,30 @@ pub fn read(path: &Path, a: &RecordArgs) -> Result<GroundRecord> {
         units: a.units,
         dt: a.dt_record,
         channel: a.channel,
+        column: a.column,
+        gravity: Some(gravity),
     };
-    Ok(read_record(BufReader::new(file), &shown, &opts)?)
+    let gr = read_record(BufReader::new(file), &shown, &opts)?;
+    state_channel(&gr, &shown, a.channel.is_none());
+    Ok(gr)
+}
+
+/// The channel taken from a multi-channel file, on stderr.
+fn state_channel(gr: &GroundRecord, shown: &str, by_default: bool) {
+    if gr.channels < 2 {
+        return;
+    }
+    let c = gr.channel.unwrap_or(1);
+    let label = gr.channel_labels.get(c - 1).map(String::as_str).unwrap_or("no label");
+    let how = if by_default {
+        " (the first; choose another with --channel N)"
+    } else {
+        ""
+    };
+    eprintln!("note: {shown}: channel {c} of {}, `{label}`{how}", gr.channels);
+    if crate::show::is_vertical(label) {
+        eprintln!("warning: {shown}: channel {c} (`{label}`) is vertical, used here as the horizontal ground motion");
+    }
 }
 
 /// The tail [s], checked.
@@ -43,7 +67,7 @@ pub fn synthetic(spec: &SyntheticSpec, pga: f64) -> Result<Record> {
         .context("--synthetic")
 }
 
-/// Applies the time scale, then the scale factor or the target PGA [m/s²].
+/// Applies the time scale, then the scale factor or the target PGA \[m/s²\].
 pub fn play(rec: Record, a: &RecordArgs, scale: Option<f64>, pga: Option<f64>) -> Result<Record> {
     let mut r = rec;
     if let Some(f) = a.time_scale {
@@ -60,8 +84,8 @@ pub fn play(rec: Record, a: &RecordArgs, scale: Option<f64>, pga: Option<f64>) -
 
 /// Reads a record file and converts it to SI, unscaled: the record as read, the motion,
 /// and a description for summaries.
-pub fn record(path: &Path, a: &RecordArgs) -> Result<(GroundRecord, Record, Value)> {
-    let gr = read(path, a)?;
+pub fn record(path: &Path, a: &RecordArgs, gravity: f64) -> Result<(GroundRecord, Record, Value)> {
+    let gr = read(path, a, gravity)?;
     let rec = gr.to_record().with_context(|| path.display().to_string())?;
     let details = describe(&gr, path);
     Ok((gr, rec, details))

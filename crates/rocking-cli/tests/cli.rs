@@ -275,7 +275,7 @@ fn bad_input_exits_with_2_and_says_why() {
         ),
         (
             vec!["simulate", "--preset", "paper-model", "--harmonic", "0.2,-3,10"],
-            "error: --harmonic: parameter `frequency` = -3 is out of range: expected a finite number > 0 [Hz]".into(),
+            "error: invalid value '0.2,-3,10' for '--harmonic <AMP_G,FREQ_HZ,DURATION_S[,PHASE_RAD]>': the frequency -3 Hz must be > 0 (expected AMP_G,FREQ_HZ,DURATION_S[,PHASE_RAD])".into(),
         ),
         (
             vec!["simulate", "--preset", "paper-model", "--law", "housner", "--free", "0.3"],

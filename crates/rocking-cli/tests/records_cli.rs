@@ -25,7 +25,7 @@ fn compare_on_a_synthetic_motion() {
         "--preset",
         "paper-model",
         "--synthetic",
-        "7,0.3,6",
+        "7,,6",
         "--pga",
         "0.1,0.2,0.4",
         "--kind",
@@ -180,7 +180,7 @@ fn a_bad_record_exits_with_2_and_names_the_line() {
     assert_eq!(o.status.code(), Some(2));
     assert_eq!(
         stderr(&o).trim(),
-        "error: --pga, --scale and --time-scale apply to --record or --synthetic"
+        "error: --pga does not apply to --harmonic: it applies to --record, --synthetic"
     );
 }
 

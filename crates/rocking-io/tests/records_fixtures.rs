@@ -169,6 +169,7 @@ fn values_with_dt_from_the_caller() {
         units: Some(Units::G),
         dt: Some(0.01),
         channel: None,
+        ..ReadOptions::default()
     };
     let r = read_with("values_one.txt", opts).unwrap();
     assert_eq!(
@@ -176,19 +177,34 @@ fn values_with_dt_from_the_caller() {
         (Format::Values, 0.01, 5, false)
     );
     assert_close(&r.accel, &g(&[0.01, -0.02, 0.03, -0.04, 0.05]));
-    let r = read_with("values_multi.txt", opts).unwrap();
-    assert_close(
-        &r.accel,
-        &g(&[
-            -0.006403182,
-            -0.006028715,
-            0.0005304162,
-            0.00774326,
-            0.006890377,
-            0.015,
-            2.0,
-        ]),
+    // Rows of different lengths (a wrapped series) are refused: rows of 3, 2 and 2 values.
+    let e = read_with("values_multi.txt", opts).unwrap_err().to_string();
+    assert!(
+        e.contains("values_multi.txt:2:") && e.contains("same number of columns"),
+        "{e}"
     );
+    // A table of three columns needs --column; its second column is the series.
+    let e = read_with("values_table.txt", opts).unwrap_err().to_string();
+    assert!(e.contains("give --column N (1 to 3)"), "{e}");
+    let r = read_with(
+        "values_table.txt",
+        ReadOptions {
+            column: Some(2),
+            ..opts
+        },
+    )
+    .unwrap();
+    assert_close(&r.accel, &g(&[0.01, -0.02, 0.03]));
+    let e = read_with(
+        "values_table.txt",
+        ReadOptions {
+            column: Some(4),
+            ..opts
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("column 4 does not exist"), "{e}");
     // Detected too (numbers only, and not two uniform columns).
     assert_eq!(
         detect_format(std::str::from_utf8(&bytes("values_multi.txt")).unwrap()),
@@ -445,7 +461,7 @@ fn bad_input_messages() {
         (
             "bad_two_column_single_row.csv",
             d(),
-            "bad_two_column_single_row.csv:2: a single data row: two rows are needed to find the time step (or give --dt SECONDS)",
+            "bad_two_column_single_row.csv:2: a single data row: two rows are needed to find the time step (or give --dt-record SECONDS)",
         ),
         (
             "bad_two_column_text.csv",
@@ -467,7 +483,7 @@ fn bad_input_messages() {
                 units: Some(Units::G),
                 ..d()
             },
-            "values_one.txt: the file does not state its time step: give --dt SECONDS",
+            "values_one.txt: the file does not state its time step: give --dt-record SECONDS",
         ),
         (
             "bad_values_nan.txt",
@@ -509,7 +525,7 @@ fn bad_input_messages() {
         (
             "bad_cosmos_no_dt.V2c",
             d(),
-            "bad_cosmos_no_dt.V2c: the file does not state its time step: give --dt SECONDS",
+            "bad_cosmos_no_dt.V2c: the file does not state its time step: give --dt-record SECONDS",
         ),
         (
             "cosmos_v2.V2c",

@@ -142,6 +142,7 @@ fn check_all(bytes: &[u8], channel: usize) -> Result<(), TestCaseError> {
                 units: given.then_some(Units::G),
                 dt: given.then_some(0.01),
                 channel: Some(channel),
+                ..ReadOptions::default()
             };
             match read_record(bytes, "fuzz", &opts) {
                 Ok(r) => {

@@ -1,24 +1,25 @@
 //! `rocking compare`: the rocking pier against its fixed-base twin at several PGA levels,
 //! in parallel, in the layout of the paper's Table II.
 
+use crate::applies::{self, Excitation};
 use crate::args::CompareArgs;
-use crate::commands::simulate::{partial_name, warn_if_coarse, write_atomically};
+use crate::budget::{self, Estimate};
+use crate::commands::simulate::{warn_capacity, warn_if_coarse};
 use crate::error::bad;
-use crate::model_source;
-use crate::motion;
+use crate::history::{Csv, HistoryPlan};
+use crate::progress::{self, Ticked};
+use crate::{model_source, motion, outdir, show};
 use anyhow::{Context, Result};
-use rocking::analysis::{compare, fixed_twin, Level, Outcome, Peaks, Reductions, Twin};
+use rocking::analysis::{compare, fixed_twin, Level, Outcome, Peaks, Reductions, Twin, TwinRun};
 use rocking::dynamics::System;
 use rocking::excitation::{GroundMotion, Record};
 use rocking::model::Kind;
-use rocking_io::output::{peaks_json, summary_json, CsvObserver};
+use rocking_io::output::{peaks_json, summary_json};
 use serde_json::{json, Value};
-use std::fs::{self, File};
-use std::io::{BufWriter, Write};
+use std::fs;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
-
-type Csv = CsvObserver<BufWriter<File>, BufWriter<File>>;
 
 /// A row of the table.
 struct Row {
@@ -56,14 +57,15 @@ const ROWS: [Row; 6] = [
         conventional: false,
         reduction: None,
     },
+    // The column-force rows are changes from the static force N0, not totals.
     Row {
-        label: "P/P_cr",
+        label: "(N_max−N0)/P_cr",
         value: |p| p.p_over_p_cr,
         conventional: true,
         reduction: Some(|r| r.p_over_p_cr),
     },
     Row {
-        label: "Tension",
+        label: "(N0−N_min)/P_cr",
         value: |p| p.tension_over_p_cr,
         conventional: true,
         reduction: None,
@@ -88,20 +90,69 @@ fn level_dir(out: &Path, pga: f64, twin: Twin) -> PathBuf {
 }
 
 /// The CSV observer of one run, writing `history.csv.partial` and `events.csv.partial`.
-fn run_files(dir: &Path, g: f64) -> Result<Csv> {
+fn run_files(dir: &Path, plan: &HistoryPlan, g: f64) -> Result<Csv> {
     fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let open = |name: &str| {
-        let p = partial_name(&dir.join(name));
-        File::create(&p).with_context(|| format!("cannot write {}", p.display()))
+    let h = outdir::create_partial(&dir.join("history.csv"))?;
+    let e = outdir::create_partial(&dir.join("events.csv"))?;
+    Ok(plan.observer(h, e, g))
+}
+
+/// Refuses the options that do not apply to the motion.
+fn check_options(a: &CompareArgs) -> Result<()> {
+    let e = if a.motion.record.is_some() {
+        Excitation::Record
+    } else {
+        Excitation::Synthetic
     };
-    Ok(CsvObserver::new(
-        BufWriter::new(open("history.csv")?),
-        BufWriter::new(open("events.csv")?),
-        g,
-    ))
+    applies::check(e, &applies::record_options(&a.record))?;
+    if let Some(spec) = a.motion.synthetic.filter(|s| s.pga_given) {
+        return Err(bad(format!(
+            "--synthetic {},{}: the PGA of a comparison is each --pga level; give --synthetic SEED[,,DURATION_S]",
+            spec.seed, spec.pga_g
+        )));
+    }
+    if a.out.is_none() && (a.history.history_every.is_some() || a.history.history_columns.is_some()) {
+        return Err(bad(
+            "--history-every and --history-columns apply to the histories written with --out DIR",
+        ));
+    }
+    Ok(())
+}
+
+/// The unscaled motion, read once (each level rescales it), a description and its details.
+fn base_motion(a: &CompareArgs, g: f64) -> Result<(Record, String, Value)> {
+    match (&a.motion.record, &a.motion.synthetic) {
+        (Some(path), _) => {
+            let (gr, rec, d) = motion::record(path, &a.record, g)?;
+            let what = format!("{} ({}, {})", path.display(), gr.format.name(), gr.units.name());
+            Ok((motion::play(rec, &a.record, None, None)?, what, d))
+        }
+        (None, Some(spec)) => {
+            let rec = motion::synthetic(spec, spec.pga_g * g)?;
+            let what = format!("synthetic motion, seed {}", spec.seed);
+            let d = json!({"type": "synthetic", "seed": spec.seed, "duration_s": spec.duration_s});
+            Ok((motion::play(rec, &a.record, None, None)?, what, d))
+        }
+        (None, None) => Err(bad("give --record FILE or --synthetic SEED")),
+    }
+}
+
+/// Drops the progress bar's wrapper of a run's observer.
+fn unticked(l: Level<Ticked<Option<Csv>>>) -> Level<Option<Csv>> {
+    let un = |r: TwinRun<Ticked<Option<Csv>>>| TwinRun {
+        summary: r.summary,
+        observer: r.observer.inner,
+    };
+    Level {
+        level: l.level,
+        conventional: un(l.conventional),
+        rocking: un(l.rocking),
+        reductions: l.reductions,
+    }
 }
 
 pub fn run(a: &CompareArgs) -> Result<()> {
+    check_options(a)?;
     let (mut m, name) = model_source::load(&a.model)?;
     model_source::apply(&mut m, &a.analysis)?;
     if m.analysis.kind == Kind::Fixed {
@@ -118,60 +169,99 @@ pub fn run(a: &CompareArgs) -> Result<()> {
     let g = sys.gravity();
     let levels = &a.pga.0;
     let tail = motion::tail(&a.record)?;
-
-    // The unscaled motion, read once; each level rescales it.
+    let history = a.history.plan()?;
     let time_scale = a.record.time_scale.unwrap_or(1.0);
-    let (base, what, mut details): (Record, String, Value) = match (&a.motion.record, &a.motion.synthetic) {
-        (Some(path), _) => {
-            let (gr, rec, d) = motion::record(path, &a.record)?;
-            let what = format!("{} ({}, {})", path.display(), gr.format.name(), gr.units.name());
-            (motion::play(rec, &a.record, None, None)?, what, d)
-        }
-        (None, Some(spec)) => {
-            let rec = motion::synthetic(spec, spec.pga_g * g)?;
-            let what = format!("synthetic motion, seed {}", spec.seed);
-            let d = json!({"type": "synthetic", "seed": spec.seed, "duration_s": spec.duration_s});
-            (motion::play(rec, &a.record, None, None)?, what, d)
-        }
-        (None, None) => return Err(bad("give --record FILE or --synthetic SEED")),
-    };
+    let (base, what, mut details) = base_motion(a, g)?;
     details["time_scale"] = json!(time_scale);
     details["end_s"] = json!(base.end_time());
     details["tail_s"] = json!(tail);
+    let row_bytes = if a.out.is_some() { history.row_bytes() } else { 0.0 };
+    let estimate = Estimate::new(
+        2 * levels.len(),
+        base.end_time() + tail,
+        sys.analysis().dt,
+        row_bytes,
+        history.every,
+    );
+    budget::check(&estimate, &a.budget, "this comparison")?;
     let motion_at = |pga_g: f64| base.clone().scaled_to_pga(pga_g * g);
     warn_if_coarse(&sys);
 
     // Observers: every run's files under DIR/<pga>/<twin>/, created before the runs start.
     let mut observers: Vec<Mutex<Option<Csv>>> = Vec::new();
     if let Some(out) = &a.out {
+        outdir::prepare(out)?;
         for &pga in levels {
             for twin in [Twin::Conventional, Twin::Rocking] {
-                observers.push(Mutex::new(Some(run_files(&level_dir(out, pga, twin), g)?)));
+                observers.push(Mutex::new(Some(run_files(&level_dir(out, pga, twin), &history, g)?)));
             }
         }
     }
-    let mut results = compare(&sys, levels, motion_at, tail, |i, twin| {
+    let take = |i: usize, twin: Twin| {
         let k = 2 * i + usize::from(twin == Twin::Rocking);
         observers.get(k).and_then(|m| m.lock().ok()?.take())
-    })?;
-    for l in &mut results {
+    };
+    let results = match progress::bar(estimate.steps) {
+        None => compare(&sys, levels, motion_at, tail, take),
+        Some(b) => {
+            let dt = sys.analysis().dt;
+            let r = compare(&sys, levels, motion_at, tail, |i, t| {
+                Ticked::new(take(i, t), b.clone(), dt)
+            });
+            b.finish_and_clear();
+            r.map(|v| v.into_iter().map(unticked).collect())
+        }
+    };
+    let mut results = match results {
+        Ok(r) => r,
+        Err(e) => {
+            discard_runs(a.out.as_deref(), levels);
+            return Err(e.into());
+        }
+    };
+    for l in results.iter_mut() {
         for run in [&mut l.conventional, &mut l.rocking] {
             if let Some(o) = run.observer.take() {
-                o.finish().context("cannot write a run's history")?;
+                o.finish().finish().context("cannot write a run's history")?;
             }
         }
     }
-    print_table(&name, &what, time_scale, &sys, &results);
-
+    // The files first: printing may meet a closed pipe, which ends the program.
     if let Some(out) = &a.out {
         write_outputs(out, &sys, &conventional, &results, &details)?;
+    }
+    print_table(&name, &what, time_scale, &sys, &results);
+    for l in results.iter() {
+        warn_capacity(
+            &conventional,
+            &l.conventional.summary.peaks,
+            &format!("at {} g, the conventional pier", l.level),
+        );
+        warn_capacity(
+            &sys,
+            &l.rocking.summary.peaks,
+            &format!("at {} g, the rocking pier", l.level),
+        );
+    }
+    if let Some(out) = &a.out {
+        let shown = outdir::shown(out);
         println!(
-            "wrote {}/{{table.csv, table.json}} and each run's files under {}/<pga>/<conventional|rocking>/",
-            out.display(),
-            out.display()
+            "wrote {shown}/{{table.csv, table.json}} and each run's files under {shown}/<pga>/<conventional|rocking>/"
         );
     }
     Ok(())
+}
+
+/// Removes the partial files of every run after a failure.
+fn discard_runs(out: Option<&Path>, levels: &[f64]) {
+    let Some(out) = out else { return };
+    for &pga in levels {
+        for twin in [Twin::Conventional, Twin::Rocking] {
+            let dir = level_dir(out, pga, twin);
+            outdir::discard(&dir.join("history.csv"));
+            outdir::discard(&dir.join("events.csv"));
+        }
+    }
 }
 
 fn write_outputs(
@@ -192,10 +282,9 @@ fn write_outputs(
             ex["pga_g"] = json!(l.level);
             value["excitation"] = ex;
             let text = serde_json::to_string_pretty(&value)?;
-            write_atomically(&dir.join("summary.json"), |w| writeln!(w, "{text}"))?;
+            outdir::write_atomically(&dir.join("summary.json"), |w| writeln!(w, "{text}"))?;
             for name in ["history.csv", "events.csv"] {
-                let file = dir.join(name);
-                fs::rename(partial_name(&file), &file).with_context(|| format!("cannot write {}", file.display()))?;
+                outdir::commit(&dir.join(name))?;
             }
         }
     }
@@ -219,7 +308,7 @@ fn write_outputs(
         })
         .collect();
     let text = serde_json::to_string_pretty(&Value::Array(table))?;
-    write_atomically(&out.join("table.json"), |w| writeln!(w, "{text}"))?;
+    outdir::write_atomically(&out.join("table.json"), |w| writeln!(w, "{text}"))?;
 
     let mut csv = String::from("quantity");
     for l in results {
@@ -239,7 +328,7 @@ fn write_outputs(
         }
         csv.push('\n');
     }
-    write_atomically(&out.join("table.csv"), |w| w.write_all(csv.as_bytes()))?;
+    outdir::write_atomically(&out.join("table.csv"), |w| w.write_all(csv.as_bytes()))?;
     Ok(())
 }
 
@@ -249,7 +338,7 @@ fn print_table(name: &str, what: &str, time_scale: f64, sys: &System, results: &
         if time_scale != 1.0 { format!(", time scale {time_scale}") } else { String::new() },
         sys.analysis().kind.name(),
         sys.analysis().law.name(),
-        sys.analysis().dt
+        show::num(sys.analysis().dt)
     );
     let mut head = format!("{:<22}", "");
     let mut sub = format!("{:<22}", "");

@@ -1,16 +1,28 @@
 //! `rocking record-info`: what a ground-motion record holds.
 
 use crate::args::RecordInfoArgs;
+use crate::error::bad;
 use crate::motion;
 use anyhow::Result;
-use rocking::units::STANDARD_GRAVITY;
+use rocking::units::DEFAULT_GRAVITY;
 use serde_json::json;
 
 pub fn run(a: &RecordInfoArgs) -> Result<()> {
-    let rec = motion::read(&a.file, &a.record)?;
+    for (name, given) in [
+        ("--time-scale", a.record.time_scale.is_some()),
+        ("--tail", a.record.tail.is_some()),
+    ] {
+        if given {
+            return Err(bad(format!(
+                "{name} does not apply to record-info: it describes the record as the file holds it (give {name} to simulate or compare)"
+            )));
+        }
+    }
+    // One g in every output: the models' default g, which simulate and compare also use to
+    // read values in g and to write accelerations in g.
+    let g = DEFAULT_GRAVITY;
+    let rec = motion::read(&a.file, &a.record, g)?;
     let im = rec.intensity();
-    // Record files in g mean the standard gravity.
-    let g = STANDARD_GRAVITY;
     if a.json {
         let v = json!({
             "file": a.file.display().to_string(),
@@ -18,6 +30,7 @@ pub fn run(a: &RecordInfoArgs) -> Result<()> {
             "dt_s": im.dt,
             "duration_s": im.duration,
             "pga_g": im.pga / g,
+            "g_m_s2": g,
             "pga_m_s2": im.pga,
             "pga_time_s": im.pga_time,
             "pgv_m_s": im.pgv,
@@ -59,6 +72,7 @@ pub fn run(a: &RecordInfoArgs) -> Result<()> {
         im.pga,
         im.pga_time
     );
+    println!("g                 {g} m/s² (the models' default g, used for every value in g)");
     println!("PGV               {:.5} m/s", im.pgv);
     println!("PGD               {:.5} m", im.pgd);
     println!("Arias intensity   {:.5} m/s", im.arias);

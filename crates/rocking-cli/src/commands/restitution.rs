@@ -67,6 +67,15 @@ pub fn run(a: &RestitutionArgs) -> Result<()> {
         }
         rows.push(row);
     }
+    // The file first: printing may meet a closed pipe, which ends the program.
+    if let Some(path) = &a.out {
+        let mut text = header.join(",") + "\n";
+        for row in &rows {
+            text += &row.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",");
+            text.push('\n');
+        }
+        crate::outdir::write_atomically(path, |w| w.write_all(text.as_bytes()))?;
+    }
     let formula = match a.formula {
         FormulaArg::Momentum => "γ = 1 − 2Mb²/I_o (angular momentum)",
         FormulaArg::Paper => "γ by the paper's Eq. 9 as printed",
@@ -86,14 +95,6 @@ pub fn run(a: &RestitutionArgs) -> Result<()> {
             row[0],
             row[1..].iter().map(|g| format!("{g:>10.6}")).collect::<String>()
         );
-    }
-    if let Some(path) = &a.out {
-        let mut text = header.join(",") + "\n";
-        for row in &rows {
-            text += &row.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",");
-            text.push('\n');
-        }
-        crate::commands::simulate::write_atomically(path, |w| w.write_all(text.as_bytes()))?;
     }
     Ok(())
 }

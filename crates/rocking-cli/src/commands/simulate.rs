@@ -1,24 +1,24 @@
 //! `rocking simulate`: one analysis, its history, events and summary.
 
-use crate::args::SimulateArgs;
+use crate::args::{HarmonicSpec, PulseSpec, SimulateArgs, SyntheticSpec};
+use crate::budget::{self, Estimate};
 use crate::error::bad;
-use crate::model_source;
-use crate::motion;
+use crate::history::HistoryPlan;
+use crate::progress::{self, Ticked};
+use crate::{applies, model_source, motion, outdir, show};
 use anyhow::{Context, Result};
-use rocking::analysis::{simulate, Initial, NoHistory, Outcome, Summary};
+use indicatif::ProgressBar;
+use rocking::analysis::{simulate, Initial, NoHistory, Observer, Outcome, Peaks, Summary};
 use rocking::dynamics::System;
 use rocking::excitation::{GroundMotion, Harmonic, Pulse, PulseShape, Quiet};
-use rocking::model::Kind;
-use rocking_io::output::{summary_json, CsvObserver};
+use rocking::model::{Kind, Structure};
+use rocking_io::output::summary_json;
 use serde_json::{json, Value};
-use std::fs::{self, File};
-use std::io::{BufWriter, Write};
-use std::path::{Path, PathBuf};
+use std::io::Write;
+use std::path::Path;
 
 /// The longest default run of free rocking [s].
 const FREE_ROCKING_LIMIT: f64 = 60.0;
-/// Free vibration after the excitation, by default [s].
-const DEFAULT_TAIL: f64 = motion::DEFAULT_TAIL;
 
 /// A ground motion, how the run starts, its default length and a description.
 pub struct Excitation {
@@ -30,89 +30,162 @@ pub struct Excitation {
     pub details: Value,
 }
 
-pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
-    let a = &args.excitation;
-    let g = sys.gravity();
-    let record_only = args.pga.is_some() || args.scale.is_some() || args.record.time_scale.is_some();
-    if record_only && a.record.is_none() && a.synthetic.is_none() {
-        return Err(bad("--pga, --scale and --time-scale apply to --record or --synthetic"));
-    }
-    if let Some(path) = &a.record {
-        let (gr, rec, mut details) = motion::record(path, &args.record)?;
-        let played = motion::play(rec, &args.record, args.scale, args.pga.map(|p| p * g))?;
-        let tail = motion::tail(&args.record)?;
-        let end = played.end_time();
-        details["time_scale"] = json!(args.record.time_scale.unwrap_or(1.0));
-        details["played_dt_s"] = json!(played.dt());
-        details["pga_g"] = json!(played.pga() / g);
-        details["end_s"] = json!(end);
-        details["tail_s"] = json!(tail);
-        let description = format!(
-            "record {} ({}, {}{}): {} points at {} s{}, PGA {:.4} g, ends at {:.4} s; then {} s at rest",
-            path.display(),
-            gr.format.name(),
-            gr.units.name(),
-            if gr.units_stated_in_file {
-                " from the file"
-            } else {
-                " as given"
-            },
-            gr.npts(),
-            gr.dt,
-            args.record
-                .time_scale
-                .map(|f| format!(" played ×{f} in time (dt {} s)", played.dt()))
-                .unwrap_or_default(),
-            played.pga() / g,
-            end,
-            tail
-        );
-        return Ok(Excitation {
-            ground: Box::new(played),
-            initial: Initial::AtRest,
-            default_duration: end + tail,
-            description,
-            details,
-        });
-    }
-    if let Some(spec) = &a.synthetic {
-        let pga = args.pga.unwrap_or(spec.pga_g);
-        let rec = motion::synthetic(spec, pga * g)?;
-        let played = motion::play(rec, &args.record, args.scale, None)?;
-        let tail = motion::tail(&args.record)?;
-        let end = played.end_time();
-        let pga_played = played.pga() / g;
-        return Ok(Excitation {
-            ground: Box::new(played),
-            initial: Initial::AtRest,
-            default_duration: end + tail,
-            description: format!(
-                "synthetic Clough-Penzien motion, seed {}, PGA {:.4} g, {} s; then {} s at rest",
-                spec.seed, pga_played, end, tail
-            ),
-            details: json!({"type": "synthetic", "seed": spec.seed, "pga_g": pga_played, "end_s": end, "tail_s": tail,
-                "time_scale": args.record.time_scale.unwrap_or(1.0)}),
-        });
-    }
-    if let Some(ratio) = a.free {
-        let theta0 = ratio * sys.theta_cr();
-        let ov = sys.overturn_angle();
-        if !(ratio != 0.0 && theta0.abs() < ov) {
+/// Refuses the options that do not apply to the excitation, and `--pga`/`--scale` out of
+/// range, in the units typed.
+fn check_options(args: &SimulateArgs) -> Result<applies::Excitation> {
+    let e = applies::Excitation::of(&args.excitation).ok_or_else(|| bad("no excitation given"))?;
+    let mut given = applies::record_options(&args.record);
+    given.extend(
+        [("--pga", args.pga.is_some()), ("--scale", args.scale.is_some())]
+            .iter()
+            .filter(|x| x.1)
+            .map(|x| x.0),
+    );
+    applies::check(e, &given)?;
+    if let (Some(spec), Some(p)) = (&args.excitation.synthetic, args.pga) {
+        if spec.pga_given {
             return Err(bad(format!(
-                "--free {ratio}: θ0 = {:.6} rad is not inside the overturning angle {:.6} rad ({}); expected 0 < |RATIO| < {:.4}",
-                theta0.abs(),
-                ov,
-                sys.analysis().overturn_angle.name(),
-                ov / sys.theta_cr()
+                "--pga {p} conflicts with the PGA {} g given in --synthetic: give one of them",
+                spec.pga_g
             )));
         }
-        return Ok(Excitation {
-            ground: Box::new(Quiet),
-            initial: Initial::Free { theta0 },
-            default_duration: FREE_ROCKING_LIMIT,
-            description: format!("free rocking from θ0 = {ratio}·θcr = {theta0:.6} rad"),
-            details: json!({"type": "free", "theta0_rad": theta0, "theta0_over_theta_cr": ratio}),
-        });
+    }
+    for (name, v) in [("--pga", args.pga), ("--scale", args.scale)] {
+        if let Some(v) = v.filter(|v| !(v.is_finite() && *v > 0.0)) {
+            return Err(bad(format!("{name} {v}: expected a finite number > 0")));
+        }
+    }
+    Ok(e)
+}
+
+/// A record as played: read, time-scaled, scaled.
+fn record_excitation(args: &SimulateArgs, path: &Path, g: f64) -> Result<Excitation> {
+    let (gr, rec, mut details) = motion::record(path, &args.record, g)?;
+    let played = motion::play(rec, &args.record, args.scale, args.pga.map(|p| p * g))?;
+    let tail = motion::tail(&args.record)?;
+    let end = played.end_time();
+    details["time_scale"] = json!(args.record.time_scale.unwrap_or(1.0));
+    details["played_dt_s"] = json!(played.dt());
+    details["pga_g"] = json!(played.pga() / g);
+    details["end_s"] = json!(end);
+    details["tail_s"] = json!(tail);
+    let description = format!(
+        "record {} ({}, {}{}): {} points at {} s{}, PGA {:.4} g, ends at {:.4} s; then {} s at rest",
+        path.display(),
+        gr.format.name(),
+        gr.units.name(),
+        if gr.units_stated_in_file {
+            " from the file"
+        } else {
+            " as given"
+        },
+        gr.npts(),
+        show::num(gr.dt),
+        args.record
+            .time_scale
+            .map(|f| format!(" played ×{f} in time (dt {} s)", show::num(played.dt())))
+            .unwrap_or_default(),
+        played.pga() / g,
+        end,
+        tail
+    );
+    Ok(Excitation {
+        ground: Box::new(played),
+        initial: Initial::AtRest,
+        default_duration: end + tail,
+        description,
+        details,
+    })
+}
+
+fn synthetic_excitation(args: &SimulateArgs, spec: &SyntheticSpec, g: f64) -> Result<Excitation> {
+    let pga = args.pga.unwrap_or(spec.pga_g);
+    let rec = motion::synthetic(spec, pga * g)?;
+    let played = motion::play(rec, &args.record, args.scale, None)?;
+    let tail = motion::tail(&args.record)?;
+    let end = played.end_time();
+    let pga_played = played.pga() / g;
+    Ok(Excitation {
+        ground: Box::new(played),
+        initial: Initial::AtRest,
+        default_duration: end + tail,
+        description: format!(
+            "synthetic Clough-Penzien motion, seed {}, PGA {:.4} g, {} s; then {} s at rest",
+            spec.seed, pga_played, end, tail
+        ),
+        details: json!({"type": "synthetic", "seed": spec.seed, "pga_g": pga_played, "end_s": end, "tail_s": tail,
+            "time_scale": args.record.time_scale.unwrap_or(1.0)}),
+    })
+}
+
+fn free_excitation(ratio: f64, sys: &System) -> Result<Excitation> {
+    let theta0 = ratio * sys.theta_cr();
+    let ov = sys.overturn_angle();
+    if !(ratio != 0.0 && theta0.abs() < ov) {
+        return Err(bad(format!(
+            "--free {ratio}: θ0 = {:.6} rad is not inside the overturning angle {:.6} rad ({}); expected 0 < |RATIO| < {:.4}",
+            theta0.abs(),
+            ov,
+            sys.analysis().overturn_angle.name(),
+            ov / sys.theta_cr()
+        )));
+    }
+    Ok(Excitation {
+        ground: Box::new(Quiet),
+        initial: Initial::Free { theta0 },
+        default_duration: FREE_ROCKING_LIMIT,
+        description: format!("free rocking from θ0 = {ratio}·θcr = {theta0:.6} rad"),
+        details: json!({"type": "free", "theta0_rad": theta0, "theta0_over_theta_cr": ratio}),
+    })
+}
+
+fn harmonic_excitation(h: &HarmonicSpec, tail: f64, g: f64) -> Result<Excitation> {
+    let m = Harmonic::new(h.amp_g * g, h.freq_hz, h.duration_s, h.phase_rad).context("--harmonic")?;
+    Ok(Excitation {
+        ground: Box::new(m),
+        initial: Initial::AtRest,
+        default_duration: h.duration_s + tail,
+        description: format!(
+            "harmonic {} g at {} Hz for {} s (phase {} rad); then {} s at rest",
+            h.amp_g, h.freq_hz, h.duration_s, h.phase_rad, tail
+        ),
+        details: json!({"type": "harmonic", "amplitude_g": h.amp_g, "frequency_hz": h.freq_hz,
+            "duration_s": h.duration_s, "phase_rad": h.phase_rad, "tail_s": tail}),
+    })
+}
+
+fn pulse_excitation(p: &PulseSpec, tail: f64, g: f64) -> Result<Excitation> {
+    let m = Pulse::new(p.shape, p.amp_g * g, p.period_s).context("--pulse")?;
+    let name = match p.shape {
+        PulseShape::Sine => "one-sine",
+        PulseShape::Cosine => "one-cosine",
+        PulseShape::Ricker => "Ricker",
+    };
+    let end = m.end_time();
+    Ok(Excitation {
+        ground: Box::new(m),
+        initial: Initial::AtRest,
+        default_duration: end + tail,
+        description: format!(
+            "{name} pulse, {} g, period {} s; then {} s at rest",
+            p.amp_g, p.period_s, tail
+        ),
+        details: json!({"type": "pulse", "shape": name, "amplitude_g": p.amp_g, "period_s": p.period_s, "tail_s": tail}),
+    })
+}
+
+pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
+    check_options(args)?;
+    let a = &args.excitation;
+    let g = sys.gravity();
+    if let Some(path) = &a.record {
+        return record_excitation(args, path, g);
+    }
+    if let Some(spec) = &a.synthetic {
+        return synthetic_excitation(args, spec, g);
+    }
+    if let Some(ratio) = a.free {
+        return free_excitation(ratio, sys);
     }
     if let Some(theta0) = a.free_rad {
         return Ok(Excitation {
@@ -123,35 +196,12 @@ pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
             details: json!({"type": "free", "theta0_rad": theta0}),
         });
     }
-    if let Some(h) = a.harmonic {
-        let m = Harmonic::new(h.amp_g * g, h.freq_hz, h.duration_s, h.phase_rad).context("--harmonic")?;
-        return Ok(Excitation {
-            ground: Box::new(m),
-            initial: Initial::AtRest,
-            default_duration: h.duration_s + DEFAULT_TAIL,
-            description: format!(
-                "harmonic {} g at {} Hz for {} s (phase {} rad)",
-                h.amp_g, h.freq_hz, h.duration_s, h.phase_rad
-            ),
-            details: json!({"type": "harmonic", "amplitude_g": h.amp_g, "frequency_hz": h.freq_hz,
-                "duration_s": h.duration_s, "phase_rad": h.phase_rad}),
-        });
+    let tail = motion::tail(&args.record)?;
+    if let Some(h) = &a.harmonic {
+        return harmonic_excitation(h, tail, g);
     }
-    if let Some(p) = a.pulse {
-        let m = Pulse::new(p.shape, p.amp_g * g, p.period_s).context("--pulse")?;
-        let name = match p.shape {
-            PulseShape::Sine => "one-sine",
-            PulseShape::Cosine => "one-cosine",
-            PulseShape::Ricker => "Ricker",
-        };
-        let end = m.end_time();
-        return Ok(Excitation {
-            ground: Box::new(m),
-            initial: Initial::AtRest,
-            default_duration: end + DEFAULT_TAIL,
-            description: format!("{name} pulse, {} g, period {} s", p.amp_g, p.period_s),
-            details: json!({"type": "pulse", "shape": name, "amplitude_g": p.amp_g, "period_s": p.period_s}),
-        });
+    if let Some(p) = &a.pulse {
+        return pulse_excitation(p, tail, g);
     }
     Err(bad("no excitation given"))
 }
@@ -165,7 +215,8 @@ pub fn warn_if_coarse(sys: &System) {
         let mag = 10f64.powf(suggest.log10().floor());
         let nice = (suggest / mag * 10.0).floor() / 10.0 * mag;
         eprintln!(
-            "warning: dt = {dt} s is coarse for the fastest mode of the {} model ({:.1} Hz, ω·dt = {:.2} > 0.5); use --dt {nice:.2e} or less to resolve it",
+            "warning: dt = {} s is coarse for the fastest mode of the {} model ({:.1} Hz, ω·dt = {:.2} > 0.5); use --dt {nice:.2e} or less to resolve it",
+            show::num(dt),
             sys.analysis().kind.name(),
             w / std::f64::consts::TAU,
             w * dt
@@ -173,57 +224,71 @@ pub fn warn_if_coarse(sys: &System) {
     }
 }
 
-/// Writes `path` through `path.partial`, renamed only once complete.
-pub fn write_atomically(path: &Path, f: impl FnOnce(&mut BufWriter<File>) -> std::io::Result<()>) -> Result<()> {
-    let partial = partial_name(path);
-    let result = (|| -> std::io::Result<()> {
-        let mut w = BufWriter::new(File::create(&partial)?);
-        f(&mut w)?;
-        w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
-        fs::rename(&partial, path)
-    })();
-    if let Err(e) = result {
-        let _ = fs::remove_file(&partial);
-        return Err(anyhow::Error::new(e).context(format!("cannot write {}", path.display())));
+/// Runs `sys` with `obs`, with a progress bar when one is given.
+pub fn simulate_with<O: Observer>(
+    sys: &System,
+    ex: &Excitation,
+    duration: f64,
+    obs: O,
+    bar: Option<ProgressBar>,
+) -> Result<(Summary, O)> {
+    match bar {
+        None => {
+            let mut o = obs;
+            let s = simulate(sys, &*ex.ground, ex.initial, duration, &mut o)?;
+            Ok((s, o))
+        }
+        Some(b) => {
+            let mut t = Ticked::new(obs, b.clone(), sys.analysis().dt);
+            let s = simulate(sys, &*ex.ground, ex.initial, duration, &mut t);
+            b.finish_and_clear();
+            Ok((s?, t.inner))
+        }
     }
-    Ok(())
 }
 
-pub fn partial_name(path: &Path) -> PathBuf {
-    let mut s = path.as_os_str().to_owned();
-    s.push(".partial");
-    PathBuf::from(s)
+/// What a run writes, and whether it shows a bar.
+pub struct Plan<'a> {
+    pub out: Option<&'a Path>,
+    pub history: HistoryPlan,
+    pub bar: Option<ProgressBar>,
 }
 
-/// Runs `sys` and, with `out`, writes history.csv, events.csv and summary.json there. The
-/// files appear complete or not at all.
-pub fn run_and_write(sys: &System, ex: &Excitation, duration: f64, out: Option<&Path>) -> Result<Summary> {
-    let Some(dir) = out else {
-        return Ok(simulate(sys, &*ex.ground, ex.initial, duration, &mut NoHistory)?);
+/// Runs `sys` and, with an output folder, writes history.csv, events.csv and summary.json
+/// there. The files appear complete or not at all.
+pub fn run_and_write(sys: &System, ex: &Excitation, duration: f64, plan: Plan) -> Result<Summary> {
+    let Some(dir) = plan.out else {
+        return Ok(simulate_with(sys, ex, duration, NoHistory, plan.bar)?.0);
     };
-    fs::create_dir_all(dir).with_context(|| format!("cannot create the output folder {}", dir.display()))?;
-    let (hist, events) = (dir.join("history.csv"), dir.join("events.csv"));
-    let (hp, ep) = (partial_name(&hist), partial_name(&events));
+    let (hist, events, summary_path) = (
+        dir.join("history.csv"),
+        dir.join("events.csv"),
+        dir.join("summary.json"),
+    );
     let result = (|| -> Result<Summary> {
-        let h = BufWriter::new(File::create(&hp).with_context(|| format!("cannot write {}", hp.display()))?);
-        let e = BufWriter::new(File::create(&ep).with_context(|| format!("cannot write {}", ep.display()))?);
-        let mut obs = CsvObserver::new(h, e, sys.gravity());
-        let summary = simulate(sys, &*ex.ground, ex.initial, duration, &mut obs)?;
-        let (h, e) = obs.finish().context("cannot write the history")?;
+        let obs = plan.history.observer(
+            outdir::create_partial(&hist)?,
+            outdir::create_partial(&events)?,
+            sys.gravity(),
+        );
+        let (summary, obs) = simulate_with(sys, ex, duration, obs, plan.bar)?;
+        let (h, e) = obs.finish().finish().context("cannot write the history")?;
         for w in [h, e] {
             w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
         }
         let mut value = summary_json(&summary, sys);
         value["excitation"] = ex.details.clone();
+        value["history"] = json!({"every": plan.history.every,
+            "columns": plan.history.columns.iter().map(|c| c.name()).collect::<Vec<_>>()});
         let json = serde_json::to_string_pretty(&value)?;
-        write_atomically(&dir.join("summary.json"), |w| writeln!(w, "{json}"))?;
-        fs::rename(&hp, &hist)?;
-        fs::rename(&ep, &events)?;
+        outdir::write_atomically(&summary_path, |w| writeln!(w, "{json}"))?;
+        outdir::commit(&hist)?;
+        outdir::commit(&events)?;
         Ok(summary)
     })();
     if result.is_err() {
-        let _ = fs::remove_file(&hp);
-        let _ = fs::remove_file(&ep);
+        outdir::discard(&hist);
+        outdir::discard(&events);
     }
     result
 }
@@ -237,27 +302,72 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     if !(duration.is_finite() && duration >= 0.0) {
         return Err(bad(format!("--duration {duration}: expected a finite number >= 0 [s]")));
     }
+    let history = a.history.plan()?;
+    if a.out.is_none() {
+        for (given, name) in [
+            (a.history.history_every.is_some(), "--history-every"),
+            (a.history.history_columns.is_some(), "--history-columns"),
+        ] {
+            if given {
+                return Err(bad(format!("{name} applies to the history written with --out DIR")));
+            }
+        }
+    }
+    let row_bytes = if a.out.is_some() { history.row_bytes() } else { 0.0 };
+    let estimate = Estimate::new(1, duration, sys.analysis().dt, row_bytes, history.every);
+    budget::check(&estimate, &a.budget, "this run")?;
     warn_if_coarse(&sys);
-    let summary = run_and_write(&sys, &ex, duration, a.out.as_deref())?;
-    print_summary(&name, &sys, &ex.description, &summary);
     if let Some(dir) = &a.out {
-        println!("wrote {}/{{history.csv, events.csv, summary.json}}", dir.display());
+        outdir::prepare(dir)?;
+    }
+    let plan = Plan {
+        out: a.out.as_deref(),
+        history,
+        bar: progress::bar(estimate.steps),
+    };
+    let summary = run_and_write(&sys, &ex, duration, plan)?;
+    print_summary(&name, &sys, &ex.description, &summary);
+    warn_capacity(&sys, &summary.peaks, "the pier");
+    if let Some(dir) = &a.out {
+        println!("wrote {}/{{history.csv, events.csv, summary.json}}", outdir::shown(dir));
     }
     Ok(())
 }
 
+/// Warns when the largest column force exceeds the column's capacity P_cr.
+pub fn warn_capacity(sys: &System, p: &Peaks, who: &str) {
+    let Structure::AFrame(f) = sys.structure() else {
+        return;
+    };
+    if let (Some(cap), Some(n)) = (f.column_capacity, p.axial_force_max_n) {
+        if n > cap {
+            eprintln!(
+                "warning: {who}'s largest column force, {:.1} kN, exceeds the column capacity P_cr = {:.1} kN ({:.2} P_cr): the column would fail, which the model does not follow",
+                n / 1e3,
+                cap / 1e3,
+                n / cap
+            );
+        }
+    }
+}
+
 fn print_summary(name: &str, sys: &System, excitation: &str, s: &Summary) {
     let an = sys.analysis();
+    // A fixed-base pier never impacts: no γ to show.
+    let gamma = if an.kind == Kind::Fixed {
+        String::new()
+    } else {
+        format!(", restitution γ = {:.6}", s.restitution)
+    };
     println!(
-        "{name}: kind {}, law {}, dt {} s, restitution γ = {:.6}",
+        "{name}: kind {}, law {}, dt {} s{gamma}",
         an.kind.name(),
         an.law.name(),
-        an.dt,
-        s.restitution
+        show::num(an.dt),
     );
     println!("excitation: {excitation}; simulated {:.4} s", s.simulated_time_s);
     let outcome = match s.outcome {
-        Outcome::EndOfExcitation => "end of the run, standing".to_string(),
+        Outcome::EndOfExcitation => "end of excitation: standing when the run ended".to_string(),
         Outcome::AtRest { t } => format!("came to rest at t = {t:.6} s"),
         Outcome::Overturned { t } => format!("OVERTURNED at t = {t:.6} s"),
     };
@@ -288,7 +398,9 @@ fn print_summary(name: &str, sys: &System, excitation: &str, s: &Summary) {
         println!("peak column force       {:>12.5} kN", n / 1e3);
     }
     if let (Some(pp), Some(t)) = (p.p_over_p_cr, p.tension_over_p_cr) {
-        println!("P/P_cr, tension/P_cr    {:>12.5}, {:.5}", pp, t);
+        // Changes from the static column force N0, not totals.
+        println!("(N_max − N0)/P_cr       {:>12.5}", pp);
+        println!("(N0 − N_min)/P_cr       {:>12.5}   (tension: the drop from N0)", t);
     }
     if s.support_tension_flag {
         println!("note: the supporting column went into tension while rocking; the model does not cover lift-off of both feet");

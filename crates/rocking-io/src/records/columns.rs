@@ -138,7 +138,7 @@ pub(crate) fn read_two_column(file: &str, lines: &[&str], dt_given: bool) -> Res
         return Err(RecordError::at_line(
             file,
             first_line,
-            "a single data row: two rows are needed to find the time step (or give --dt SECONDS)",
+            "a single data row: two rows are needed to find the time step (or give --dt-record SECONDS)",
         ));
     };
     Ok(Raw {
@@ -157,24 +157,80 @@ fn round_sig12(x: f64) -> f64 {
     format!("{x:.11e}").parse().unwrap_or(x)
 }
 
-/// Values only, one or several a line; the time step and the units come from the caller.
-pub(crate) fn read_values(file: &str, lines: &[&str]) -> Result<Raw, RecordError> {
-    let mut values = Vec::with_capacity(lines.len());
+/// Values only: one column, or a table whose column `column` (1-based) is taken. Every row
+/// has the same number of fields; a table of several columns needs `column`. `dt_given`
+/// says whether the caller gives the time step: without it, a first column that does not
+/// increase is reported as a time column that does not increase.
+pub(crate) fn read_values(
+    file: &str,
+    lines: &[&str],
+    column: Option<usize>,
+    dt_given: bool,
+) -> Result<Raw, RecordError> {
+    let mut rows: Vec<(usize, Vec<f64>)> = Vec::with_capacity(lines.len());
     for (i, line) in lines.iter().enumerate() {
         let (content, _) = split_comment(line);
+        let mut row = Vec::new();
         for (off, tok) in tokens(content) {
             match number(tok) {
-                Ok(v) => values.push(v),
+                Ok(v) => row.push(v),
                 Err(e) => return Err(number_error(file, i + 1, line, off, tok, e)),
             }
         }
+        if !row.is_empty() {
+            rows.push((i + 1, row));
+        }
     }
-    if values.is_empty() {
+    let Some((first_line, first)) = rows.first() else {
         return Err(RecordError::at_line(file, lines.len(), "no values"));
+    };
+    let width = first.len();
+    if let Some((l, r)) = rows.iter().find(|(_, r)| r.len() != width) {
+        return Err(RecordError::at_line(
+            file,
+            *l,
+            format!(
+                "{} values on this row but {width} on line {first_line}: a values file has the same number of columns on every row",
+                r.len()
+            ),
+        ));
     }
+    let col = match column {
+        Some(c) if c > width => {
+            return Err(RecordError::new(
+                file,
+                format!("column {c} does not exist: the rows have {width} values"),
+            ))
+        }
+        Some(c) => c - 1,
+        None if width == 1 => 0,
+        None => return Err(several_columns(file, &rows, width, dt_given)),
+    };
     Ok(Raw {
-        values,
+        values: rows.iter().map(|(_, r)| r[col]).collect(),
         channels: 1,
         ..Raw::default()
     })
+}
+
+/// The error for a table of values without `--column`.
+fn several_columns(file: &str, rows: &[(usize, Vec<f64>)], width: usize, dt_given: bool) -> RecordError {
+    if !dt_given {
+        if let Some(w) = rows.windows(2).find(|w| w[1].1[0] <= w[0].1[0]) {
+            return RecordError::at_line(
+                file,
+                w[1].0,
+                format!(
+                    "the first column, read as time, does not increase: {} s on line {}, then {} s: expected a time column that increases (or give --dt-record S and --column N for a table of values)",
+                    short_num(w[0].1[0]),
+                    w[0].0,
+                    short_num(w[1].1[0])
+                ),
+            );
+        }
+    }
+    RecordError::new(
+        file,
+        format!("{width} values on every row: give --column N (1 to {width}) to choose the acceleration column"),
+    )
 }

@@ -200,6 +200,13 @@ pub struct ReadOptions {
     pub dt: Option<f64>,
     /// Channel of a multi-channel file (COSMOS, CSMIP), 1-based; `None` for the first.
     pub channel: Option<usize>,
+    /// Column of a `values` file with several columns, 1-based; needed for such a file
+    /// (a file of one column needs none). Only for `values`.
+    pub column: Option<usize>,
+    /// The g of a file in g \[m/s²\] (finite, > 0): the model's g, so that a value in g
+    /// reads back as the same number in g; `None` for the standard gravity
+    /// ([`STANDARD_GRAVITY`]).
+    pub gravity: Option<f64>,
 }
 
 /// A ground-acceleration record as read from a file, in SI units.
@@ -298,6 +305,18 @@ pub fn read_bytes(bytes: &[u8], source: &str, opts: &ReadOptions) -> Result<Grou
             "channel 0 does not exist: channels are numbered from 1",
         ));
     }
+    if opts.column == Some(0) {
+        return Err(RecordError::new(
+            source,
+            "column 0 does not exist: columns are numbered from 1",
+        ));
+    }
+    if let Some(g) = opts.gravity.filter(|g| !(g.is_finite() && *g > 0.0)) {
+        return Err(RecordError::new(
+            source,
+            format!("g = {g} m/s2 is not a finite number > 0"),
+        ));
+    }
     let text = text::decode(bytes, source)?;
     let lines = text::lines(&text);
     if lines.iter().all(|l| l.trim().is_empty()) {
@@ -315,10 +334,16 @@ pub fn read_bytes(bytes: &[u8], source: &str, opts: &ReadOptions) -> Result<Grou
     let raw = match format {
         Format::PeerAt2 => peer::read(source, &lines)?,
         Format::TwoColumn => columns::read_two_column(source, &lines, opts.dt.is_some())?,
-        Format::Values => columns::read_values(source, &lines)?,
+        Format::Values => columns::read_values(source, &lines, opts.column, opts.dt.is_some())?,
         Format::CosmosV2 => cosmos::read(source, &lines, opts.channel.unwrap_or(1))?,
         Format::CsmipV2 => csmip::read(source, &lines, opts.channel.unwrap_or(1))?,
     };
+    if opts.column.is_some() && format != Format::Values {
+        return Err(RecordError::new(
+            source,
+            format!("--column applies to a values file, not to a {} file", format.name()),
+        ));
+    }
     finish(raw, format, source, opts)
 }
 
@@ -376,11 +401,14 @@ fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<
         (None, None) => {
             return Err(RecordError::new(
                 source,
-                "the file does not state its time step: give --dt SECONDS",
+                "the file does not state its time step: give --dt-record SECONDS",
             ))
         }
     };
-    let factor = units.si_factor();
+    let factor = match (units, opts.gravity) {
+        (Units::G, Some(g)) => g,
+        _ => units.si_factor(),
+    };
     for v in &mut values {
         *v *= factor;
     }
