@@ -48,6 +48,15 @@ impl Estimate {
     }
 }
 
+/// A count: whole below a million, else three decimals and an exponent.
+fn count(x: f64) -> String {
+    if x < 1e6 {
+        format!("{x:.0}")
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
 fn human_bytes(b: f64) -> String {
     if b >= 1e9 {
         format!("{:.1} GB", b / 1e9)
@@ -69,8 +78,9 @@ pub fn check(e: &Estimate, a: &BudgetArgs, what: &str) -> Result<()> {
     };
     if e.steps.is_nan() || e.steps > limit {
         return Err(bad(format!(
-            "{what} would take {:.3e} time steps{runs}, more than the limit of {limit:.0e}: shorten it, use a larger --dt, or give --max-steps N or --force",
-            e.steps
+            "{what} would take {} time steps{runs}, more than the limit of {}: shorten it, use a larger --dt, or give --max-steps N or --force",
+            count(e.steps),
+            count(limit)
         )));
     }
     if e.bytes.is_nan() || e.bytes > MAX_BYTES {

@@ -184,15 +184,14 @@ fn a_bad_record_exits_with_2_and_names_the_line() {
     );
 }
 
-/// With ROCKING_RECORDS_DIR: the paper's El Centro (the 0.02 s Peknold series) played 8×
+/// Needs ROCKING_RECORDS_DIR (run with `--include-ignored`): the paper's El Centro (the 0.02 s Peknold series) played 8×
 /// faster. Its PGA is 0.31882 g at t = 2.02 s (data README), so at --time-scale 0.125 the
 /// peak is at 0.2525 s.
 #[test]
+#[ignore = "needs ROCKING_RECORDS_DIR"]
 fn el_centro_through_the_binary() {
-    let Ok(dir) = std::env::var("ROCKING_RECORDS_DIR") else {
-        eprintln!("skipped: ROCKING_RECORDS_DIR is not set");
-        return;
-    };
+    let dir = std::env::var("ROCKING_RECORDS_DIR")
+        .expect("ROCKING_RECORDS_DIR names the folder of the recorded ground motions");
     let file = Path::new(&dir).join("elCentro.AT2").display().to_string();
     let o = rocking_ok(&["record-info", &file, "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();

@@ -1,6 +1,7 @@
 //! Real accelerograms, read from the folder named by `ROCKING_RECORDS_DIR` (CI sets it to
 //! the shared ground-motion folder, whose README gives NPTS, dt and PGA of every file).
-//! Without the variable these tests say that they were skipped and pass.
+//! They are ignored by default (`cargo test` counts them as ignored); run them with
+//! `cargo test -- --include-ignored` and the variable set, as CI does.
 
 use std::fs::File;
 use std::io::BufReader;
@@ -10,13 +11,10 @@ use std::time::Instant;
 use rocking::units::STANDARD_GRAVITY;
 use rocking_io::records::{read_record, Format, GroundRecord, ReadOptions, Units};
 
-fn records_dir() -> Option<PathBuf> {
+fn records_dir() -> PathBuf {
     match std::env::var_os("ROCKING_RECORDS_DIR") {
-        Some(d) if !d.is_empty() => Some(PathBuf::from(d)),
-        _ => {
-            eprintln!("skipped: ROCKING_RECORDS_DIR is not set");
-            None
-        }
+        Some(d) if !d.is_empty() => PathBuf::from(d),
+        _ => panic!("ROCKING_RECORDS_DIR is not set: it names the folder of the recorded ground motions"),
     }
 }
 
@@ -150,8 +148,9 @@ fn read(dir: &std::path::Path, file: &str, opts: &ReadOptions) -> GroundRecord {
 }
 
 #[test]
+#[ignore = "needs ROCKING_RECORDS_DIR"]
 fn every_file_reads_with_the_readme_npts_dt_and_pga() {
-    let Some(dir) = records_dir() else { return };
+    let dir = records_dir();
     for x in TABLE {
         let opts = ReadOptions {
             channel: Some(x.channel),
@@ -199,8 +198,9 @@ fn every_file_reads_with_the_readme_npts_dt_and_pga() {
 }
 
 #[test]
+#[ignore = "needs ROCKING_RECORDS_DIR"]
 fn every_file_in_the_folder_is_in_the_table() {
-    let Some(dir) = records_dir() else { return };
+    let dir = records_dir();
     for entry in std::fs::read_dir(&dir).unwrap() {
         let name = entry.unwrap().file_name().into_string().unwrap();
         if name == "README.md" {
@@ -217,8 +217,9 @@ fn every_file_in_the_folder_is_in_the_table() {
 }
 
 #[test]
+#[ignore = "needs ROCKING_RECORDS_DIR"]
 fn the_three_el_centro_versions_peak_near_two_seconds() {
-    let Some(dir) = records_dir() else { return };
+    let dir = records_dir();
     for file in ["elCentro.AT2", "IELC180.AT2", "RSN6_IMPVALL.I_I-ELC180.AT2"] {
         let r = read(&dir, file, &ReadOptions::default());
         let m = r.intensity();
@@ -229,8 +230,9 @@ fn the_three_el_centro_versions_peak_near_two_seconds() {
 }
 
 #[test]
+#[ignore = "needs ROCKING_RECORDS_DIR"]
 fn csmip_lists_its_channels() {
-    let Some(dir) = records_dir() else { return };
+    let dir = records_dir();
     let r = read(&dir, "ce36456p_CE36456.V2", &ReadOptions::default());
     assert_eq!(r.channel_labels, ["CHAN 1: 90 DEG", "CHAN 2: UP", "CHAN 3: 0 DEG"]);
     assert_eq!(r.channel, Some(1));
@@ -252,8 +254,9 @@ fn csmip_lists_its_channels() {
 }
 
 #[test]
+#[ignore = "needs ROCKING_RECORDS_DIR"]
 fn the_cosmos_time_step_is_real_header_value_62_not_34() {
-    let Some(dir) = records_dir() else { return };
+    let dir = records_dir();
     let r = read(
         &dir,
         "us1000hyfh_akbmrp_AKBMR--n.1000hyfh.BNZ.--.acc.V2c",
@@ -264,9 +267,10 @@ fn the_cosmos_time_step_is_real_header_value_62_not_34() {
 }
 
 #[test]
+#[ignore = "needs ROCKING_RECORDS_DIR"]
 fn intensity_measures_are_plausible() {
     // The README's PGV (trapezoidal, no baseline correction) is a rough guide: within 10 %.
-    let Some(dir) = records_dir() else { return };
+    let dir = records_dir();
     for (file, pgv_cm) in [
         ("RSN6_IMPVALL.I_I-ELC180.AT2", 30.9),
         ("Rinaldi228.AT2", 148.0),
@@ -284,10 +288,11 @@ fn intensity_measures_are_plausible() {
 }
 
 #[test]
+#[ignore = "needs ROCKING_RECORDS_DIR"]
 fn reading_is_fast() {
     // A speed note, not a benchmark: a 10,000-point record must read well under a millisecond
     // in release builds. Here (debug builds too) it only has to finish in reasonable time.
-    let Some(dir) = records_dir() else { return };
+    let dir = records_dir();
     let bytes = std::fs::read(dir.join("RSN1084_NORTHR_SCS052.AT2")).unwrap();
     let t = Instant::now();
     let runs = 20;
