@@ -47,9 +47,9 @@ impl HistoryArgs {
 
 impl HistoryPlan {
     /// Bytes of one row, about (a number takes up to 22 characters and a comma; 16 on
-    /// average in the runs of the README).
+    /// average, 18 with the separator, measured on a long harmonic run).
     pub fn row_bytes(&self) -> f64 {
-        17.0 * self.columns.len() as f64
+        18.0 * self.columns.len() as f64
     }
 
     /// The observer writing `history` and `events`.

@@ -78,6 +78,13 @@ fn runaway_runs_are_refused_at_once_with_the_estimate() {
             "{args:?}: {e}"
         );
     }
+    // A synthetic motion of 1e9 s is refused before it is generated.
+    let start = Instant::now();
+    let e = refused(&["simulate", "--preset", "paper-model", "--synthetic", "1,,1e9"]);
+    assert!(
+        e.contains("4.000e11 time steps") && start.elapsed() < Duration::from_secs(20),
+        "{e}"
+    );
     // compare: 3 levels × 2 runs of (20 s + 1e9 s).
     let e = refused(&[
         "compare",
@@ -281,6 +288,8 @@ fn a_signal_leaves_no_partial_file() {
         assert!(partials(&dir).is_empty(), "SIG{signal}: {:?}", partials(&dir));
         assert!(!dir.join("history.csv").exists(), "no history passed off as complete");
         assert!(err.contains("removed 2 unfinished file(s)"), "{err}");
+        // 8e6 steps would show a progress bar on a terminal; stderr is a pipe here.
+        assert!(!err.contains("% of"), "no progress bar into a pipe: {err}");
     }
 }
 

@@ -171,6 +171,17 @@ pub fn run(a: &CompareArgs) -> Result<()> {
     let tail = motion::tail(&a.record)?;
     let history = a.history.plan()?;
     let time_scale = a.record.time_scale.unwrap_or(1.0);
+    if let Some(spec) = &a.motion.synthetic {
+        // The size check before the motion is generated (a long one takes time and memory).
+        let e = Estimate::new(
+            2 * levels.len(),
+            spec.duration_s * time_scale + tail,
+            sys.analysis().dt,
+            0.0,
+            1,
+        );
+        budget::check(&e, &a.budget, "this comparison")?;
+    }
     let (base, what, mut details) = base_motion(a, g)?;
     details["time_scale"] = json!(time_scale);
     details["end_s"] = json!(base.end_time());

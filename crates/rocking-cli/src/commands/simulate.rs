@@ -182,6 +182,14 @@ pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
         return record_excitation(args, path, g);
     }
     if let Some(spec) = &a.synthetic {
+        // The size check before the motion is generated (a long one takes time and memory).
+        let played = spec.duration_s * args.record.time_scale.unwrap_or(1.0) + motion::tail(&args.record)?;
+        let duration = args.duration.unwrap_or(played);
+        budget::check(
+            &Estimate::new(1, duration, sys.analysis().dt, 0.0, 1),
+            &args.budget,
+            "this run",
+        )?;
         return synthetic_excitation(args, spec, g);
     }
     if let Some(ratio) = a.free {

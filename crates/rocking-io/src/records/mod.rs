@@ -127,7 +127,8 @@ impl FromStr for Format {
 /// Units of the acceleration values in a file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Units {
-    /// Multiples of standard gravity, g = [`STANDARD_GRAVITY`] = 9.80665 m/s² (`g`).
+    /// Multiples of g (`g`): [`ReadOptions::gravity`] when the caller gives one (the
+    /// model's g), else the standard gravity [`STANDARD_GRAVITY`] = 9.80665 m/s².
     G,
     /// m/s² (`m/s2`).
     MetersPerSecond2,
@@ -145,7 +146,8 @@ impl Units {
         }
     }
 
-    /// How many m/s² one unit is: 9.80665 ([`STANDARD_GRAVITY`]), 1 or 0.01.
+    /// How many m/s² one unit is: 9.80665 ([`STANDARD_GRAVITY`]), 1 or 0.01 (a reader
+    /// given [`ReadOptions::gravity`] uses that for `g` instead).
     pub fn si_factor(self) -> f64 {
         match self {
             Units::G => STANDARD_GRAVITY,
