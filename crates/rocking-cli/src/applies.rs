@@ -47,7 +47,7 @@ impl Excitation {
 }
 
 /// Every excitation-specific option and the excitations it applies to.
-pub const OPTIONS: [(&str, &[Excitation]); 10] = [
+pub const OPTIONS: [(&str, &[Excitation]); 9] = [
     ("--pga", &[Record, Synthetic]),
     ("--scale", &[Record, Synthetic]),
     ("--time-scale", &[Record, Synthetic]),
@@ -57,7 +57,6 @@ pub const OPTIONS: [(&str, &[Excitation]); 10] = [
     ("--dt-record", &[Record]),
     ("--channel", &[Record]),
     ("--column", &[Record]),
-    ("--duration", &[Free, FreeRad, Harmonic, Pulse, Record, Synthetic]),
 ];
 
 /// The record options given, by name.
