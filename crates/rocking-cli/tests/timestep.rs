@@ -267,7 +267,7 @@ fn compare_checks_every_run() {
         "--preset",
         "paper-model",
         "--synthetic",
-        "1,0.3,2",
+        "1,,2",
         "--time-scale",
         "0.125",
         "--pga",

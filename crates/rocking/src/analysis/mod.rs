@@ -2,6 +2,7 @@
 
 pub mod compare;
 pub mod convergence;
+pub mod decimate;
 pub mod observer;
 pub mod outcome;
 pub mod simulate;
@@ -10,6 +11,7 @@ pub mod sweep;
 pub mod timestep;
 
 pub use compare::{compare, fixed_twin, reductions, Level, Reductions, Twin, TwinRun};
+pub use decimate::EveryNth;
 pub use observer::{EventRecord, History, NoHistory, Observer};
 pub use outcome::Outcome;
 pub use simulate::{simulate, Initial};
