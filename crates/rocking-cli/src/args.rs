@@ -26,6 +26,12 @@ pub enum Command {
     RecordInfo(RecordInfoArgs),
     /// The rocking pier against its fixed-base twin at several PGA levels (the paper's Table II).
     Compare(CompareArgs),
+    /// Draw every figure that the outputs in DIR support into DIR/figures/ (SVG, with index.json).
+    Plot(PlotArgs),
+    /// Build DIR/index.html, one self-contained file: figures, summaries, the animated pier.
+    Report(ReportArgs),
+    /// The paper's study on embedded defaults: figures, data and a report in DIR/index.html.
+    Demo(DemoArgs),
 }
 
 /// Where the model comes from: a built-in preset or a TOML file.
@@ -289,6 +295,9 @@ pub struct SimulateArgs {
     /// Write history.csv, events.csv and summary.json into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Also draw the figures into DIR/figures/ (needs --out).
+    #[arg(long, requires = "out")]
+    pub plot: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -361,4 +370,32 @@ pub struct CompareArgs {
     /// Write table.csv, table.json and every run's files into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Also draw the figures into DIR/figures/ (needs --out).
+    #[arg(long, requires = "out")]
+    pub plot: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct PlotArgs {
+    /// An output folder of simulate, compare or demo.
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// An output folder of simulate, compare or demo.
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct DemoArgs {
+    /// The output folder.
+    #[arg(long, value_name = "DIR", default_value = "rocking-demo")]
+    pub out: PathBuf,
+    /// Also compare on this recorded accelerogram (played as --time-scale 0.125, as for the
+    /// shake-table model), beside the synthetic motion.
+    #[arg(long, value_name = "FILE")]
+    pub record: Option<PathBuf>,
 }

@@ -25,6 +25,7 @@ pub fn exit_code(e: &anyhow::Error) -> u8 {
         if cause.is::<BadInput>()
             || cause.is::<rocking_io::model_file::ModelFileError>()
             || cause.is::<rocking_io::records::RecordError>()
+            || cause.is::<rocking_io::results::ResultsError>()
             || cause.is::<rocking::ModelError>()
             || matches!(
                 cause.downcast_ref::<rocking::SimError>(),

@@ -6,5 +6,7 @@
 
 pub mod model_file;
 pub mod output;
+pub mod plot;
 pub mod presets;
 pub mod records;
+pub mod results;

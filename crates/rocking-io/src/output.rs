@@ -21,6 +21,10 @@ pub const HISTORY_HEADER: &str = "t_s,ground_accel_g,phase,theta_rad,theta_dot_r
     u1_m,u2_m,v_m,deck_disp_m,deck_accel_g,\
     axial_force_left_n,axial_force_right_n,overturning_moment_n_m";
 
+/// The version of the layout of `summary.json` (its key `format_version`); readers refuse
+/// another. Bumped whenever a key changes meaning.
+pub const SUMMARY_FORMAT_VERSION: u64 = 1;
+
 /// The header of `events.csv`.
 pub const EVENTS_HEADER: &str = "t_s,event,theta_dot_before_rad_s,theta_dot_after_rad_s,outcome";
 
@@ -255,7 +259,9 @@ impl<H: Write, E: Write> Observer for CsvObserver<H, E> {
 /// `simulated_time_s` \[s\], `excitation_end_s` \[s\], `structure` (`a-frame` or `block`),
 /// `kind`, `law`, `overturn_angle` (their names), `overturn_angle_rad` \[rad\],
 /// `theta_cr_rad` \[rad\], `gravity_m_s2` \[m/s²\], `dt_s` \[s\], and `stats` {`steps`,
-/// `rhs_evaluations`, `events_located`}. Non-finite numbers are written as null.
+/// `rhs_evaluations`, `events_located`}; `format_version` ([`SUMMARY_FORMAT_VERSION`]),
+/// `rocking_version` (the program's), `model` ([`model_json`]) and `constants`
+/// ([`constants_json`]). Non-finite numbers are written as null.
 pub fn summary_json(summary: &Summary, sys: &System) -> Value {
     let a = sys.analysis();
     let rest = match summary.outcome {
@@ -291,7 +297,37 @@ pub fn summary_json(summary: &Summary, sys: &System) -> Value {
             "rhs_evaluations": summary.stats.rhs_evaluations,
             "events_located": summary.stats.events_located,
         },
+        "format_version": SUMMARY_FORMAT_VERSION,
+        "rocking_version": env!("CARGO_PKG_VERSION"),
+        "model": model_json(sys.structure()),
+        "constants": constants_json(sys.structure()),
     })
+}
+
+/// The structure's input parameters as JSON, SI units: `type` (`a-frame`: `height_m`,
+/// `half_width_m`, `deck_weight_n`, `column_weight_n`, `column_stiffness_n_m` and
+/// `column_capacity_n` or null; `block`: `mass_kg`, `half_width_m`, `half_height_m`) and
+/// `gravity_m_s2`.
+pub fn model_json(structure: &Structure) -> Value {
+    match structure {
+        Structure::AFrame(f) => json!({
+            "type": "a-frame",
+            "height_m": f.height,
+            "half_width_m": f.half_width,
+            "deck_weight_n": f.deck_weight,
+            "column_weight_n": f.column_weight,
+            "column_stiffness_n_m": f.column_stiffness,
+            "column_capacity_n": f.column_capacity,
+            "gravity_m_s2": f.gravity,
+        }),
+        Structure::Block(b) => json!({
+            "type": "block",
+            "mass_kg": b.mass,
+            "half_width_m": b.half_width,
+            "half_height_m": b.half_height,
+            "gravity_m_s2": b.gravity,
+        }),
+    }
 }
 
 /// A derived constant of a structure.

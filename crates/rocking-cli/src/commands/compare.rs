@@ -170,6 +170,9 @@ pub fn run(a: &CompareArgs) -> Result<()> {
             out.display(),
             out.display()
         );
+        if a.plot {
+            crate::commands::plot::plot_after_run(out)?;
+        }
     }
     Ok(())
 }
@@ -191,6 +194,7 @@ fn write_outputs(
             let mut ex = details.clone();
             ex["pga_g"] = json!(l.level);
             value["excitation"] = ex;
+            value["command_line"] = json!(crate::commands::command_line());
             let text = serde_json::to_string_pretty(&value)?;
             write_atomically(&dir.join("summary.json"), |w| writeln!(w, "{text}"))?;
             for name in ["history.csv", "events.csv"] {

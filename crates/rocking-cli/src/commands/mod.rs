@@ -1,9 +1,12 @@
 //! The commands.
 
 mod compare;
+mod demo;
 mod info;
+mod plot;
 mod preset;
 mod record_info;
+mod report;
 mod restitution;
 mod simulate;
 
@@ -19,5 +22,16 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Preset(a) => preset::run(&a),
         Command::RecordInfo(a) => record_info::run(&a),
         Command::Compare(a) => compare::run(&a),
+        Command::Plot(a) => plot::run(&a),
+        Command::Report(a) => report::run(&a),
+        Command::Demo(a) => demo::run(&a),
     }
+}
+
+/// The command line as typed, for the outputs' records (arguments with spaces quoted).
+pub fn command_line() -> String {
+    std::env::args()
+        .map(|a| if a.contains(char::is_whitespace) { format!("'{a}'") } else { a })
+        .collect::<Vec<_>>()
+        .join(" ")
 }

@@ -215,6 +215,7 @@ pub fn run_and_write(sys: &System, ex: &Excitation, duration: f64, out: Option<&
         }
         let mut value = summary_json(&summary, sys);
         value["excitation"] = ex.details.clone();
+        value["command_line"] = json!(crate::commands::command_line());
         let json = serde_json::to_string_pretty(&value)?;
         write_atomically(&dir.join("summary.json"), |w| writeln!(w, "{json}"))?;
         fs::rename(&hp, &hist)?;
@@ -242,6 +243,9 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     print_summary(&name, &sys, &ex.description, &summary);
     if let Some(dir) = &a.out {
         println!("wrote {}/{{history.csv, events.csv, summary.json}}", dir.display());
+        if a.plot {
+            crate::commands::plot::plot_after_run(dir)?;
+        }
     }
     Ok(())
 }

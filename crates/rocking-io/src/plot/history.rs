@@ -1,0 +1,39 @@
+//! The time histories of one run: θ/θcr, θ̇, deck acceleration and displacement, the
+//! supporting column's elongation, the column forces, OM/OM_cr and the ground
+//! acceleration; rocking phases shaded, events marked, and the fixed-base twin overlaid
+//! (dashed) where the folder holds one.
+
+use super::panels::{self, Trace};
+use super::quantity::Quantity;
+use super::style::{PlotError, BLUE, ORANGE};
+use super::Figure;
+use crate::results::Run;
+
+/// The history figure of `run` (named `file`), with `twin` overlaid when given.
+pub fn figure(file: &str, name: &str, run: &Run, twin: Option<&Run>) -> Result<(Figure, String), PlotError> {
+    let kind = run.kind();
+    let mut traces = vec![Trace {
+        run,
+        label: if kind == "fixed" { "conventional (fixed base)" } else { "rocking pier" },
+        color: if kind == "fixed" { ORANGE } else { BLUE },
+        dashed: false,
+    }];
+    if let Some(t) = twin {
+        traces.push(Trace {
+            run: t,
+            label: "conventional (fixed base)",
+            color: ORANGE,
+            dashed: true,
+        });
+    }
+    let qs = panels::drawable(&traces, &Quantity::ALL);
+    let title = format!("Time histories: {name} ({kind}; rocking shaded, uplifts green, impacts grey)");
+    let svg = panels::stacked(&title, &traces, &qs)?;
+    let fig = Figure {
+        file: file.to_string(),
+        title: format!("Time histories of {name}"),
+        paper_figure: None,
+        quantities: qs.iter().map(|q| q.key().to_string()).collect(),
+    };
+    Ok((fig, svg))
+}

@@ -1,0 +1,104 @@
+//! The quantities a time-history panel can show, each with its axis label, its unit and
+//! how it is computed from a run's `history.csv` and `summary.json`.
+
+use crate::results::Run;
+
+/// A quantity of a time history.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// θ/θcr \[-\].
+    ThetaRatio,
+    /// θ̇ \[rad/s\].
+    ThetaDot,
+    /// Deck absolute acceleration \[g\].
+    DeckAccel,
+    /// Deck horizontal displacement \[mm\].
+    DeckDisp,
+    /// Elongation of the supporting column v \[mm\] (rocking phases only).
+    Elongation,
+    /// Column foot-end forces, left and right \[kN\].
+    AxialForces,
+    /// Base overturning moment over OM_cr \[-\].
+    OmRatio,
+    /// Ground acceleration \[g\].
+    GroundAccel,
+}
+
+impl Quantity {
+    /// Every quantity, in the order of a history figure.
+    pub const ALL: [Quantity; 8] = [
+        Quantity::ThetaRatio,
+        Quantity::ThetaDot,
+        Quantity::DeckAccel,
+        Quantity::DeckDisp,
+        Quantity::Elongation,
+        Quantity::AxialForces,
+        Quantity::OmRatio,
+        Quantity::GroundAccel,
+    ];
+
+    /// The machine name (index.json's `quantities`, study.json's `quantities`).
+    pub fn key(self) -> &'static str {
+        match self {
+            Quantity::ThetaRatio => "theta_over_theta_cr",
+            Quantity::ThetaDot => "theta_dot_rad_s",
+            Quantity::DeckAccel => "deck_accel_g",
+            Quantity::DeckDisp => "deck_disp_mm",
+            Quantity::Elongation => "v_mm",
+            Quantity::AxialForces => "axial_forces_kn",
+            Quantity::OmRatio => "om_over_om_cr",
+            Quantity::GroundAccel => "ground_accel_g",
+        }
+    }
+
+    /// The quantity of a machine name.
+    pub fn from_key(key: &str) -> Option<Quantity> {
+        Quantity::ALL.into_iter().find(|q| q.key() == key)
+    }
+
+    /// The axis label, with its unit.
+    pub fn label(self) -> &'static str {
+        match self {
+            Quantity::ThetaRatio => "θ/θcr [-]",
+            Quantity::ThetaDot => "θ̇ [rad/s]",
+            Quantity::DeckAccel => "deck accel. [g]",
+            Quantity::DeckDisp => "deck displ. [mm]",
+            Quantity::Elongation => "v [mm]",
+            Quantity::AxialForces => "column force [kN]",
+            Quantity::OmRatio => "OM/OM_cr [-]",
+            Quantity::GroundAccel => "ground accel. [g]",
+        }
+    }
+
+    /// Whether a run of this kind defines the quantity (the fixed-base pier does not rock;
+    /// a rigid frame has no column forces or elongation).
+    pub fn applies(self, run: &Run) -> bool {
+        let kind = run.kind();
+        match self {
+            Quantity::ThetaRatio | Quantity::ThetaDot => kind != "fixed",
+            Quantity::Elongation => kind == "flexible",
+            Quantity::AxialForces => run.history.axial_left.iter().any(|x| x.is_finite()),
+            _ => true,
+        }
+    }
+
+    /// The series of the run (one, or two for the column forces: left, right), with the
+    /// names of the series.
+    pub fn series(self, run: &Run) -> Vec<(&'static str, Vec<f64>)> {
+        let h = &run.history;
+        let scaled = |v: &[f64], f: f64| v.iter().map(|x| x * f).collect::<Vec<f64>>();
+        match self {
+            Quantity::ThetaRatio => vec![("", scaled(&h.theta, 1.0 / run.theta_cr()))],
+            Quantity::ThetaDot => vec![("", h.theta_dot.clone())],
+            Quantity::DeckAccel => vec![("", h.deck_accel_g.clone())],
+            Quantity::DeckDisp => vec![("", scaled(&h.deck_disp, 1e3))],
+            Quantity::Elongation => vec![("", scaled(&h.v, 1e3))],
+            Quantity::AxialForces => vec![
+                ("left", scaled(&h.axial_left, 1e-3)),
+                ("right", scaled(&h.axial_right, 1e-3)),
+            ],
+            Quantity::OmRatio => vec![("", scaled(&h.om, 1.0 / run.om_cr()))],
+            Quantity::GroundAccel => vec![("", h.ground_accel_g.clone())],
+        }
+    }
+}
