@@ -9,4 +9,5 @@ pub mod output;
 pub mod plot;
 pub mod presets;
 pub mod records;
+pub mod report;
 pub mod results;

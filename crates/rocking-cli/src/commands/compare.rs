@@ -102,6 +102,11 @@ fn run_files(dir: &Path, g: f64) -> Result<Csv> {
 }
 
 pub fn run(a: &CompareArgs) -> Result<()> {
+    execute(a, true)
+}
+
+/// Runs the comparison and writes its files; `show` prints the table and what was written.
+pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
     let (mut m, name) = model_source::load(&a.model)?;
     model_source::apply(&mut m, &a.analysis)?;
     if m.analysis.kind == Kind::Fixed {
@@ -161,15 +166,17 @@ pub fn run(a: &CompareArgs) -> Result<()> {
             }
         }
     }
-    print_table(&name, &what, time_scale, &sys, &results);
+    if show {
+        print_table(&name, &what, time_scale, &sys, &results);
+    }
 
     if let Some(out) = &a.out {
         write_outputs(out, &sys, &conventional, &results, &details)?;
-        println!(
+        show.then(|| println!(
             "wrote {}/{{table.csv, table.json}} and each run's files under {}/<pga>/<conventional|rocking>/",
             out.display(),
             out.display()
-        );
+        ));
         if a.plot {
             crate::commands::plot::plot_after_run(out)?;
         }

@@ -1,2 +1,313 @@
-use crate::args::DemoArgs;
-pub fn run(_a: &DemoArgs) -> anyhow::Result<()> { anyhow::bail!("x") }
+//! `rocking demo`: the paper's study on the embedded presets and synthetic motions, with no
+//! input files; its data, figures and the report `DIR/index.html`.
+//!
+//! Every run uses its preset's analysis (dt = 0.0025 s, the paper's) unless said otherwise.
+//! The studies, each in its own sub-folder:
+//! 1. γ against h/b for W/P = 10, 40, 70, 100, momentum rule and Eq. 9 (Fig. 4);
+//! 2. free rocking of frames with h/b = 4, 6, 8 from θ0 = 0.1θcr (Fig. 5);
+//! 3. free rocking of `paper-model-wide` from θ0 = 0.32θcr and 0.40θcr, rigid and flexible
+//!    (Figs. 6, 14, 15);
+//! 4. a harmonic at the fixed-base natural frequency f1: the conventional pier against the
+//!    rocking pier (Fig. 7), the rigid against the flexible model (Fig. 8);
+//! 5. a frame with h/b = 5 under a harmonic of 2 s period, below and above the amplitude that
+//!    overturns it (Fig. 9);
+//! 6. the Table II comparison at 0.2, 0.34 and 0.5 g on a synthetic earthquake (seed 1,
+//!    played 8× faster as for the shake-table model), and on `--record` too.
+
+use crate::args::{AnalysisArgs, CompareArgs, DemoArgs, ModelArgs, MotionArgs, PgaList, RecordArgs, SyntheticSpec};
+use crate::commands::simulate::{run_and_write, write_atomically, Excitation};
+use crate::commands::{compare, plot, report};
+use crate::error::bad;
+use anyhow::{Context, Result};
+use rocking::analysis::{Initial, Outcome, Summary};
+use rocking::dynamics::System;
+use rocking::excitation::{Harmonic, Quiet};
+use rocking::model::{AFrame, Kind, Structure};
+use rocking_io::model_file::ModelFile;
+use rocking_io::presets;
+use serde_json::{json, Value};
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The PGA levels of the comparison [g].
+const LEVELS: [f64; 3] = [0.2, 0.34, 0.5];
+/// The time scale of the comparison's motions (the shake-table model's).
+const TIME_SCALE: f64 = 0.125;
+
+/// One run of a study: its sub-folder, its legend label, drawn dashed or not.
+struct Member {
+    dir: String,
+    label: String,
+    dashed: bool,
+}
+
+/// The model of a preset, with the kind and, for a frame, the half-width b = h/aspect.
+fn model(preset: &str, kind: Kind, aspect: Option<f64>) -> Result<ModelFile> {
+    let mut m = presets::preset(preset).ok_or_else(|| bad(format!("no preset {preset}")))?;
+    m.analysis.kind = kind;
+    if let (Some(hb), Structure::AFrame(f)) = (aspect, &mut m.structure) {
+        f.half_width = f.height / hb;
+    }
+    Ok(m)
+}
+
+fn free(sys: &System, ratio: f64) -> Excitation {
+    let theta0 = ratio * sys.theta_cr();
+    Excitation {
+        ground: Box::new(Quiet),
+        initial: Initial::Free { theta0 },
+        default_duration: 0.0,
+        description: format!("free rocking from θ0 = {ratio}·θcr"),
+        details: json!({"type": "free", "theta0_rad": theta0, "theta0_over_theta_cr": ratio}),
+    }
+}
+
+fn harmonic(sys: &System, amp_g: f64, freq_hz: f64, duration_s: f64) -> Result<Excitation> {
+    let m = Harmonic::new(amp_g * sys.gravity(), freq_hz, duration_s, 0.0).context("harmonic")?;
+    Ok(Excitation {
+        ground: Box::new(m),
+        initial: Initial::AtRest,
+        default_duration: 0.0,
+        description: format!("harmonic {amp_g} g at {freq_hz} Hz for {duration_s} s"),
+        details: json!({"type": "harmonic", "amplitude_g": amp_g, "frequency_hz": freq_hz,
+            "duration_s": duration_s, "phase_rad": 0.0}),
+    })
+}
+
+/// Runs `m` under `ex` for `duration` s and writes its files into `dir`.
+fn run_to(m: &ModelFile, ex: &Excitation, duration: f64, dir: &Path) -> Result<Summary> {
+    let sys = System::new(&m.structure, &m.analysis)?;
+    run_and_write(&sys, ex, duration, Some(dir)).with_context(|| format!("the run in {}", dir.display()))
+}
+
+/// How a run ended, for a legend.
+fn ending(s: &Summary) -> String {
+    match s.outcome {
+        Outcome::Overturned { t } => format!("overturns at {t:.2} s"),
+        Outcome::AtRest { t } => format!("at rest at {t:.2} s"),
+        Outcome::EndOfExcitation => "stands".into(),
+    }
+}
+
+/// Writes `dir/study.json` for the figure `file`.
+fn study(dir: &Path, file: &str, title: &str, paper: &str, quantities: &[&str], members: &[Member]) -> Result<()> {
+    let runs: Vec<Value> = members
+        .iter()
+        .map(|m| json!({"dir": m.dir, "label": m.label, "dashed": m.dashed}))
+        .collect();
+    let v = json!({"title": title, "file": file, "paper_figure": paper, "quantities": quantities, "runs": runs});
+    let text = serde_json::to_string_pretty(&v)?;
+    write_atomically(&dir.join("study.json"), |w| writeln!(w, "{text}"))
+}
+
+fn member(dir: &str, label: &str, dashed: bool) -> Member {
+    Member {
+        dir: dir.into(),
+        label: label.into(),
+        dashed,
+    }
+}
+
+/// Study 1: γ against h/b (Fig. 4).
+fn restitution(dir: &Path) -> Result<String> {
+    fs::create_dir_all(dir)?;
+    let ratios = [10.0, 40.0, 70.0, 100.0];
+    for (file, paper) in [("restitution.csv", false), ("restitution-eq9.csv", true)] {
+        let mut text = String::from("h_over_b");
+        for r in ratios {
+            text += &format!(",w_over_p_{r}");
+        }
+        text.push('\n');
+        for i in 0..=105 {
+            let hb = 1.5 + 0.1 * f64::from(i);
+            text += &format!("{hb}");
+            for wp in ratios {
+                // γ depends on h/b and W/P only: b = 1 m, P = 1 N.
+                let s = Structure::AFrame(AFrame::new(hb, 1.0, wp, 1.0)?);
+                let g = if paper {
+                    s.restitution_paper().unwrap_or(f64::NAN)
+                } else {
+                    s.restitution_momentum()
+                };
+                text += &format!(",{g}");
+            }
+            text.push('\n');
+        }
+        write_atomically(&dir.join(file), |w| w.write_all(text.as_bytes()))?;
+    }
+    Ok("restitution against h/b, W/P = 10, 40, 70, 100 (Fig. 4)".into())
+}
+
+/// Study 2: free rocking of h/b = 4, 6, 8 (Fig. 5).
+fn free_decay(dir: &Path) -> Result<String> {
+    let mut members = Vec::new();
+    for hb in [4.0, 6.0, 8.0] {
+        let m = model("paper-model", Kind::Flexible, Some(hb))?;
+        let sys = System::new(&m.structure, &m.analysis)?;
+        let sub = format!("hb{hb}");
+        run_to(&m, &free(&sys, 0.1), 6.0, &dir.join(&sub))?;
+        members.push(member(&sub, &format!("h/b = {hb}"), false));
+    }
+    study(
+        dir,
+        "fig5-free-rocking-aspect.svg",
+        "Free rocking from θ0 = 0.1 θcr, h/b = 4, 6, 8 (flexible)",
+        "Fig. 5",
+        &["theta_over_theta_cr"],
+        &members,
+    )?;
+    Ok("free rocking of h/b = 4, 6, 8 from 0.1 θcr (Fig. 5)".into())
+}
+
+/// Study 3: free rocking of paper-model-wide, rigid and flexible (Figs. 6, 14, 15).
+fn free_rocking(dir: &Path) -> Result<String> {
+    for ratio in [0.32, 0.40] {
+        let d = dir.join(format!("{ratio}"));
+        let mut members = Vec::new();
+        for (kind, name) in [(Kind::Flexible, "flexible"), (Kind::Rigid, "rigid")] {
+            let m = model("paper-model-wide", kind, None)?;
+            let sys = System::new(&m.structure, &m.analysis)?;
+            run_to(&m, &free(&sys, ratio), 15.0, &d.join(name))?;
+            members.push(member(name, name, kind == Kind::Rigid));
+        }
+        let figs = if ratio == 0.32 { "Figs. 6, 14" } else { "Fig. 15" };
+        study(
+            &d,
+            &format!("free-rocking-{ratio}.svg"),
+            &format!("paper-model-wide released from θ0 = {ratio} θcr, rigid and flexible"),
+            figs,
+            &["theta_over_theta_cr", "theta_dot_rad_s", "v_mm"],
+            &members,
+        )?;
+    }
+    Ok("free rocking of paper-model-wide from 0.32 and 0.40 θcr, rigid and flexible (Figs. 6, 14, 15)".into())
+}
+
+/// Study 4: the harmonic at the fixed-base frequency (Figs. 7, 8).
+fn resonance(dir: &Path) -> Result<String> {
+    let (amp, dur, total) = (0.15, 5.0, 8.0);
+    let fixed = model("paper-model", Kind::Fixed, None)?;
+    let f1 = match &fixed.structure {
+        Structure::AFrame(f) => f.omega1().map(|w| w / std::f64::consts::TAU),
+        Structure::Block(_) => None,
+    }
+    .ok_or_else(|| bad("paper-model has no column stiffness"))?;
+    let f1 = (f1 * 1e3).round() / 1e3;
+    for (kind, name) in [(Kind::Fixed, "conventional"), (Kind::Flexible, "flexible"), (Kind::Rigid, "rigid")] {
+        let m = model("paper-model", kind, None)?;
+        let sys = System::new(&m.structure, &m.analysis)?;
+        run_to(&m, &harmonic(&sys, amp, f1, dur)?, total, &dir.join(name))?;
+    }
+    let write = |sub: &str, title: String, paper: &str, members: &[Member]| -> Result<()> {
+        let d = dir.join(sub);
+        fs::create_dir_all(&d)?;
+        let rel: Vec<Member> = members.iter().map(|m| member(&format!("../{}", m.dir), &m.label, m.dashed)).collect();
+        study(&d, &format!("{sub}.svg"), &title, paper, &["deck_disp_mm", "deck_accel_g"], &rel)
+    };
+    write(
+        "fig7-resonance",
+        format!("{amp} g at the fixed-base frequency f1 = {f1} Hz: rocking against conventional pier"),
+        "Fig. 7",
+        &[member("flexible", "rocking pier", false), member("conventional", "conventional", false)],
+    )?;
+    write(
+        "fig8-models",
+        format!("{amp} g at f1 = {f1} Hz: flexible against rigid model"),
+        "Fig. 8",
+        &[member("flexible", "flexible", false), member("rigid", "rigid", true)],
+    )?;
+    Ok(format!("harmonic {amp} g at f1 = {f1} Hz: conventional, flexible and rigid piers (Figs. 7, 8)"))
+}
+
+/// Study 5: overturning of h/b = 5 under a 2 s harmonic (Fig. 9).
+fn overturning(dir: &Path) -> Result<String> {
+    let mut members = Vec::new();
+    for amp in [0.21, 0.195] {
+        let m = model("paper-model", Kind::Flexible, Some(5.0))?;
+        let sys = System::new(&m.structure, &m.analysis)?;
+        let sub = format!("{amp}g");
+        let s = run_to(&m, &harmonic(&sys, amp, 0.5, 15.0)?, 15.0, &dir.join(&sub))?;
+        members.push(member(&sub, &format!("{amp} g, {}", ending(&s)), false));
+    }
+    study(
+        dir,
+        "fig9-overturning.svg",
+        "h/b = 5 (flexible) under a harmonic of 2 s period for 15 s",
+        "Fig. 9",
+        &["theta_over_theta_cr", "ground_accel_g"],
+        &members,
+    )?;
+    Ok(format!("h/b = 5 under a 2 s harmonic: {}; {} (Fig. 9)", members[0].label, members[1].label))
+}
+
+/// Study 6: the Table II comparison, through `compare` itself (without its printout).
+fn table2(dir: &Path, record: Option<&PathBuf>) -> Result<String> {
+    let args = |record: Option<PathBuf>, synthetic: Option<SyntheticSpec>, out: PathBuf| CompareArgs {
+        model: ModelArgs {
+            preset: Some("paper-model".into()),
+            model: None,
+        },
+        motion: MotionArgs { record, synthetic },
+        record: RecordArgs {
+            format: None,
+            units: None,
+            dt_record: None,
+            channel: None,
+            time_scale: Some(TIME_SCALE),
+            tail: None,
+        },
+        pga: PgaList(LEVELS.to_vec()),
+        analysis: AnalysisArgs {
+            kind: None,
+            law: None,
+            dt: None,
+            restitution: None,
+            overturn_angle: None,
+        },
+        out: Some(out),
+        plot: false,
+    };
+    let spec = SyntheticSpec {
+        seed: 1,
+        pga_g: 0.3,
+        duration_s: 20.0,
+    };
+    compare::execute(&args(None, Some(spec), dir.join("synthetic")), false)?;
+    let mut what = "Table II comparison at 0.2, 0.34, 0.5 g on a synthetic earthquake (seed 1, ×0.125 in time)".to_string();
+    if let Some(r) = record {
+        compare::execute(&args(Some(r.clone()), None, dir.join("record")), false)?;
+        what += &format!(" and on {}", r.display());
+    }
+    Ok(what)
+}
+
+pub fn run(a: &DemoArgs) -> Result<()> {
+    let out = &a.out;
+    fs::create_dir_all(out).with_context(|| format!("cannot create the output folder {}", out.display()))?;
+    let start = Instant::now();
+    type Step<'a> = Box<dyn Fn(&Path) -> Result<String> + 'a>;
+    let studies: [(&str, Step); 6] = [
+        ("1-restitution", Box::new(restitution)),
+        ("2-free-decay", Box::new(free_decay)),
+        ("3-free-rocking", Box::new(free_rocking)),
+        ("4-harmonic", Box::new(resonance)),
+        ("5-overturning", Box::new(overturning)),
+        ("6-table2", Box::new(|d: &Path| table2(d, a.record.as_ref()))),
+    ];
+    for (i, (sub, step)) in studies.iter().enumerate() {
+        let t = Instant::now();
+        let what = step(&out.join(sub))?;
+        println!("[{}/6] {what}: {:.2} s", i + 1, t.elapsed().as_secs_f64());
+    }
+    let t = Instant::now();
+    let drawn = plot::draw_and_write(out)?;
+    println!("figures: {} drawn into {}/figures/: {:.2} s", drawn.figures.len(), out.display(), t.elapsed().as_secs_f64());
+    plot::failures(&drawn)?;
+    let t = Instant::now();
+    let path = report::write(out, &drawn)?;
+    println!("report: {:.2} s", t.elapsed().as_secs_f64());
+    println!("done in {:.1} s; the report is {}", start.elapsed().as_secs_f64(), path.display());
+    Ok(())
+}

@@ -69,7 +69,7 @@ pub fn index_json(figures: &[Figure]) -> Value {
 
 /// The path of `sub` below `root` as a file-name prefix: `0.2/rocking` gives `0.2-rocking-`,
 /// the root itself gives the empty string.
-fn prefix(root: &Path, sub: &Path) -> String {
+pub(crate) fn prefix(root: &Path, sub: &Path) -> String {
     let rel = sub.strip_prefix(root).unwrap_or(sub);
     let parts: Vec<String> = rel.components().map(|c| c.as_os_str().to_string_lossy().into_owned()).collect();
     if parts.is_empty() {
@@ -126,9 +126,7 @@ pub fn plot_folder(dir: &Path) -> Result<Drawn, ResultsError> {
             }
         }
     }
-    for c in &found.compares {
-        compare_figures(dir, c, &mut d, &unreadable);
-    }
+    restitution_figures(dir, &found.restitution, &mut d);
     for s in &found.studies {
         let file = prefix(dir, s) + "study.svg";
         match study::read(s) {
@@ -140,7 +138,9 @@ pub fn plot_folder(dir: &Path) -> Result<Drawn, ResultsError> {
             Err(e) => d.input_failure(file, &e),
         }
     }
-    restitution_figures(dir, &found.restitution, &mut d);
+    for c in &found.compares {
+        compare_figures(dir, c, &mut d, &unreadable);
+    }
     for r in &found.runs {
         let file = prefix(dir, r) + "history.svg";
         if let Some(e) = unreadable.get(r) {

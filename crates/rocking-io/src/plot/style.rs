@@ -12,7 +12,8 @@ pub const WIDTH: u32 = 800;
 pub const PANEL_HEIGHT: u32 = 190;
 /// The font family (SVG text; the viewer's sans-serif font, no font file needed).
 pub const FONT: &str = "sans-serif";
-/// Points kept per series for drawing: min and max of each of this many time buckets.
+/// Points kept per series for drawing: min and max of each of this many time buckets, for
+/// series of more than 5000 points (shorter ones are drawn whole).
 pub const BUCKETS: usize = 700;
 
 /// The rocking pier (and the first series).
@@ -63,7 +64,8 @@ pub fn svg(height: u32, draw: impl FnOnce(&DrawingArea<SVGBackend, plotters::coo
         draw(&root)?;
         root.present()?;
     }
-    Ok(text)
+    let dashed = format!("stroke-width=\"{DASHED_WIDTH}\"");
+    Ok(text.replace(&dashed, &format!("{dashed} stroke-dasharray=\"7 4\"")))
 }
 
 /// `(t, y)` pairs of a series reduced to the minimum and the maximum of each of `BUCKETS`
@@ -71,7 +73,7 @@ pub fn svg(height: u32, draw: impl FnOnce(&DrawingArea<SVGBackend, plotters::coo
 /// with gaps is drawn as separate pieces by [`pieces`]).
 pub fn decimate(t: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
     let n = t.len().min(y.len());
-    if n <= 2 * BUCKETS {
+    if n <= 5000 {
         return (0..n).map(|i| (t[i], y[i])).collect();
     }
     let (t0, t1) = (t[0], t[n - 1]);
@@ -172,33 +174,38 @@ pub fn shade_rocking(chart: &mut Chart, h: &History) -> Result<(), PlotError> {
     Ok(())
 }
 
-/// Marks events: uplifts as short green ticks at the top, impacts as thin grey lines
-/// (only when there are fewer than 150), an overturn as a thick red line.
+/// Marks events: uplifts as short green ticks at the top, impacts as short grey ticks at
+/// the bottom (only when there are fewer than 150), an overturn as a thick red line.
 pub fn mark_events(chart: &mut Chart, events: &[Event]) -> Result<(), PlotError> {
     let y = chart.y_range();
     let h = y.end - y.start;
     let impacts = events.iter().filter(|e| e.kind == "impact").count();
     for e in events {
         let (y0, style) = match e.kind.as_str() {
-            "impact" if impacts < 150 => (y.start, GREY.mix(0.35).stroke_width(1)),
-            "uplift+" | "uplift-" => (y.end - 0.08 * h, GREEN.stroke_width(2)),
+            "impact" if impacts < 150 => (y.start, GREY.mix(0.6).stroke_width(1)),
+            "uplift+" | "uplift-" => (y.end - 0.08 * h, GREEN.stroke_width(3)),
             "overturn" => (y.start, RED.stroke_width(3)),
             _ => continue,
         };
-        chart.draw_series(std::iter::once(PathElement::new(vec![(e.t, y0), (e.t, y.end)], style)))?;
+        let (a, b) = match e.kind.as_str() {
+            "impact" => (y.start, y.start + 0.08 * h),
+            _ => (y0, y.end),
+        };
+        chart.draw_series(std::iter::once(PathElement::new(vec![(e.t, a), (e.t, b)], style)))?;
     }
     Ok(())
 }
 
+/// The stroke width that marks a dashed series: plotters has no dash style, so a dashed
+/// series is drawn this wide and [`svg`] gives such lines an SVG dash array. Nothing else
+/// is drawn with this width.
+const DASHED_WIDTH: u32 = 2;
+
 /// A line series; `dashed` draws it in dashes (the second model of a pair).
 pub fn line(chart: &mut Chart, points: &[(f64, f64)], color: RGBColor, dashed: bool, label: Option<&str>) -> Result<(), PlotError> {
-    let style = color.stroke_width(1);
+    let style = color.stroke_width(if dashed { DASHED_WIDTH } else { 1 });
     for (k, piece) in pieces(points).into_iter().enumerate() {
-        let anno = if dashed {
-            chart.draw_series(DashedLineSeries::new(piece, 6, 4, style))?
-        } else {
-            chart.draw_series(LineSeries::new(piece, style))?
-        };
+        let anno = chart.draw_series(LineSeries::new(piece, style))?;
         if k == 0 {
             if let Some(l) = label {
                 anno.label(l).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
@@ -299,7 +306,7 @@ pub fn header_legend(
     (mut x, y): (i32, i32),
 ) -> Result<(), PlotError> {
     for (label, color, mark) in entries {
-        let style = color.stroke_width(2);
+        let style = color.stroke_width(3);
         match mark {
             Mark::Dashed => {
                 area.draw(&PathElement::new(vec![(x, y), (x + 8, y)], style))?;

@@ -1,0 +1,171 @@
+//! The report's HTML tables: the runs' summaries, the comparisons (Table II), the models'
+//! inputs and derived constants, every run's inputs and command line.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use serde_json::Value;
+
+use crate::results::Run;
+
+/// `s` with `&`, `<`, `>`, `"` escaped for HTML.
+pub fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// A number of a JSON value with 4 significant digits, or `—`.
+fn cell(v: &Value) -> String {
+    match v.as_f64() {
+        Some(x) if x == 0.0 => "0".into(),
+        Some(x) if x.abs() >= 1e-3 && x.abs() < 1e5 => {
+            let digits = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+            format!("{x:.digits$}")
+        }
+        Some(x) => format!("{x:.3e}"),
+        None => match v {
+            Value::String(s) => esc(s),
+            Value::Bool(b) => b.to_string(),
+            _ => "—".into(),
+        },
+    }
+}
+
+fn rel(root: &Path, dir: &Path) -> String {
+    let r = dir.strip_prefix(root).unwrap_or(dir).display().to_string();
+    if r.is_empty() {
+        ".".into()
+    } else {
+        r
+    }
+}
+
+/// One row per run: kind, outcome, events, peaks.
+pub fn summaries(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
+    let cols: [(&str, fn(&Value) -> &Value); 11] = [
+        ("kind", |s| &s["kind"]),
+        ("outcome", |s| &s["outcome"]),
+        ("t end [s]", |s| &s["simulated_time_s"]),
+        ("uplifts", |s| &s["uplifts"]),
+        ("impacts", |s| &s["impacts"]),
+        ("deck accel. [g]", |s| &s["peaks"]["deck_accel_g"]),
+        ("deck displ. [m]", |s| &s["peaks"]["deck_disp_m"]),
+        ("θ/θcr", |s| &s["peaks"]["theta_over_theta_cr"]),
+        ("OM/OM_cr", |s| &s["peaks"]["om_over_om_cr"]),
+        ("v_p/v_cr", |s| &s["peaks"]["v_over_v_cr"]),
+        ("P/P_cr", |s| &s["peaks"]["p_over_p_cr"]),
+    ];
+    let mut h = String::from("<table><tr><th>run</th>");
+    for (name, _) in &cols {
+        let _ = write!(h, "<th>{}</th>", esc(name));
+    }
+    h += "</tr>\n";
+    for (dir, run) in runs {
+        let _ = write!(h, "<tr><td>{}</td>", esc(&rel(root, dir)));
+        for (_, f) in &cols {
+            let _ = write!(h, "<td>{}</td>", cell(f(&run.summary)));
+        }
+        h += "</tr>\n";
+    }
+    h + "</table>\n"
+}
+
+/// A comparison's `table.json` in the layout of the paper's Table II.
+pub fn comparison(table: &Value) -> String {
+    let rows: [(&str, &str, Option<&str>); 5] = [
+        ("deck acceleration (g)", "deck_accel_g", Some("deck_accel")),
+        ("v_p/v_cr", "v_over_v_cr", Some("v_over_v_cr")),
+        ("OM/OM_cr", "om_over_om_cr", Some("om_over_om_cr")),
+        ("θ/θcr", "theta_over_theta_cr", None),
+        ("P/P_cr", "p_over_p_cr", Some("p_over_p_cr")),
+    ];
+    let levels = table.as_array().cloned().unwrap_or_default();
+    let mut h = String::from("<table><tr><th></th>");
+    for l in &levels {
+        let _ = write!(h, "<th colspan=\"3\">PGA = {} g</th>", cell(&l["pga_g"]));
+    }
+    h += "</tr><tr><th></th>";
+    for _ in &levels {
+        h += "<th>Conv.</th><th>RPS</th><th>Red. %</th>";
+    }
+    h += "</tr>\n";
+    for (label, key, red) in rows {
+        let _ = write!(h, "<tr><td>{}</td>", esc(label));
+        for l in &levels {
+            let conv = if red.is_some() { cell(&l["conventional"][key]) } else { "—".into() };
+            let r = red.map_or("—".into(), |k| cell(&l["reduction_percent"][k]));
+            let _ = write!(h, "<td>{conv}</td><td>{}</td><td>{r}</td>", cell(&l["rocking"][key]));
+        }
+        h += "</tr>\n";
+    }
+    h += "<tr><td>RPS outcome</td>";
+    for l in &levels {
+        let _ = write!(h, "<td colspan=\"3\">{}</td>", cell(&l["rocking"]["outcome"]));
+    }
+    h + "</tr></table>\n"
+}
+
+/// A JSON object as a two-column table (nested objects inline as JSON).
+fn object(v: &Value) -> String {
+    let mut h = String::from("<table class=\"kv\">");
+    if let Some(m) = v.as_object() {
+        for (k, x) in m {
+            let shown = match x {
+                Value::Object(_) | Value::Array(_) => esc(&x.to_string()),
+                _ => cell(x),
+            };
+            let _ = write!(h, "<tr><td>{}</td><td>{shown}</td></tr>", esc(k));
+        }
+    }
+    h + "</table>"
+}
+
+/// Every distinct model: its inputs and its derived constants, and the runs that use it.
+pub fn models(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
+    let mut seen: Vec<(Value, Vec<String>)> = Vec::new();
+    for (dir, run) in runs {
+        let key = serde_json::json!({"model": run.summary["model"], "constants": run.summary["constants"]});
+        match seen.iter_mut().find(|(k, _)| *k == key) {
+            Some((_, names)) => names.push(rel(root, dir)),
+            None => seen.push((key, vec![rel(root, dir)])),
+        }
+    }
+    let mut h = String::new();
+    for (i, (m, names)) in seen.iter().enumerate() {
+        let _ = write!(
+            h,
+            "<details{}><summary>model {} (runs: {})</summary><div class=\"cols\"><div><h4>inputs (SI)</h4>{}</div><div><h4>derived constants (unit in the name)</h4>{}</div></div></details>\n",
+            if i == 0 { " open" } else { "" },
+            i + 1,
+            esc(&names.join(", ")),
+            object(&m["model"]),
+            object(&m["constants"])
+        );
+    }
+    h
+}
+
+/// Every run's analysis, excitation and command line.
+pub fn inputs(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
+    let mut h = String::new();
+    for (dir, run) in runs {
+        let s = &run.summary;
+        let analysis = serde_json::json!({
+            "kind": s["kind"], "law": s["law"], "overturn_angle": s["overturn_angle"],
+            "dt_s": s["dt_s"], "restitution": s["restitution"], "gravity_m_s2": s["gravity_m_s2"],
+        });
+        let _ = write!(
+            h,
+            "<details><summary>{}</summary><p>command line: <code>{}</code>; written by rocking {}</p><div class=\"cols\"><div><h4>analysis</h4>{}</div><div><h4>excitation</h4>{}</div></div></details>\n",
+            esc(&rel(root, dir)),
+            esc(s["command_line"].as_str().unwrap_or("(not recorded)")),
+            esc(s["rocking_version"].as_str().unwrap_or("?")),
+            object(&analysis),
+            object(&s["excitation"])
+        );
+    }
+    h
+}
