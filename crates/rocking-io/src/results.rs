@@ -172,7 +172,11 @@ fn read_csv(
     let text = read_text(path)?;
     let first = text.lines().next().unwrap_or("");
     if first != header {
-        return Err(err(path, Some(1), format!("the header is `{first}`; expected `{header}`")));
+        return Err(err(
+            path,
+            Some(1),
+            format!("the header is `{first}`; expected `{header}`"),
+        ));
     }
     if !text.ends_with('\n') {
         let n = text.lines().count() as u64;
@@ -182,7 +186,11 @@ fn read_csv(
     for rec in reader.records() {
         let rec = rec.map_err(|e| {
             let line = e.position().map(|p| p.line());
-            err(path, line, format!("{e}: the file is truncated or not a rocking output"))
+            err(
+                path,
+                line,
+                format!("{e}: the file is truncated or not a rocking output"),
+            )
         })?;
         let line = rec.position().map_or(0, |p| p.line());
         row(line, &rec)?;
@@ -275,7 +283,8 @@ pub fn read_run(dir: &Path) -> Result<Run, ResultsError> {
     let events = read_events(&dir.join("events.csv"))?;
     let simulated = summary["simulated_time_s"].as_f64().unwrap_or(f64::NAN);
     let last = history.t.last().copied().unwrap_or(f64::NAN);
-    if !((last - simulated).abs() <= 1e-9 * simulated.abs().max(1.0)) {
+    let covered = (last - simulated).abs() <= 1e-9 * simulated.abs().max(1.0);
+    if !covered {
         return Err(err(
             &hist_path,
             Some(history.len() as u64 + 1),
@@ -325,7 +334,12 @@ pub fn find_runs(dir: &Path) -> Result<Found, ResultsError> {
             "no run outputs here (expected summary.json with history.csv and events.csv, or compare's table.json, in it or a sub-folder)",
         ));
     }
-    for v in [&mut found.runs, &mut found.compares, &mut found.studies, &mut found.restitution] {
+    for v in [
+        &mut found.runs,
+        &mut found.compares,
+        &mut found.studies,
+        &mut found.restitution,
+    ] {
         v.sort();
     }
     Ok(found)
@@ -372,7 +386,11 @@ pub fn read_restitution(path: &Path) -> Result<RestitutionTable, ResultsError> {
     let header = text.lines().next().unwrap_or("");
     let cols: Vec<&str> = header.split(',').collect();
     if cols.first() != Some(&"h_over_b") || cols.len() < 2 {
-        return Err(err(path, Some(1), format!("the header is `{header}`; expected `h_over_b,w_over_p_...`")));
+        return Err(err(
+            path,
+            Some(1),
+            format!("the header is `{header}`; expected `h_over_b,w_over_p_...`"),
+        ));
     }
     let mut t = RestitutionTable {
         aspect: Vec::new(),
@@ -381,7 +399,11 @@ pub fn read_restitution(path: &Path) -> Result<RestitutionTable, ResultsError> {
     for (i, line) in text.lines().enumerate().skip(1) {
         let vals: Vec<&str> = line.split(',').collect();
         if vals.len() != cols.len() {
-            return Err(err(path, Some(i as u64 + 1), format!("{} fields; expected {}", vals.len(), cols.len())));
+            return Err(err(
+                path,
+                Some(i as u64 + 1),
+                format!("{} fields; expected {}", vals.len(), cols.len()),
+            ));
         }
         t.aspect.push(field(path, i as u64 + 1, "h_over_b", vals[0])?);
         for (k, s) in vals[1..].iter().enumerate() {

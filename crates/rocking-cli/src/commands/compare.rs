@@ -172,11 +172,13 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
 
     if let Some(out) = &a.out {
         write_outputs(out, &sys, &conventional, &results, &details)?;
-        show.then(|| println!(
-            "wrote {}/{{table.csv, table.json}} and each run's files under {}/<pga>/<conventional|rocking>/",
-            out.display(),
-            out.display()
-        ));
+        show.then(|| {
+            println!(
+                "wrote {}/{{table.csv, table.json}} and each run's files under {}/<pga>/<conventional|rocking>/",
+                out.display(),
+                out.display()
+            )
+        });
         if a.plot {
             crate::commands::plot::plot_after_run(out)?;
         }

@@ -195,7 +195,11 @@ fn resonance(dir: &Path) -> Result<String> {
     }
     .ok_or_else(|| bad("paper-model has no column stiffness"))?;
     let f1 = (f1 * 1e3).round() / 1e3;
-    for (kind, name) in [(Kind::Fixed, "conventional"), (Kind::Flexible, "flexible"), (Kind::Rigid, "rigid")] {
+    for (kind, name) in [
+        (Kind::Fixed, "conventional"),
+        (Kind::Flexible, "flexible"),
+        (Kind::Rigid, "rigid"),
+    ] {
         let m = model("paper-model", kind, None)?;
         let sys = System::new(&m.structure, &m.analysis)?;
         run_to(&m, &harmonic(&sys, amp, f1, dur)?, total, &dir.join(name))?;
@@ -203,14 +207,27 @@ fn resonance(dir: &Path) -> Result<String> {
     let write = |sub: &str, title: String, paper: &str, members: &[Member]| -> Result<()> {
         let d = dir.join(sub);
         fs::create_dir_all(&d)?;
-        let rel: Vec<Member> = members.iter().map(|m| member(&format!("../{}", m.dir), &m.label, m.dashed)).collect();
-        study(&d, &format!("{sub}.svg"), &title, paper, &["deck_disp_mm", "deck_accel_g"], &rel)
+        let rel: Vec<Member> = members
+            .iter()
+            .map(|m| member(&format!("../{}", m.dir), &m.label, m.dashed))
+            .collect();
+        study(
+            &d,
+            &format!("{sub}.svg"),
+            &title,
+            paper,
+            &["deck_disp_mm", "deck_accel_g"],
+            &rel,
+        )
     };
     write(
         "fig7-resonance",
         format!("{amp} g at the fixed-base frequency f1 = {f1} Hz: rocking against conventional pier"),
         "Fig. 7",
-        &[member("flexible", "rocking pier", false), member("conventional", "conventional", false)],
+        &[
+            member("flexible", "rocking pier", false),
+            member("conventional", "conventional", false),
+        ],
     )?;
     write(
         "fig8-models",
@@ -218,7 +235,9 @@ fn resonance(dir: &Path) -> Result<String> {
         "Fig. 8",
         &[member("flexible", "flexible", false), member("rigid", "rigid", true)],
     )?;
-    Ok(format!("harmonic {amp} g at f1 = {f1} Hz: conventional, flexible and rigid piers (Figs. 7, 8)"))
+    Ok(format!(
+        "harmonic {amp} g at f1 = {f1} Hz: conventional, flexible and rigid piers (Figs. 7, 8)"
+    ))
 }
 
 /// Study 5: overturning of h/b = 5 under a 2 s harmonic (Fig. 9).
@@ -239,7 +258,10 @@ fn overturning(dir: &Path) -> Result<String> {
         &["theta_over_theta_cr", "ground_accel_g"],
         &members,
     )?;
-    Ok(format!("h/b = 5 under a 2 s harmonic: {}; {} (Fig. 9)", members[0].label, members[1].label))
+    Ok(format!(
+        "h/b = 5 under a 2 s harmonic: {}; {} (Fig. 9)",
+        members[0].label, members[1].label
+    ))
 }
 
 /// Study 6: the Table II comparison, through `compare` itself (without its printout).
@@ -275,7 +297,8 @@ fn table2(dir: &Path, record: Option<&PathBuf>) -> Result<String> {
         duration_s: 20.0,
     };
     compare::execute(&args(None, Some(spec), dir.join("synthetic")), false)?;
-    let mut what = "Table II comparison at 0.2, 0.34, 0.5 g on a synthetic earthquake (seed 1, ×0.125 in time)".to_string();
+    let mut what =
+        "Table II comparison at 0.2, 0.34, 0.5 g on a synthetic earthquake (seed 1, ×0.125 in time)".to_string();
     if let Some(r) = record {
         compare::execute(&args(Some(r.clone()), None, dir.join("record")), false)?;
         what += &format!(" and on {}", r.display());
@@ -303,11 +326,20 @@ pub fn run(a: &DemoArgs) -> Result<()> {
     }
     let t = Instant::now();
     let drawn = plot::draw_and_write(out)?;
-    println!("figures: {} drawn into {}/figures/: {:.2} s", drawn.figures.len(), out.display(), t.elapsed().as_secs_f64());
+    println!(
+        "figures: {} drawn into {}/figures/: {:.2} s",
+        drawn.figures.len(),
+        out.display(),
+        t.elapsed().as_secs_f64()
+    );
     plot::failures(&drawn)?;
     let t = Instant::now();
     let path = report::write(out, &drawn)?;
     println!("report: {:.2} s", t.elapsed().as_secs_f64());
-    println!("done in {:.1} s; the report is {}", start.elapsed().as_secs_f64(), path.display());
+    println!(
+        "done in {:.1} s; the report is {}",
+        start.elapsed().as_secs_f64(),
+        path.display()
+    );
     Ok(())
 }

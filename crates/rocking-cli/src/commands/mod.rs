@@ -31,7 +31,13 @@ pub fn run(cli: Cli) -> Result<()> {
 /// The command line as typed, for the outputs' records (arguments with spaces quoted).
 pub fn command_line() -> String {
     std::env::args()
-        .map(|a| if a.contains(char::is_whitespace) { format!("'{a}'") } else { a })
+        .map(|a| {
+            if a.contains(char::is_whitespace) {
+                format!("'{a}'")
+            } else {
+                a
+            }
+        })
         .collect::<Vec<_>>()
         .join(" ")
 }

@@ -34,7 +34,11 @@ pub fn failures(drawn: &Drawn) -> Result<()> {
     if drawn.failures.is_empty() {
         return Ok(());
     }
-    let list: Vec<String> = drawn.failures.iter().map(|f| format!("{} ({})", f.figure, f.error)).collect();
+    let list: Vec<String> = drawn
+        .failures
+        .iter()
+        .map(|f| format!("{} ({})", f.figure, f.error))
+        .collect();
     let msg = format!("{} figure(s) not drawn: {}", drawn.failures.len(), list.join("; "));
     if drawn.failures.iter().any(|f| f.bad_input) {
         Err(bad(msg))

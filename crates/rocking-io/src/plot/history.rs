@@ -14,7 +14,11 @@ pub fn figure(file: &str, name: &str, run: &Run, twin: Option<&Run>) -> Result<(
     let kind = run.kind();
     let mut traces = vec![Trace {
         run,
-        label: if kind == "fixed" { "conventional (fixed base)" } else { "rocking pier" },
+        label: if kind == "fixed" {
+            "conventional (fixed base)"
+        } else {
+            "rocking pier"
+        },
         color: if kind == "fixed" { ORANGE } else { BLUE },
         dashed: false,
     }];

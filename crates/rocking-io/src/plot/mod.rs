@@ -71,7 +71,10 @@ pub fn index_json(figures: &[Figure]) -> Value {
 /// the root itself gives the empty string.
 pub(crate) fn prefix(root: &Path, sub: &Path) -> String {
     let rel = sub.strip_prefix(root).unwrap_or(sub);
-    let parts: Vec<String> = rel.components().map(|c| c.as_os_str().to_string_lossy().into_owned()).collect();
+    let parts: Vec<String> = rel
+        .components()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect();
     if parts.is_empty() {
         String::new()
     } else {
@@ -83,7 +86,8 @@ pub(crate) fn prefix(root: &Path, sub: &Path) -> String {
 fn run_name(root: &Path, dir: &Path) -> String {
     let rel = dir.strip_prefix(root).unwrap_or(dir);
     if rel.as_os_str().is_empty() {
-        root.file_name().map_or("run".into(), |n| n.to_string_lossy().into_owned())
+        root.file_name()
+            .map_or("run".into(), |n| n.to_string_lossy().into_owned())
     } else {
         rel.display().to_string()
     }
@@ -194,11 +198,17 @@ fn compare_figures(root: &Path, c: &Path, d: &mut Drawn, unreadable: &BTreeMap<P
 fn restitution_figures(root: &Path, files: &[PathBuf], d: &mut Drawn) {
     let mut by_dir: BTreeMap<PathBuf, Vec<PathBuf>> = BTreeMap::new();
     for f in files {
-        by_dir.entry(f.parent().unwrap_or(root).to_path_buf()).or_default().push(f.clone());
+        by_dir
+            .entry(f.parent().unwrap_or(root).to_path_buf())
+            .or_default()
+            .push(f.clone());
     }
     for (dir, files) in by_dir {
         let file = prefix(root, &dir) + "restitution.svg";
-        let tables: Result<Vec<_>, _> = files.iter().map(|f| read_restitution(f).map(|t| (f.clone(), t))).collect();
+        let tables: Result<Vec<_>, _> = files
+            .iter()
+            .map(|f| read_restitution(f).map(|t| (f.clone(), t)))
+            .collect();
         match tables {
             Ok(t) => d.add(file.clone(), restitution::figure(&file, &t)),
             Err(e) => d.input_failure(file, &e),

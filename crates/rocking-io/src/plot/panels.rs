@@ -59,8 +59,10 @@ pub fn stacked(title: &str, traces: &[Trace], quantities: &[Quantity]) -> Result
         let (body, _) = body.split_vertically(PANEL_HEIGHT * qs.len() as u32 + 18);
         top.draw(&Text::new(title, (20, 8), (FONT, 17).into_font()))?;
         let mark = |d: bool| if d { Mark::Dashed } else { Mark::Line };
-        let mut entries: Vec<(String, RGBColor, Mark)> =
-            traces.iter().map(|t| (t.label.to_string(), t.color, mark(t.dashed))).collect();
+        let mut entries: Vec<(String, RGBColor, Mark)> = traces
+            .iter()
+            .map(|t| (t.label.to_string(), t.color, mark(t.dashed)))
+            .collect();
         if traces[0].run.kind() != "fixed" {
             entries.push((format!("{} rocking", traces[0].label), style::BLUE, Mark::Shade));
         }
@@ -90,7 +92,11 @@ fn panel(
     // the same for all, and four force series would hide each other.
     let only_first = matches!(q, Quantity::GroundAccel | Quantity::AxialForces);
     let defined: Vec<&Trace> = traces.iter().filter(|tr| q.applies(tr.run)).collect();
-    let shown = if only_first { &defined[..defined.len().min(1)] } else { &defined[..] };
+    let shown = if only_first {
+        &defined[..defined.len().min(1)]
+    } else {
+        &defined[..]
+    };
     let legend = q == Quantity::AxialForces;
     for tr in shown {
         for (i, (name, y)) in q.series(tr.run).into_iter().enumerate() {
@@ -108,7 +114,10 @@ fn panel(
         style::mark_events(&mut ch, &first.events)?;
     }
     if y.0 < 0.0 && y.1 > 0.0 {
-        ch.draw_series(std::iter::once(PathElement::new(vec![(x.0, 0.0), (x.1, 0.0)], style::GREY.mix(0.5))))?;
+        ch.draw_series(std::iter::once(PathElement::new(
+            vec![(x.0, 0.0), (x.1, 0.0)],
+            style::GREY.mix(0.5),
+        )))?;
     }
     // The first run on top.
     for (points, _, color, dashed, label) in lines.iter().rev() {

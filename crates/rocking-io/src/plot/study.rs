@@ -60,7 +60,10 @@ pub fn read(dir: &Path) -> Result<Study, ResultsError> {
         })
         .collect::<Result<Vec<_>, _>>()?;
     let mut runs = Vec::new();
-    for r in v["runs"].as_array().ok_or_else(|| bad(&path, "`runs` is missing or not a list".into()))? {
+    for r in v["runs"]
+        .as_array()
+        .ok_or_else(|| bad(&path, "`runs` is missing or not a list".into()))?
+    {
         let sub = text(r, "dir", &path)?;
         let run = read_run(&dir.join(&sub))?;
         let label = r["label"].as_str().unwrap_or(&sub).to_string();

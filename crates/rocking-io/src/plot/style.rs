@@ -56,7 +56,10 @@ impl<E: std::error::Error + Send + Sync> From<DrawingAreaErrorKind<E>> for PlotE
 }
 
 /// Draws into an SVG document of `WIDTH` × `height` and returns its text.
-pub fn svg(height: u32, draw: impl FnOnce(&DrawingArea<SVGBackend, plotters::coord::Shift>) -> Result<(), PlotError>) -> Result<String, PlotError> {
+pub fn svg(
+    height: u32,
+    draw: impl FnOnce(&DrawingArea<SVGBackend, plotters::coord::Shift>) -> Result<(), PlotError>,
+) -> Result<String, PlotError> {
     let mut text = String::new();
     {
         let root = SVGBackend::with_string(&mut text, (WIDTH, height)).into_drawing_area();
@@ -202,13 +205,20 @@ pub fn mark_events(chart: &mut Chart, events: &[Event]) -> Result<(), PlotError>
 const DASHED_WIDTH: u32 = 2;
 
 /// A line series; `dashed` draws it in dashes (the second model of a pair).
-pub fn line(chart: &mut Chart, points: &[(f64, f64)], color: RGBColor, dashed: bool, label: Option<&str>) -> Result<(), PlotError> {
+pub fn line(
+    chart: &mut Chart,
+    points: &[(f64, f64)],
+    color: RGBColor,
+    dashed: bool,
+    label: Option<&str>,
+) -> Result<(), PlotError> {
     let style = color.stroke_width(if dashed { DASHED_WIDTH } else { 1 });
     for (k, piece) in pieces(points).into_iter().enumerate() {
         let anno = chart.draw_series(LineSeries::new(piece, style))?;
         if k == 0 {
             if let Some(l) = label {
-                anno.label(l).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+                anno.label(l)
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
             }
         }
     }
@@ -265,7 +275,8 @@ where
 {
     let mut b = ChartBuilder::on(area);
     b.margin_left(8).margin_right(16).margin_top(8).margin_bottom(4);
-    b.x_label_area_size(if labels.0.is_empty() { 22 } else { 40 }).y_label_area_size(72);
+    b.x_label_area_size(if labels.0.is_empty() { 22 } else { 40 })
+        .y_label_area_size(72);
     if let Some(c) = caption {
         b.caption(c, (FONT, 16));
     }

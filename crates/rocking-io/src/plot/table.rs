@@ -28,10 +28,18 @@ fn rows(table: &Value) -> Result<Vec<LevelRow>, PlotError> {
     levels
         .iter()
         .map(|l| {
-            let pga = l["pga_g"].as_f64().ok_or_else(|| PlotError("a level has no pga_g".into()))?;
+            let pga = l["pga_g"]
+                .as_f64()
+                .ok_or_else(|| PlotError("a level has no pga_g".into()))?;
             let cells = PANELS
                 .iter()
-                .map(|(k, r, _)| [l["conventional"][k].as_f64(), l["rocking"][k].as_f64(), l["reduction_percent"][r].as_f64()])
+                .map(|(k, r, _)| {
+                    [
+                        l["conventional"][k].as_f64(),
+                        l["rocking"][k].as_f64(),
+                        l["reduction_percent"][r].as_f64(),
+                    ]
+                })
                 .collect();
             Ok((pga, cells))
         })
@@ -83,7 +91,13 @@ fn panel(area: &DrawingArea<SVGBackend, plotters::coord::Shift>, p: usize, rows:
             String::new()
         }
     };
-    let dy = if y1 >= 6.0 { 0 } else if y1 >= 0.6 { 1 } else { 2 };
+    let dy = if y1 >= 6.0 {
+        0
+    } else if y1 >= 0.6 {
+        1
+    } else {
+        2
+    };
     let fy = move |v: &f64| style::tick(*v, dy);
     let mut ch = ChartBuilder::on(area)
         .margin(10)
@@ -106,9 +120,15 @@ fn panel(area: &DrawingArea<SVGBackend, plotters::coord::Shift>, p: usize, rows:
     for (i, (_, c)) in rows.iter().enumerate() {
         let x = i as f64;
         let [conv, rps, red] = c[p];
-        for (v, x0, color, name) in [(conv, x - 0.36, ORANGE, "conventional"), (rps, x + 0.02, BLUE, "rocking")] {
+        for (v, x0, color, name) in [
+            (conv, x - 0.36, ORANGE, "conventional"),
+            (rps, x + 0.02, BLUE, "rocking"),
+        ] {
             if let Some(v) = v {
-                let a = ch.draw_series(std::iter::once(Rectangle::new([(x0, 0.0), (x0 + 0.34, v)], color.filled())))?;
+                let a = ch.draw_series(std::iter::once(Rectangle::new(
+                    [(x0, 0.0), (x0 + 0.34, v)],
+                    color.filled(),
+                )))?;
                 if i == 0 {
                     a.label(name)
                         .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], color.filled()));
@@ -117,8 +137,19 @@ fn panel(area: &DrawingArea<SVGBackend, plotters::coord::Shift>, p: usize, rows:
         }
         if let Some(r) = red {
             let y = conv.unwrap_or(0.0).max(rps.unwrap_or(0.0));
-            let font = (FONT, 13).into_font().color(&BLACK).pos(Pos::new(HPos::Center, VPos::Bottom));
-            ch.draw_series(std::iter::once(Text::new(if r >= 0.0 { format!("−{r:.0} %") } else { format!("+{:.0} %", -r) }, (x, y + 0.03 * y1), font)))?;
+            let font = (FONT, 13)
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Center, VPos::Bottom));
+            ch.draw_series(std::iter::once(Text::new(
+                if r >= 0.0 {
+                    format!("−{r:.0} %")
+                } else {
+                    format!("+{:.0} %", -r)
+                },
+                (x, y + 0.03 * y1),
+                font,
+            )))?;
         }
     }
     style::legend_at(&mut ch, SeriesLabelPosition::UpperLeft)?;

@@ -102,7 +102,11 @@ fn resample(run: &Run, frames: usize) -> Frames {
         }
         let j = (i + 1).min(h.len() - 1);
         let span = h.t[j] - h.t[i];
-        let w = if span > 0.0 { ((t - h.t[i]) / span).clamp(0.0, 1.0) } else { 0.0 };
+        let w = if span > 0.0 {
+            ((t - h.t[i]) / span).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         for (o, c) in out.iter_mut().zip(cols.iter()) {
             o.push(c[i] + w * (c[j] - c[i]));
         }
@@ -122,13 +126,19 @@ fn resample(run: &Run, frames: usize) -> Frames {
 
 /// A round factor ≥ 1 (1, 2, 5, 10, 20, ...) that draws `peak` at about `target`.
 fn factor(peak: f64, target: f64) -> f64 {
-    if !(peak > 0.0) || peak >= target {
+    if peak.is_nan() || peak <= 0.0 || peak >= target {
         return 1.0;
     }
     let raw = target / peak;
     let mag = 10f64.powf(raw.log10().floor());
     let m = raw / mag;
-    let step = if m >= 5.0 { 5.0 } else if m >= 2.0 { 2.0 } else { 1.0 };
+    let step = if m >= 5.0 {
+        5.0
+    } else if m >= 2.0 {
+        2.0
+    } else {
+        1.0
+    };
     (step * mag).min(1e6)
 }
 
@@ -170,11 +180,16 @@ pub fn animation_json(runs: &[(String, &Run)]) -> Value {
         .iter()
         .map(|(_, r, f)| {
             let rigid_u1 = if r.kind() == "fixed" { max_abs(&f.u1) } else { 0.0 };
-            max_abs(&f.v).max(rigid_u1).max(if r.kind() == "flexible" { max_abs(&f.u2) } else { 0.0 })
+            max_abs(&f.v)
+                .max(rigid_u1)
+                .max(if r.kind() == "flexible" { max_abs(&f.u2) } else { 0.0 })
         })
         .fold(0.0_f64, f64::max);
     let deformation = factor(def, 0.04 * h_max);
-    let ground = factor(data.iter().map(|(_, _, f)| max_abs(&f.xg)).fold(0.0, f64::max), 0.1 * h_max);
+    let ground = factor(
+        data.iter().map(|(_, _, f)| max_abs(&f.xg)).fold(0.0, f64::max),
+        0.1 * h_max,
+    );
     let piers: Vec<Value> = data
         .iter()
         .map(|(label, r, f)| {

@@ -70,7 +70,11 @@ fn animation_section(runs: &[(String, &Run)]) -> String {
     let options: String = speeds
         .iter()
         .map(|s| {
-            let sel = if (slow && *s == 0.25) || (!slow && *s == 1.0) { " selected" } else { "" };
+            let sel = if (slow && *s == 0.25) || (!slow && *s == 1.0) {
+                " selected"
+            } else {
+                ""
+            };
             format!("<option value=\"{s}\"{sel}>{s}×</option>")
         })
         .collect();
@@ -102,7 +106,8 @@ const INLINE_BUDGET: usize = 3_000_000;
 /// always inlined.
 fn figures_section(drawn: &Drawn, keep: &[String]) -> String {
     let total: usize = drawn.figures.iter().map(|(_, s)| s.len()).sum();
-    let linked = |f: &crate::plot::Figure| total > INLINE_BUDGET && f.file.ends_with("history.svg") && !keep.contains(&f.file);
+    let linked =
+        |f: &crate::plot::Figure| total > INLINE_BUDGET && f.file.ends_with("history.svg") && !keep.contains(&f.file);
     let mut h = String::from("<section><h2>Figures</h2>\n");
     let others: Vec<String> = drawn
         .figures
@@ -111,24 +116,33 @@ fn figures_section(drawn: &Drawn, keep: &[String]) -> String {
         .map(|(f, _)| format!("<a href=\"figures/{0}\">{0}</a>", esc(&f.file)))
         .collect();
     if !others.is_empty() {
-        let _ = write!(
+        let _ = writeln!(
             h,
-            "<p>To keep this file small, the time histories of the runs that are not animated are in <code>figures/</code>: {}.</p>\n",
+            "<p>To keep this file small, the time histories of the runs that are not animated are in <code>figures/</code>: {}.</p>",
             others.join(", ")
         );
     }
     for (f, svg) in drawn.figures.iter().filter(|(f, _)| !linked(f)) {
-        let paper = f.paper_figure.as_deref().map(|p| format!(" ({})", esc(p))).unwrap_or_default();
-        let _ = write!(
+        let paper = f
+            .paper_figure
+            .as_deref()
+            .map(|p| format!(" ({})", esc(p)))
+            .unwrap_or_default();
+        let _ = writeln!(
             h,
-            "<figure>{}<figcaption>{}{paper}: <code>figures/{}</code></figcaption></figure>\n",
+            "<figure>{}<figcaption>{}{paper}: <code>figures/{}</code></figcaption></figure>",
             svg.trim_start_matches(r#"<?xml version="1.0" encoding="UTF-8"?>"#),
             esc(&f.title),
             esc(&f.file)
         );
     }
     for f in &drawn.failures {
-        let _ = write!(h, "<p class=\"fail\">{} not drawn: {}</p>\n", esc(&f.figure), esc(&f.error));
+        let _ = writeln!(
+            h,
+            "<p class=\"fail\">{} not drawn: {}</p>",
+            esc(&f.figure),
+            esc(&f.error)
+        );
     }
     h + "</section>\n"
 }
@@ -158,9 +172,9 @@ pub fn build(dir: &Path, drawn: &Drawn, meta: &Meta) -> Result<String, ResultsEr
     }
     for c in &found.compares {
         let table = read_json(&c.join("table.json"))?;
-        let _ = write!(
+        let _ = writeln!(
             h,
-            "<section><h2>Comparison {} (Table II layout)</h2>{}</section>\n",
+            "<section><h2>Comparison {} (Table II layout)</h2>{}</section>",
             esc(&c.strip_prefix(dir).unwrap_or(c).display().to_string()),
             tables::comparison(&table)
         );
@@ -170,15 +184,15 @@ pub fn build(dir: &Path, drawn: &Drawn, meta: &Meta) -> Result<String, ResultsEr
         .map(|(_, r)| crate::plot::prefix(dir, &r.dir) + "history.svg")
         .collect();
     h += &figures_section(drawn, &keep);
-    let _ = write!(
+    let _ = writeln!(
         h,
-        "<section><h2>Summaries</h2>{}</section>\n<section><h2>Models</h2>{}</section>\n<section><h2>Inputs</h2>{}</section>\n",
+        "<section><h2>Summaries</h2>{}</section>\n<section><h2>Models</h2>{}</section>\n<section><h2>Inputs</h2>{}</section>",
         tables::summaries(dir, &drawn.runs),
         tables::models(dir, &drawn.runs),
         tables::inputs(dir, &drawn.runs)
     );
     if !anim.is_empty() {
-        let _ = write!(h, "<script>{PLAYER}</script>\n");
+        let _ = writeln!(h, "<script>{PLAYER}</script>");
     }
     h += "</body></html>\n";
     Ok(h)

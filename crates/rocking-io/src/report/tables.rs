@@ -20,7 +20,7 @@ pub fn esc(s: &str) -> String {
 /// A number of a JSON value with 4 significant digits, or `—`.
 fn cell(v: &Value) -> String {
     match v.as_f64() {
-        Some(x) if x == 0.0 => "0".into(),
+        Some(0.0) => "0".into(),
         Some(x) if x.abs() >= 1e-3 && x.abs() < 1e5 => {
             let digits = (3 - x.abs().log10().floor() as i32).max(0) as usize;
             format!("{x:.digits$}")
@@ -43,9 +43,12 @@ fn rel(root: &Path, dir: &Path) -> String {
     }
 }
 
+/// A field of a summary.
+type Field = fn(&Value) -> &Value;
+
 /// One row per run: kind, outcome, events, peaks.
 pub fn summaries(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
-    let cols: [(&str, fn(&Value) -> &Value); 11] = [
+    let cols: [(&str, Field); 11] = [
         ("kind", |s| &s["kind"]),
         ("outcome", |s| &s["outcome"]),
         ("t end [s]", |s| &s["simulated_time_s"]),
@@ -95,7 +98,11 @@ pub fn comparison(table: &Value) -> String {
     for (label, key, red) in rows {
         let _ = write!(h, "<tr><td>{}</td>", esc(label));
         for l in &levels {
-            let conv = if red.is_some() { cell(&l["conventional"][key]) } else { "—".into() };
+            let conv = if red.is_some() {
+                cell(&l["conventional"][key])
+            } else {
+                "—".into()
+            };
             let r = red.map_or("—".into(), |k| cell(&l["reduction_percent"][k]));
             let _ = write!(h, "<td>{conv}</td><td>{}</td><td>{r}</td>", cell(&l["rocking"][key]));
         }
@@ -135,9 +142,9 @@ pub fn models(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
     }
     let mut h = String::new();
     for (i, (m, names)) in seen.iter().enumerate() {
-        let _ = write!(
+        let _ = writeln!(
             h,
-            "<details{}><summary>model {} (runs: {})</summary><div class=\"cols\"><div><h4>inputs (SI)</h4>{}</div><div><h4>derived constants (unit in the name)</h4>{}</div></div></details>\n",
+            "<details{}><summary>model {} (runs: {})</summary><div class=\"cols\"><div><h4>inputs (SI)</h4>{}</div><div><h4>derived constants (unit in the name)</h4>{}</div></div></details>",
             if i == 0 { " open" } else { "" },
             i + 1,
             esc(&names.join(", ")),
@@ -157,9 +164,9 @@ pub fn inputs(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
             "kind": s["kind"], "law": s["law"], "overturn_angle": s["overturn_angle"],
             "dt_s": s["dt_s"], "restitution": s["restitution"], "gravity_m_s2": s["gravity_m_s2"],
         });
-        let _ = write!(
+        let _ = writeln!(
             h,
-            "<details><summary>{}</summary><p>command line: <code>{}</code>; written by rocking {}</p><div class=\"cols\"><div><h4>analysis</h4>{}</div><div><h4>excitation</h4>{}</div></div></details>\n",
+            "<details><summary>{}</summary><p>command line: <code>{}</code>; written by rocking {}</p><div class=\"cols\"><div><h4>analysis</h4>{}</div><div><h4>excitation</h4>{}</div></div></details>",
             esc(&rel(root, dir)),
             esc(s["command_line"].as_str().unwrap_or("(not recorded)")),
             esc(s["rocking_version"].as_str().unwrap_or("?")),
