@@ -64,7 +64,7 @@ pub fn stacked(title: &str, traces: &[Trace], quantities: &[Quantity]) -> Result
             .map(|t| (t.label.to_string(), t.color, mark(t.dashed)))
             .collect();
         if traces[0].run.kind() != "fixed" {
-            entries.push((format!("{} rocking", traces[0].label), style::BLUE, Mark::Shade));
+            entries.push((format!("rocking ({})", traces[0].label), style::BLUE, Mark::Shade));
         }
         style::header_legend(&top, &entries, (24, 40))?;
         let n = qs.len();
