@@ -37,27 +37,29 @@ fn tick_labels_are_round_and_never_negative_zero() {
 
 #[test]
 fn ground_displacement_of_a_harmonic_is_minus_a_over_omega_squared_sine() {
-    // a = A sin ωt over 40 whole periods: v = A/ω (1 − cos ωt), x = A/ω (t − sin ωt/ω).
-    // With the mean velocity and a line taken off, x = −A/ω² sin ωt up to the line fitted
-    // to sin ωt itself, whose size over n periods is about 1/(πn) of the amplitude: 5 % here.
+    // a = A sin ωt: v = A/ω (1 − cos ωt). The moving average over the 2 s window (4 whole
+    // periods at 2 Hz) takes off the mean A/ω exactly, leaving −A/ω cos ωt, whose
+    // integral is −A/ω² sin ωt; the second average takes off the constant of integration.
+    // Away from the ends (one window), only the trapezoidal rule errs: (ω dt)²/12 of the
+    // amplitude at dt = 0.01 s, 1.3e-3; 1 % allowed.
     let (a_g, f, g) = (0.2, 2.0, 9.81);
     let w = 2.0 * PI * f;
     let dt = 1e-3;
-    let n = (40.0 / f / dt) as usize + 1;
+    let n = (20.0 / dt) as usize + 1;
     let t: Vec<f64> = (0..n).map(|i| i as f64 * dt).collect();
     let h = History {
         ground_accel_g: t.iter().map(|t| a_g * (w * t).sin()).collect(),
         t: t.clone(),
         ..History::default()
     };
-    let x = ground_displacement(&h, g);
+    let frames = 2001;
+    let x = ground_displacement(&h, g, frames);
+    assert_eq!(x.len(), frames);
     let amp = a_g * g / (w * w);
-    let worst = t
-        .iter()
-        .zip(&x)
-        .map(|(t, x)| (x + amp * (w * t).sin()).abs())
+    let worst = (200..frames - 200)
+        .map(|k| (x[k] + amp * (w * k as f64 / 100.0).sin()).abs())
         .fold(0.0, f64::max);
-    assert!(worst < 0.05 * amp, "worst {worst} against the amplitude {amp} m");
+    assert!(worst < 0.01 * amp, "worst {worst} against the amplitude {amp} m");
 }
 
 #[test]

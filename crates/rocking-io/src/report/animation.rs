@@ -5,8 +5,8 @@
 //! interpolation between its rows (phases from the row at or before the frame), numbers to
 //! 4 significant digits: about 30 bytes per frame per pier. Impacts keep their exact times.
 //! The ground displacement is integrated from the recorded ground acceleration
-//! (trapezoidal rule) with a least-squares line taken off the velocity and off the
-//! displacement, for drawing only.
+//! (trapezoidal rule), with a 2 s moving average taken off the velocity and off the
+//! displacement against the drift of a double integration, for drawing only.
 
 use serde_json::{json, Value};
 
@@ -28,41 +28,71 @@ fn nums(v: &[f64]) -> Value {
     Value::Array(v.iter().map(|x| num(*x)).collect())
 }
 
-/// `y - (a + b t)` for the least-squares line `a + b t` through `(t, y)`.
-fn detrend(t: &[f64], y: &mut [f64]) {
-    let n = t.len() as f64;
-    if n < 2.0 {
-        return;
+/// The window of the moving average taken off the ground velocity and displacement \[s\]:
+/// motions of longer periods are drawn attenuated, the drift of a double integration is
+/// gone.
+pub const HIGH_PASS_WINDOW: f64 = 2.0;
+
+/// `y` minus its centred moving average over `HIGH_PASS_WINDOW` (shorter at the ends);
+/// `y` is sampled at `FRAME_RATE`.
+fn high_pass(y: &mut [f64]) {
+    let n = y.len();
+    let half = (HIGH_PASS_WINDOW * FRAME_RATE / 2.0).round() as usize;
+    let mut prefix = vec![0.0; n + 1];
+    for i in 0..n {
+        prefix[i + 1] = prefix[i] + y[i];
     }
-    let (st, sy) = (t.iter().sum::<f64>(), y.iter().sum::<f64>());
-    let stt: f64 = t.iter().map(|a| a * a).sum();
-    let sty: f64 = t.iter().zip(y.iter()).map(|(a, b)| a * b).sum();
-    let den = n * stt - st * st;
-    if den.abs() < 1e-300 {
-        return;
-    }
-    let b = (n * sty - st * sy) / den;
-    let a = (sy - b * st) / n;
-    for (yi, ti) in y.iter_mut().zip(t) {
-        *yi -= a + b * ti;
+    for i in 0..n {
+        // 2·half samples: a whole number of periods of a harmonic sums to zero exactly.
+        let (a, b) = (i.saturating_sub(half), (i + half).min(n).max(i + 1));
+        y[i] -= (prefix[b] - prefix[a]) / (b - a) as f64;
     }
 }
 
-/// Ground displacement \[m\] at every row, from the ground acceleration \[g\] and g \[m/s²\].
-pub fn ground_displacement(h: &History, g: f64) -> Vec<f64> {
+/// Ground displacement \[m\] at the frames `k / FRAME_RATE`, k < `frames`, from the ground
+/// acceleration \[g\] of the history and g \[m/s²\]: the velocity integrated at every row
+/// (trapezoidal rule), sampled at the frames and high-passed, integrated again and
+/// high-passed again. For drawing only.
+pub fn ground_displacement(h: &History, g: f64, frames: usize) -> Vec<f64> {
     let n = h.len();
-    let mut vel = vec![0.0; n];
+    let mut vel_rows = vec![0.0; n];
     for i in 1..n {
         let dt = h.t[i] - h.t[i - 1];
-        vel[i] = vel[i - 1] + 0.5 * dt * g * (h.ground_accel_g[i] + h.ground_accel_g[i - 1]);
+        vel_rows[i] = vel_rows[i - 1] + 0.5 * dt * g * (h.ground_accel_g[i] + h.ground_accel_g[i - 1]);
     }
-    detrend(&h.t, &mut vel);
-    let mut disp = vec![0.0; n];
-    for i in 1..n {
-        disp[i] = disp[i - 1] + 0.5 * (h.t[i] - h.t[i - 1]) * (vel[i] + vel[i - 1]);
+    let mut vel = sample(&h.t, &vel_rows, frames);
+    high_pass(&mut vel);
+    let mut disp = vec![0.0; frames];
+    for k in 1..frames {
+        disp[k] = disp[k - 1] + 0.5 / FRAME_RATE * (vel[k] + vel[k - 1]);
     }
-    detrend(&h.t, &mut disp);
+    high_pass(&mut disp);
     disp
+}
+
+/// `y(t)` linearly interpolated at the frames `k / FRAME_RATE`, k < `frames` (held after
+/// the last row).
+fn sample(t: &[f64], y: &[f64], frames: usize) -> Vec<f64> {
+    let mut out = Vec::with_capacity(frames);
+    let mut i = 0;
+    for k in 0..frames {
+        let tk = k as f64 / FRAME_RATE;
+        while i + 1 < t.len() && t[i + 1] <= tk {
+            i += 1;
+        }
+        let j = (i + 1).min(t.len().saturating_sub(1));
+        let span = t.get(j).copied().unwrap_or(0.0) - t.get(i).copied().unwrap_or(0.0);
+        let w = if span > 0.0 {
+            ((tk - t[i]) / span).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        out.push(match (y.get(i), y.get(j)) {
+            (Some(a), Some(b)) => a + w * (b - a),
+            _ => 0.0,
+        });
+    }
+    out
 }
 
 /// A run resampled at the frames `k / FRAME_RATE`, k = 0..frames.
@@ -89,10 +119,7 @@ fn phase_code(p: &str) -> u8 {
 fn resample(run: &Run, frames: usize) -> Frames {
     let h = &run.history;
     let g = run.summary["gravity_m_s2"].as_f64().unwrap_or(9.81);
-    let xg = ground_displacement(h, g);
     let v0: Vec<f64> = h.v.iter().map(|x| if x.is_finite() { *x } else { 0.0 }).collect();
-    let cols: [&[f64]; 6] = [&h.theta, &h.u1, &h.u2, &v0, &xg, &h.deck_accel_g];
-    let mut out: [Vec<f64>; 6] = Default::default();
     let mut phase = Vec::with_capacity(frames);
     let mut i = 0;
     for k in 0..frames {
@@ -100,26 +127,15 @@ fn resample(run: &Run, frames: usize) -> Frames {
         while i + 1 < h.len() && h.t[i + 1] <= t {
             i += 1;
         }
-        let j = (i + 1).min(h.len() - 1);
-        let span = h.t[j] - h.t[i];
-        let w = if span > 0.0 {
-            ((t - h.t[i]) / span).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        for (o, c) in out.iter_mut().zip(cols.iter()) {
-            o.push(c[i] + w * (c[j] - c[i]));
-        }
-        phase.push(phase_code(&h.phase[i]));
+        phase.push(h.phase.get(i).map_or(0, |p| phase_code(p)));
     }
-    let [theta, u1, u2, v, xg, accel] = out;
     Frames {
-        theta,
-        u1,
-        u2,
-        v,
-        xg,
-        accel,
+        theta: sample(&h.t, &h.theta, frames),
+        u1: sample(&h.t, &h.u1, frames),
+        u2: sample(&h.t, &h.u2, frames),
+        v: sample(&h.t, &v0, frames),
+        xg: ground_displacement(h, g, frames),
+        accel: sample(&h.t, &h.deck_accel_g, frames),
         phase,
     }
 }

@@ -55,7 +55,10 @@ fn animated(dir: &Path, drawn: &Drawn, compares: &[PathBuf]) -> Vec<(String, Pat
         .next()
         .map(|r| {
             let name = r.strip_prefix(dir).unwrap_or(r).display().to_string();
-            vec![(if name.is_empty() { "run".into() } else { name }, r.clone())]
+            let root = dir
+                .file_name()
+                .map_or("run".into(), |n| n.to_string_lossy().into_owned());
+            vec![(if name.is_empty() { root } else { name }, r.clone())]
         })
         .unwrap_or_default()
 }
@@ -83,7 +86,7 @@ fn animation_section(runs: &[(String, &Run)]) -> String {
         "<section><h2>Animation</h2>\
 <p>{} drawn from history.csv resampled at {} frames per simulated second. Rotation drawn ×{}, \
 axial and frame deformation ×{}, ground displacement ×{} (integrated from the ground acceleration \
-and baseline-corrected, for drawing only). A hollow foot is lifted; a yellow flash marks an impact.</p>\
+with a {} s moving average taken off, for drawing only). A hollow foot is lifted; a yellow flash marks an impact.</p>\
 <div class=\"controls\"><button id=\"anim-play\" type=\"button\">Play</button>\
 <input type=\"range\" id=\"anim-scrub\" min=\"0\" max=\"{t_end}\" step=\"0.01\" value=\"0\" aria-label=\"time\">\
 <label>speed <select id=\"anim-speed\">{options}</select></label> <span id=\"anim-time\">0.000 s</span></div>\
@@ -95,6 +98,7 @@ and baseline-corrected, for drawing only). A hollow foot is lifted; a yellow fla
         data["rotation"].as_f64().unwrap_or(1.0),
         data["deformation"].as_f64().unwrap_or(1.0),
         data["ground"].as_f64().unwrap_or(1.0),
+        animation::HIGH_PASS_WINDOW,
     )
 }
 

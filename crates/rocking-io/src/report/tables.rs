@@ -19,6 +19,9 @@ pub fn esc(s: &str) -> String {
 
 /// A number of a JSON value with 4 significant digits, or `—`.
 fn cell(v: &Value) -> String {
+    if v.is_u64() || v.is_i64() {
+        return v.to_string();
+    }
     match v.as_f64() {
         Some(0.0) => "0".into(),
         Some(x) if x.abs() >= 1e-3 && x.abs() < 1e5 => {
