@@ -42,10 +42,10 @@ fn high_pass(y: &mut [f64]) {
     for i in 0..n {
         prefix[i + 1] = prefix[i] + y[i];
     }
-    for i in 0..n {
+    for (i, yi) in y.iter_mut().enumerate() {
         // 2·half samples: a whole number of periods of a harmonic sums to zero exactly.
         let (a, b) = (i.saturating_sub(half), (i + half).min(n).max(i + 1));
-        y[i] -= (prefix[b] - prefix[a]) / (b - a) as f64;
+        *yi -= (prefix[b] - prefix[a]) / (b - a) as f64;
     }
 }
 
