@@ -9,6 +9,7 @@ use std::fmt;
 use std::fs;
 use std::path::{Path, PathBuf};
 
+use rocking::dynamics::{Phase, Side};
 use serde_json::Value;
 
 use crate::output::{EVENTS_HEADER, HISTORY_HEADER, SUMMARY_FORMAT_VERSION};
@@ -52,8 +53,8 @@ pub struct History {
     pub t: Vec<f64>,
     /// Ground acceleration \[g\].
     pub ground_accel_g: Vec<f64>,
-    /// Phase names (`stick`, `rock+`, `rock-`, `rest`, `overturned`).
-    pub phase: Vec<String>,
+    /// Phases (written as `stick`, `rock+`, `rock-`, `rest`, `overturned`).
+    pub phase: Vec<Phase>,
     /// θ \[rad\].
     pub theta: Vec<f64>,
     /// θ̇ \[rad/s\].
@@ -198,6 +199,19 @@ fn read_csv(
     Ok(())
 }
 
+/// The phase written as `name` ([`Phase::name`]).
+fn parse_phase(name: &str) -> Option<Phase> {
+    [
+        Phase::Stick,
+        Phase::Rest,
+        Phase::Rock(Side::Plus),
+        Phase::Rock(Side::Minus),
+        Phase::Overturned,
+    ]
+    .into_iter()
+    .find(|p| p.name() == name)
+}
+
 /// Reads `history.csv` (header [`HISTORY_HEADER`]).
 pub fn read_history(path: &Path) -> Result<History, ResultsError> {
     let names: Vec<&str> = HISTORY_HEADER.split(',').collect();
@@ -206,7 +220,14 @@ pub fn read_history(path: &Path) -> Result<History, ResultsError> {
         let mut numeric = 0;
         for (i, s) in rec.iter().enumerate() {
             if i == 2 {
-                h.phase.push(s.to_string());
+                let p = parse_phase(s).ok_or_else(|| {
+                    err(
+                        path,
+                        Some(line),
+                        format!("phase = `{s}`; expected stick, rock+, rock-, rest or overturned"),
+                    )
+                })?;
+                h.phase.push(p);
                 continue;
             }
             let x = field(path, line, names[i], s)?;

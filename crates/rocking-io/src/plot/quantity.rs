@@ -71,13 +71,15 @@ impl Quantity {
     }
 
     /// Whether a run of this kind defines the quantity (the fixed-base pier does not rock;
-    /// a rigid frame has no column forces or elongation).
+    /// a rigid frame has no column forces or elongation; free rocking has no ground motion).
     pub fn applies(self, run: &Run) -> bool {
         let kind = run.kind();
         match self {
             Quantity::ThetaRatio | Quantity::ThetaDot => kind != "fixed",
             Quantity::Elongation => kind == "flexible",
             Quantity::AxialForces => run.history.axial_left.iter().any(|x| x.is_finite()),
+            // Free rocking: the ground is at rest throughout.
+            Quantity::GroundAccel => run.history.ground_accel_g.iter().any(|x| *x != 0.0),
             _ => true,
         }
     }

@@ -149,7 +149,7 @@ pub fn rocking_intervals(h: &History) -> Vec<(f64, f64)> {
     let mut out = Vec::new();
     let mut start: Option<f64> = None;
     for (t, p) in h.t.iter().zip(&h.phase) {
-        let rocking = p.starts_with("rock");
+        let rocking = p.is_rocking();
         match (rocking, start) {
             (true, None) => start = Some(*t),
             (false, Some(s)) => {
@@ -242,13 +242,21 @@ pub fn legend_at<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, pos: SeriesLabelPosition
     Ok(())
 }
 
-/// The number of decimals that tick labels need over `range` with about `n` ticks.
+/// The number of decimals that tick labels need over `range` with at most `n` ticks: those
+/// of the round step (1, 2 or 5 × 10^k) at least range/n, as plotters picks it.
 fn decimals(range: (f64, f64), n: usize) -> usize {
-    let step = (range.1 - range.0).abs() / n.max(1) as f64;
-    if !(step.is_finite() && step > 0.0) {
+    let raw = (range.1 - range.0).abs() / n.max(1) as f64;
+    if !(raw.is_finite() && raw > 0.0) {
         return 0;
     }
-    (-(step.log10().floor())).clamp(0.0, 8.0) as usize
+    let mag = 10f64.powf(raw.log10().floor());
+    let m = raw / mag;
+    let step = mag
+        * [1.0, 2.0, 5.0, 10.0]
+            .into_iter()
+            .find(|s| *s >= m - 1e-9)
+            .unwrap_or(10.0);
+    (-(step.log10() + 1e-9).floor()).clamp(0.0, 8.0) as usize
 }
 
 /// A tick label: as many decimals as the tick step needs, and never `-0`.

@@ -8,6 +8,7 @@
 //! (trapezoidal rule), with a 2 s moving average taken off the velocity and off the
 //! displacement against the drift of a double integration, for drawing only.
 
+use rocking::dynamics::{Phase, Side};
 use serde_json::{json, Value};
 
 use crate::results::{History, Run};
@@ -107,12 +108,12 @@ struct Frames {
 }
 
 /// Phase codes: 0 stick or rest, 1 rock+, 2 rock-, 3 overturned.
-fn phase_code(p: &str) -> u8 {
+fn phase_code(p: Phase) -> u8 {
     match p {
-        "rock+" => 1,
-        "rock-" => 2,
-        "overturned" => 3,
-        _ => 0,
+        Phase::Rock(Side::Plus) => 1,
+        Phase::Rock(Side::Minus) => 2,
+        Phase::Overturned => 3,
+        Phase::Stick | Phase::Rest => 0,
     }
 }
 
@@ -127,7 +128,7 @@ fn resample(run: &Run, frames: usize) -> Frames {
         while i + 1 < h.len() && h.t[i + 1] <= t {
             i += 1;
         }
-        phase.push(h.phase.get(i).map_or(0, |p| phase_code(p)));
+        phase.push(h.phase.get(i).map_or(0, |p| phase_code(*p)));
     }
     Frames {
         theta: sample(&h.t, &h.theta, frames),
