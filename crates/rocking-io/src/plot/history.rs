@@ -14,10 +14,10 @@ pub fn figure(file: &str, name: &str, run: &Run, twin: Option<&Run>) -> Result<(
     let kind = run.kind();
     let mut traces = vec![Trace {
         run,
-        label: if kind == "fixed" {
-            "conventional (fixed base)"
-        } else {
-            "rocking pier"
+        label: match (kind, run.summary["structure"].as_str()) {
+            ("fixed", _) => "conventional (fixed base)",
+            (_, Some("block")) => "rocking block",
+            _ => "rocking pier",
         },
         color: if kind == "fixed" { ORANGE } else { BLUE },
         dashed: false,
