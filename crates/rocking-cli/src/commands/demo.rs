@@ -306,6 +306,12 @@ fn table2(dir: &Path, record: Option<&PathBuf>) -> Result<String> {
     Ok(what)
 }
 
+/// A progress line on stdout; a closed pipe (`| head`) does not stop the demo, whose files
+/// are still written complete.
+fn say(line: &str) {
+    let _ = writeln!(std::io::stdout(), "{line}");
+}
+
 pub fn run(a: &DemoArgs) -> Result<()> {
     let out = &a.out;
     fs::create_dir_all(out).with_context(|| format!("cannot create the output folder {}", out.display()))?;
@@ -322,24 +328,24 @@ pub fn run(a: &DemoArgs) -> Result<()> {
     for (i, (sub, step)) in studies.iter().enumerate() {
         let t = Instant::now();
         let what = step(&out.join(sub))?;
-        println!("[{}/6] {what}: {:.2} s", i + 1, t.elapsed().as_secs_f64());
+        say(&format!("[{}/6] {what}: {:.2} s", i + 1, t.elapsed().as_secs_f64()));
     }
     let t = Instant::now();
     let drawn = plot::draw_and_write(out)?;
-    println!(
+    say(&format!(
         "figures: {} drawn into {}/figures/: {:.2} s",
         drawn.figures.len(),
         out.display(),
         t.elapsed().as_secs_f64()
-    );
+    ));
     plot::failures(&drawn)?;
     let t = Instant::now();
     let path = report::write(out, &drawn)?;
-    println!("report: {:.2} s", t.elapsed().as_secs_f64());
-    println!(
+    say(&format!("report: {:.2} s", t.elapsed().as_secs_f64()));
+    say(&format!(
         "done in {:.1} s; the report is {}",
         start.elapsed().as_secs_f64(),
         path.display()
-    );
+    ));
     Ok(())
 }
