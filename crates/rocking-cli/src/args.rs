@@ -30,6 +30,12 @@ pub enum Command {
     /// The rocking pier against its fixed-base twin at several PGA levels (the paper's Table II).
     #[command(allow_negative_numbers = true)]
     Compare(CompareArgs),
+    /// Draw every figure that the outputs in DIR support into DIR/figures/ (SVG, with index.json).
+    Plot(PlotArgs),
+    /// Build DIR/index.html, one self-contained file: figures, summaries, the animated pier.
+    Report(ReportArgs),
+    /// The paper's study on embedded defaults: figures, data and a report in DIR/index.html.
+    Demo(DemoArgs),
 }
 
 /// Where the model comes from: a built-in preset or a TOML file.
@@ -337,6 +343,9 @@ pub struct SimulateArgs {
     pub history: crate::history::HistoryArgs,
     #[command(flatten)]
     pub budget: crate::budget::BudgetArgs,
+    /// Also draw the figures into DIR/figures/ (needs --out).
+    #[arg(long, requires = "out")]
+    pub plot: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -418,4 +427,32 @@ pub struct CompareArgs {
     pub history: crate::history::HistoryArgs,
     #[command(flatten)]
     pub budget: crate::budget::BudgetArgs,
+    /// Also draw the figures into DIR/figures/ (needs --out).
+    #[arg(long, requires = "out")]
+    pub plot: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct PlotArgs {
+    /// An output folder of simulate, compare or demo.
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// An output folder of simulate, compare or demo.
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct DemoArgs {
+    /// The output folder.
+    #[arg(long, value_name = "DIR", default_value = "rocking-demo")]
+    pub out: PathBuf,
+    /// Also compare on this recorded accelerogram (played as --time-scale 0.125, as for the
+    /// shake-table model), beside the synthetic motion.
+    #[arg(long, value_name = "FILE")]
+    pub record: Option<PathBuf>,
 }

@@ -7,5 +7,8 @@
 pub mod history_columns;
 pub mod model_file;
 pub mod output;
+pub mod plot;
 pub mod presets;
 pub mod records;
+pub mod report;
+pub mod results;

@@ -155,6 +155,11 @@ fn unticked(l: Level<Ticked<Option<Csv>>>) -> Level<Option<Csv>> {
 }
 
 pub fn run(a: &CompareArgs) -> Result<()> {
+    execute(a, true)
+}
+
+/// Runs the comparison and writes its files; `show` prints the table and what was written.
+pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
     check_options(a)?;
     let (mut m, name) = model_source::load(&a.model)?;
     model_source::apply(&mut m, &a.analysis)?;
@@ -247,8 +252,13 @@ pub fn run(a: &CompareArgs) -> Result<()> {
     // The files first: printing may meet a closed pipe, which ends the program.
     if let Some(out) = &a.out {
         write_outputs(out, &sys, &conventional, &results, &details, &step)?;
+        if a.plot {
+            crate::commands::plot::plot_after_run(out)?;
+        }
     }
-    print_table(&name, &what, time_scale, &sys, &results);
+    if show {
+        print_table(&name, &what, time_scale, &sys, &results);
+    }
     if a.check_convergence {
         check_convergence(&sys, &results, levels, motion_at, tail)?;
     }
@@ -264,7 +274,7 @@ pub fn run(a: &CompareArgs) -> Result<()> {
             &format!("at {} g, the rocking pier", l.level),
         );
     }
-    if let Some(out) = &a.out {
+    if let (Some(out), true) = (&a.out, show) {
         let shown = outdir::shown(out);
         println!(
             "wrote {shown}/{{table.csv, table.json}} and each run's files under {shown}/<pga>/<conventional|rocking>/"
@@ -304,6 +314,7 @@ fn write_outputs(
             ex["pga_g"] = json!(l.level);
             value["excitation"] = ex;
             value["time_step"] = step.json();
+            value["command_line"] = json!(crate::commands::command_line());
             let text = serde_json::to_string_pretty(&value)?;
             outdir::write_atomically(&dir.join("summary.json"), |w| writeln!(w, "{text}"))?;
             for name in ["history.csv", "events.csv"] {

@@ -302,6 +302,7 @@ pub fn run_and_write(sys: &System, ex: &Excitation, duration: f64, plan: Plan) -
         value["time_step"] = plan.step.json();
         value["history"] = json!({"every": plan.history.every,
             "columns": plan.history.columns.iter().map(|c| c.name()).collect::<Vec<_>>()});
+        value["command_line"] = json!(crate::commands::command_line());
         let json = serde_json::to_string_pretty(&value)?;
         outdir::write_atomically(&summary_path, |w| writeln!(w, "{json}"))?;
         outdir::commit(&hist)?;
@@ -351,6 +352,10 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         bar: progress::bar(estimate.steps),
     };
     let summary = run_and_write(&sys, &ex, duration, plan)?;
+    // The figures before anything is printed: printing may meet a closed pipe.
+    if let (Some(dir), true) = (&a.out, a.plot) {
+        crate::commands::plot::plot_after_run(dir)?;
+    }
     print_summary(&name, &sys, &ex.description, &summary);
     warn_capacity(&sys, &summary.peaks, "the pier");
     if a.check_convergence {
