@@ -84,4 +84,17 @@ pub enum SimError {
         /// The event's name.
         event: &'static str,
     },
+    /// The state left a physical bound (energy, rotation, column force): the numbers can
+    /// no longer be trusted.
+    #[error("the run left its physical bounds at t = {t} s in phase {phase}: {bound}; likely cause: {cause}")]
+    OutOfBounds {
+        /// Time \[s\].
+        t: f64,
+        /// The phase's name.
+        phase: &'static str,
+        /// Which bound was left.
+        bound: String,
+        /// The likely cause.
+        cause: String,
+    },
 }

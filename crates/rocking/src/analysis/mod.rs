@@ -1,5 +1,6 @@
 //! Analyses: the shared simulation loop, why a run ended, what it found.
 
+mod bounds;
 pub mod compare;
 pub mod observer;
 pub mod outcome;

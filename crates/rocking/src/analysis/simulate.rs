@@ -3,6 +3,7 @@
 //! inside the step, apply the transition at the located time, integrate the rest of the
 //! step, go on. The output grid t_n = n·dt is kept. Nothing is allocated per step.
 
+use super::bounds::Bounds;
 use super::observer::{EventRecord, Observer};
 use super::summary::{PeakTracker, Stats, Summary};
 use super::Outcome;
@@ -309,6 +310,9 @@ where
     let quiet_from = ground.end_time();
     let trig = TrigCache::default();
     let mut st = initial_state(sys, initial)?;
+    let bounds = Bounds::new(sys, &st, sys.overturn_angle());
+    // ∫|ẍg|dt [m/s], for the energy bound.
+    let mut impulse = 0.0;
     let mut t = 0.0;
     let mut ag = ground.accel(0.0);
     let mut acc = sys.accel(st.phase, ag, &st.q, &st.qd);
@@ -326,6 +330,7 @@ where
     'steps: for n in 0..n_steps {
         let t_end = (n + 1) as f64 * dt;
         let ag_end = ground.accel(t_end);
+        impulse += ag.abs().max(ag_end.abs()) * dt;
         let mut events_here = 0usize;
         while t < t_end {
             // The segment integrator, compiled for the current phase's equations.
@@ -403,6 +408,7 @@ where
                 phase: st.phase.name(),
             });
         }
+        bounds.check(sys, t, &st, impulse)?;
         run.emit(t, ag, &st, &acc, &trig);
 
         // Come to rest, with the ground at rest for good?
