@@ -4,15 +4,24 @@
 use rocking::prelude::*;
 use rocking::samples;
 use std::alloc::{GlobalAlloc, Layout, System as Heap};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Only the thread that runs the simulation counts: the test harness's own thread
+    /// allocates while the test runs.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        if COUNTING.with(|c| c.get()) {
+            ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        }
         unsafe { Heap.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -34,8 +43,11 @@ fn allocations_of(kind: Kind, duration: f64) -> usize {
     .unwrap();
     let ground = Harmonic::new(0.2 * 9.81, 3.0, duration, 0.0).unwrap();
     let before = ALLOCATIONS.load(Ordering::SeqCst);
-    let s = simulate(&sys, &ground, Initial::AtRest, duration, &mut NoHistory).unwrap();
+    COUNTING.with(|c| c.set(true));
+    let s = simulate(&sys, &ground, Initial::AtRest, duration, &mut NoHistory);
+    COUNTING.with(|c| c.set(false));
     let after = ALLOCATIONS.load(Ordering::SeqCst);
+    let s = s.unwrap();
     assert!(s.impacts > 0 || kind == Kind::Fixed);
     after - before
 }
