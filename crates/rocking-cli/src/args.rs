@@ -242,6 +242,7 @@ pub enum LawArg {
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum OverturnArg {
+    Fall,
     Alpha,
     #[value(name = "theta-cr")]
     ThetaCr,
@@ -262,7 +263,8 @@ pub struct AnalysisArgs {
     /// Coefficient of restitution: momentum (default), paper (Eq. 9 as printed), or a number in (0, 1].
     #[arg(long, value_name = "R")]
     pub restitution: Option<String>,
-    /// Overturning angle: alpha (centre of mass over the pivot; default) or theta-cr.
+    /// Overturning criterion: fall (default: past α the motion goes on; overturned at π/2 or
+    /// by the energy test once the ground is at rest), alpha (at α, conservative) or theta-cr.
     #[arg(long, value_enum, value_name = "A")]
     pub overturn_angle: Option<OverturnArg>,
 }

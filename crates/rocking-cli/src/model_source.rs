@@ -49,6 +49,7 @@ pub fn apply(m: &mut ModelFile, a: &AnalysisArgs) -> Result<()> {
     }
     if let Some(o) = a.overturn_angle {
         an.overturn_angle = match o {
+            OverturnArg::Fall => OverturnAngle::Fall,
             OverturnArg::Alpha => OverturnAngle::Alpha,
             OverturnArg::ThetaCr => OverturnAngle::ThetaCr,
         };

@@ -183,8 +183,8 @@ fn restitution_table_matches_the_notes() {
 
 #[test]
 fn overturning_is_an_outcome() {
-    // A long one-sine pulse at 0.5 g overturns the rigid frame; the run ends at |θ| = α
-    // with exit status 0.
+    // A long one-sine pulse at 0.5 g overturns the rigid frame; with the conservative
+    // criterion the run ends at |θ| = α with exit status 0.
     let dir = out_dir("overturn");
     rocking_ok(&[
         "simulate",
@@ -194,6 +194,8 @@ fn overturning_is_an_outcome() {
         "rigid",
         "--pulse",
         "sine,0.5,2.0",
+        "--overturn-angle",
+        "alpha",
         "--out",
         dir.to_str().unwrap(),
     ]);
@@ -269,7 +271,7 @@ fn bad_input_exits_with_2_and_says_why() {
             "error: free rocking needs kind = \"flexible\" or \"rigid\"; the fixed-base pier cannot rock".into(),
         ),
         (
-            vec!["simulate", "--preset", "paper-model", "--free", "1.5"],
+            vec!["simulate", "--preset", "paper-model", "--free", "1.5", "--overturn-angle", "alpha"],
             // θcr = atan(0.1) = 0.0996687, α = atan(b/y_c) = 0.100607 (model-notes §3).
             "error: --free 1.5: θ0 = 0.149503 rad is not inside the overturning angle 0.100607 rad (alpha); expected 0 < |RATIO| < 1.0094".into(),
         ),
@@ -338,4 +340,38 @@ fn every_bad_model_file_exits_with_2() {
         checked += 1;
     }
     assert!(checked >= 25, "{checked}");
+}
+
+#[test]
+fn the_fall_criterion_is_the_default_and_reports_alpha() {
+    // The same pulse under the default `fall` criterion: the frame passes α, does not
+    // come back, and is declared overturned at |θ| = π/2 or by the energy test once the
+    // pulse is over (2 s); summary.json says when |θ| first passed α.
+    let dir = out_dir("overturn-fall");
+    rocking_ok(&[
+        "simulate",
+        "--preset",
+        "paper-model",
+        "--kind",
+        "rigid",
+        "--pulse",
+        "sine,0.5,2.0",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let s = json(&dir.join("summary.json"));
+    assert_eq!(s["overturn_angle"], "fall");
+    assert_eq!(s["outcome"], "overturned");
+    let t_alpha = s["alpha_passed_first_s"].as_f64().unwrap();
+    let t_over = s["overturn_time_s"].as_f64().unwrap();
+    assert!(t_alpha > 0.0 && t_alpha <= t_over, "{t_alpha} {t_over}");
+    assert_eq!(s["alpha_came_back"], false);
+    assert!(s["max_theta_over_alpha"].as_f64().unwrap() > 1.0);
+    let (_, hist) = csv(&dir.join("history.csv"));
+    let theta: f64 = hist.last().unwrap()[3].parse().unwrap();
+    let pi2 = std::f64::consts::FRAC_PI_2;
+    assert!(
+        rel(theta.abs(), pi2) < 1e-12 || t_over >= 2.0,
+        "θ = {theta} at {t_over}"
+    );
 }

@@ -15,7 +15,7 @@
 //! kind = "flexible"
 //! law = "nonlinear"
 //! restitution = "momentum"
-//! overturn_angle = "alpha"
+//! overturn_angle = "fall"
 //! dt = 0.0025
 //! gravity = 9.81
 //! damping = { sticking_horizontal = 0.0, sticking_vertical = 0.0, rocking_axial = 0.0 }
@@ -59,7 +59,7 @@
 //! | `kind` | `"flexible"`, `"rigid"` or `"fixed"` | - | default `"flexible"` for an A-frame with a column stiffness, `"rigid"` for a rigid frame or a block (a block allows `"rigid"` only) |
 //! | `law` | rocking law: `"nonlinear"`, `"linear"` or `"housner"` (blocks only) | - | default `"nonlinear"` |
 //! | `restitution` | `"momentum"` (γ = 1 − 2Mb²/I_o), `"paper"` (Eq. 9 as printed, A-frame only) or a number | - | number in (0, 1]; default `"momentum"` |
-//! | `overturn_angle` | `"alpha"` (centre of mass over the pivot) or `"theta-cr"` (atan(b/h)) | - | default `"alpha"` |
+//! | `overturn_angle` | `"fall"` (the motion goes on past α; overturned at π/2, or by the energy test once the ground is at rest), `"alpha"` (overturned when the centre of mass is over the pivot) or `"theta-cr"` (at atan(b/h)) | - | default `"fall"` |
 //! | `dt` | time step | s | finite, > 0; default 0.0025 |
 //! | `gravity` | gravitational acceleration g (sets the structure's g) | m/s² (`m/s^2`) | finite, > 0; default 9.81 |
 //! | `damping` | table of modal damping ratios `sticking_horizontal` (ζ1), `sticking_vertical` (ζ2), `rocking_axial` (ζv) | - | each in [0, 1); default 0 |
@@ -668,7 +668,8 @@ impl<'a> Parser<'a> {
                     }
                 }
                 "overturn_angle" => {
-                    a.overturn_angle = match self.choice(&e, &["alpha", "theta-cr"])? {
+                    a.overturn_angle = match self.choice(&e, &["fall", "alpha", "theta-cr"])? {
+                        "fall" => OverturnAngle::Fall,
                         "alpha" => OverturnAngle::Alpha,
                         _ => OverturnAngle::ThetaCr,
                     }

@@ -254,7 +254,9 @@ impl<H: Write, E: Write> Observer for CsvObserver<H, E> {
 /// `rocking_time_fraction` \[-\], `support_tension_flag`, `restitution` \[-\],
 /// `simulated_time_s` \[s\], `excitation_end_s` \[s\], `structure` (`a-frame` or `block`),
 /// `kind`, `law`, `overturn_angle` (their names), `overturn_angle_rad` \[rad\],
-/// `theta_cr_rad` \[rad\], `gravity_m_s2` \[m/s²\], `dt_s` \[s\], and `stats` {`steps`,
+/// `theta_cr_rad` \[rad\], `alpha_rad` \[rad\], `alpha_passed_first_s` \[s\] (the first time |θ|
+/// passed α, null if never), `alpha_came_back` (whether |θ| came back below α after it),
+/// `max_theta_over_alpha` \[-\], `gravity_m_s2` \[m/s²\], `dt_s` \[s\], and `stats` {`steps`,
 /// `rhs_evaluations`, `events_located`}. Non-finite numbers are written as null.
 pub fn summary_json(summary: &Summary, sys: &System) -> Value {
     let a = sys.analysis();
@@ -284,6 +286,10 @@ pub fn summary_json(summary: &Summary, sys: &System) -> Value {
         "overturn_angle": a.overturn_angle.name(),
         "overturn_angle_rad": sys.overturn_angle(),
         "theta_cr_rad": sys.theta_cr(),
+        "alpha_rad": sys.alpha(),
+        "alpha_passed_first_s": summary.alpha.first_time_s,
+        "alpha_came_back": summary.alpha.came_back,
+        "max_theta_over_alpha": summary.alpha.max_theta_over_alpha,
         "gravity_m_s2": sys.gravity(),
         "dt_s": a.dt,
         "stats": {

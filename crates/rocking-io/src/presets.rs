@@ -29,7 +29,7 @@ column_capacity = 3.36e5    # P_cr [N], one column
 [analysis]
 gravity = 9.81              # g [m/s^2]
 # Defaults: kind = "flexible", law = "nonlinear", restitution = "momentum",
-# overturn_angle = "alpha", dt = 0.0025 s (use dt <= 2.5e-4 s for the flexible kind),
+# overturn_angle = "fall", dt = 0.0025 s (use dt <= 2.5e-4 s for the flexible kind),
 # damping = { sticking_horizontal = 0.0, sticking_vertical = 0.0, rocking_axial = 0.0 }.
 "#;
 
@@ -50,7 +50,7 @@ column_capacity = 3.36e5    # P_cr [N], one column
 [analysis]
 gravity = 9.81              # g [m/s^2]
 # Defaults: kind = "flexible", law = "nonlinear", restitution = "momentum",
-# overturn_angle = "alpha", dt = 0.0025 s (use dt <= 2.5e-4 s for the flexible kind),
+# overturn_angle = "fall", dt = 0.0025 s (use dt <= 2.5e-4 s for the flexible kind),
 # damping = { sticking_horizontal = 0.0, sticking_vertical = 0.0, rocking_axial = 0.0 }.
 "#;
 
@@ -68,7 +68,7 @@ column_stiffness = 8.4e8    # k = EA/R [N/m] of one column, as Table I lists it
 [analysis]
 gravity = 9.81              # g [m/s^2]
 # Defaults: kind = "flexible", law = "nonlinear", restitution = "momentum",
-# overturn_angle = "alpha", dt = 0.0025 s,
+# overturn_angle = "fall", dt = 0.0025 s,
 # damping = { sticking_horizontal = 0.0, sticking_vertical = 0.0, rocking_axial = 0.0 }.
 "#;
 

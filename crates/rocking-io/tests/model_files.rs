@@ -522,3 +522,26 @@ fn presets_are_the_library_samples() {
         );
     }
 }
+
+/// `overturn_angle`: "fall" is the default and may be written; the conservative criteria
+/// stay; anything else names the three choices.
+#[test]
+fn overturn_criteria() {
+    let block = "[structure]\ntype = \"block\"\nmass = 2.0\nhalf_width = 0.1\nhalf_height = 0.5\n";
+    let m = parse_model(block, "b.toml").unwrap();
+    assert_eq!(m.analysis.overturn_angle, OverturnAngle::Fall);
+    for (name, want) in [
+        ("fall", OverturnAngle::Fall),
+        ("alpha", OverturnAngle::Alpha),
+        ("theta-cr", OverturnAngle::ThetaCr),
+    ] {
+        let text = format!("{block}[analysis]\noverturn_angle = \"{name}\"\n");
+        assert_eq!(parse_model(&text, "b.toml").unwrap().analysis.overturn_angle, want);
+    }
+    let text = format!("{block}[analysis]\noverturn_angle = \"topple\"\n");
+    let err = parse_model(&text, "b.toml").unwrap_err().to_string();
+    assert!(
+        err.contains("\"fall\"") && err.contains("\"alpha\"") && err.starts_with("b.toml:7:"),
+        "{err}"
+    );
+}

@@ -41,7 +41,7 @@ proptest! {
     ) {
         let f = frame(b_over_h, w_over_p);
         let sys = System::new(&Structure::AFrame(f), &rigid(law, Restitution::Momentum, 0.0025)).unwrap();
-        let theta0 = ratio * sys.overturn_angle();
+        let theta0 = ratio * sys.alpha();
         let h = run(&sys, &Quiet, Initial::Free { theta0 }, 10.0);
         let e0 = sys.rocking_energy(theta0, 0.0);
         let mut last = e0;
@@ -60,7 +60,7 @@ proptest! {
     ) {
         let f = frame(b_over_h, 100.0);
         let sys = System::new(&Structure::AFrame(f), &rigid(Law::Nonlinear, Restitution::Value(1.0), 1e-3)).unwrap();
-        let theta0 = ratio * sys.overturn_angle();
+        let theta0 = ratio * sys.alpha();
         let h = run(&sys, &Quiet, Initial::Free { theta0 }, 5.0);
         let e0 = sys.rocking_energy(theta0, 0.0);
         let impacts = h.events.iter().filter(|e| e.kind == EventKind::Impact).count();
@@ -123,7 +123,7 @@ proptest! {
     ) {
         let f = frame(b_over_h, 100.0);
         let sys = System::new(&Structure::AFrame(f), &rigid(Law::Nonlinear, Restitution::Value(gamma), 0.0025)).unwrap();
-        let theta0 = ratio * sys.overturn_angle();
+        let theta0 = ratio * sys.alpha();
         let h = run(&sys, &Quiet, Initial::Free { theta0 }, 5.0);
         for e in h.events.iter().filter(|e| e.kind == EventKind::Impact) {
             if e.outcome == Phase::Rest {
@@ -143,7 +143,7 @@ proptest! {
         let f = samples::paper_model();
         let flex = System::new(&Structure::AFrame(f.clone()), &Analysis { law, ..Analysis::default() }).unwrap();
         let rig = System::new(&Structure::AFrame(f), &Analysis { kind: Kind::Rigid, law, ..Analysis::default() }).unwrap();
-        let theta0 = ratio * flex.overturn_angle();
+        let theta0 = ratio * flex.alpha();
         let a = run(&flex, &Quiet, Initial::Free { theta0 }, 40.0);
         let b = run(&rig, &Quiet, Initial::Free { theta0 }, 40.0);
         let t_stick = a.events.iter().find(|e| e.outcome == Phase::Stick).map(|e| e.t).unwrap_or(f64::INFINITY);

@@ -1,5 +1,6 @@
 //! Analyses: the shared simulation loop, why a run ended, what it found.
 
+pub mod alpha;
 mod bounds;
 pub mod compare;
 pub mod observer;
@@ -8,6 +9,7 @@ pub mod simulate;
 pub mod summary;
 pub mod sweep;
 
+pub use alpha::AlphaPassage;
 pub use compare::{compare, fixed_twin, reductions, Level, Reductions, Twin, TwinRun};
 pub use observer::{EventRecord, History, NoHistory, Observer};
 pub use outcome::Outcome;

@@ -3,6 +3,7 @@
 //! inside the step, apply the transition at the located time, integrate the rest of the
 //! step, go on. The output grid t_n = n·dt is kept. Nothing is allocated per step.
 
+use super::alpha::AlphaTracker;
 use super::bounds::Bounds;
 use super::observer::{EventRecord, Observer};
 use super::summary::{PeakTracker, Stats, Summary};
@@ -75,6 +76,7 @@ struct Run<'a, O: ?Sized> {
     stats: Stats,
     impacts: u64,
     uplifts: u64,
+    alpha: AlphaTracker,
 }
 
 impl<O: Observer + ?Sized> Run<'_, O> {
@@ -281,6 +283,192 @@ fn segment<R: Rhs, G: GroundMotion + ?Sized>(
     })
 }
 
+/// Where the loop is: the state, its accelerations q̈, the ground's ẍg \[m/s²\] and the time
+/// \[s\] there, and what the loop carries from step to step.
+struct Cursor {
+    st: State,
+    acc: [f64; 2],
+    ag: f64,
+    t: f64,
+    /// Just after a transition: event functions starting within 1e-9 of 0 count as ≤ 0.
+    fresh: bool,
+    /// The event functions at the start of a segment are those at the end of the last one.
+    cached_v0: Option<EventValues>,
+    rock_time: f64,
+    rest_since: Option<f64>,
+    /// ∫|ẍg|dt \[m/s\], for the energy bound.
+    impulse: f64,
+    /// The ground's next discontinuity \[s\].
+    next_jump: f64,
+    /// The time after which the ground is at rest for good \[s\].
+    quiet_from: f64,
+}
+
+impl<O: Observer + ?Sized> Run<'_, O> {
+    /// Integrates the grid step to `t_end`, where ẍg = `ag_end`, segment by segment: ends a
+    /// segment at each event (and applies it) and at each discontinuity of the ground.
+    /// Returns the outcome if the structure overturned.
+    #[inline(always)]
+    fn step<G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        ground: &G,
+        trig: &TrigCache,
+        (t_end, ag_end): (f64, f64),
+    ) -> Result<Option<Outcome>, SimError> {
+        let sys = self.sys;
+        let mut events_here = 0usize;
+        while c.t < t_end {
+            let end = if c.next_jump < t_end {
+                (c.next_jump, ground.accel(c.next_jump))
+            } else {
+                (t_end, ag_end)
+            };
+            // The segment integrator, compiled for the current phase's equations.
+            macro_rules! integrate {
+                ($rhs:expr) => {
+                    segment(
+                        sys,
+                        $rhs,
+                        ground,
+                        trig,
+                        (&c.st, &c.acc, c.ag, c.t),
+                        end,
+                        c.fresh,
+                        c.cached_v0.take(),
+                        &mut self.stats,
+                    )?
+                };
+            }
+            let seg = match c.st.phase {
+                Phase::Stick => integrate!(&sys.stick_rhs()),
+                Phase::Rock(side) => integrate!(&sys.rock_rhs(side)),
+                Phase::Rest | Phase::Overturned => integrate!(&Still),
+            };
+            if let Some((te, th)) = seg.extremum {
+                self.peaks.theta(th);
+                self.obs.extremum(te, th);
+            }
+            let t_seg = if seg.tau >= 1.0 {
+                end.0
+            } else {
+                c.t + seg.tau * (end.0 - c.t)
+            };
+            if let Phase::Rock(side) = c.st.phase {
+                c.rock_time += t_seg - c.t;
+                // A segment that ends in overturning is recorded at the located event.
+                if seg.event != Some(EventKind::Overturn) {
+                    self.alpha
+                        .segment(side.sigma(), (c.t, &c.st), (t_seg, &seg.point.0), seg.extremum);
+                }
+            }
+            let Some(kind) = seg.event else {
+                (c.st, c.acc, c.ag) = seg.point;
+                c.cached_v0 = seg.end_values;
+                c.t = end.0;
+                c.fresh = false;
+                if end.0 < t_end {
+                    self.cross_jump(c, ground);
+                }
+                continue;
+            };
+            let (before, acc_before, ag_ev) = seg.point;
+            events_here += 1;
+            if events_here > EVENT_LIMIT {
+                return Err(SimError::Chatter {
+                    t: t_end,
+                    phase: c.st.phase.name(),
+                    limit: EVENT_LIMIT,
+                });
+            }
+            let (after, acc_after) = self.transition(t_seg, ag_ev, kind, &before, &acc_before);
+            if after.phase == Phase::Overturned {
+                self.alpha.overturned(t_seg, sys.overturn_angle());
+                c.t = t_seg;
+                return Ok(Some(Outcome::Overturned { t: t_seg }));
+            }
+            let (after, acc_after) = self.uplift_at_rest(t_seg, ag_ev, after, acc_after);
+            if after.phase == Phase::Rest && c.st.phase != Phase::Rest {
+                c.rest_since = Some(t_seg);
+            }
+            (c.st, c.acc, c.ag, c.t) = (after, acc_after, ag_ev, t_seg);
+            c.fresh = true;
+        }
+        Ok(None)
+    }
+
+    /// At a discontinuity of the ground, reached at `c.t`: the value after it, the
+    /// accelerations with it, the next discontinuity; a rigid structure at rest uplifts at
+    /// once if the new ẍg exceeds a_up.
+    #[cold]
+    fn cross_jump<G: GroundMotion + ?Sized>(&mut self, c: &mut Cursor, ground: &G) {
+        let t = c.t;
+        // The next representable time after t ≥ 0 (f64::next_up is newer than the MSRV).
+        c.ag = ground.accel(f64::from_bits(t.to_bits() + 1));
+        c.acc = self.sys.accel(c.st.phase, c.ag, &c.st.q, &c.st.qd);
+        self.stats.rhs_evaluations += 1;
+        c.cached_v0 = None;
+        c.next_jump = ground.next_discontinuity(t);
+        let phase = c.st.phase;
+        (c.st, c.acc) = self.uplift_at_rest(t, c.ag, c.st, c.acc);
+        c.fresh = c.st.phase != phase;
+    }
+
+    /// At a grid time: the bounds, the `fall` criterion's energy test once the ground is at
+    /// rest for good, the output row, a discontinuity of the ground on the grid, and coming
+    /// to rest. Returns the outcome if the run ends here.
+    #[inline(always)]
+    fn at_grid<G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        ground: &G,
+        trig: &TrigCache,
+        bounds: &Bounds,
+    ) -> Result<Option<Outcome>, SimError> {
+        let sys = self.sys;
+        let t = c.t;
+        if !(c.st.q.iter().chain(c.st.qd.iter()).all(|x| x.is_finite())) {
+            return Err(SimError::NonFinite {
+                t,
+                phase: c.st.phase.name(),
+            });
+        }
+        bounds.check(sys, t, &c.st, c.impulse)?;
+        let quiet = t >= c.quiet_from;
+        if quiet && sys.fall && sys.falls_for_good(&c.st, trig) {
+            let st = c.st;
+            self.transition(t, c.ag, EventKind::Overturn, &st, &c.acc);
+            return Ok(Some(Outcome::Overturned { t }));
+        }
+        self.emit(t, c.ag, &c.st, &c.acc, trig);
+        if c.next_jump <= t {
+            self.cross_jump(c, ground);
+        }
+        if quiet {
+            let still = match c.st.phase {
+                Phase::Rest => true,
+                Phase::Stick => sys.sticking_is_still(&c.st),
+                _ => false,
+            };
+            if still {
+                let t_rest = c.rest_since.unwrap_or(t).max(c.quiet_from).min(t);
+                self.obs.event(&EventRecord {
+                    t: t_rest,
+                    kind: EventKind::Rest,
+                    theta_dot_before: 0.0,
+                    theta_dot_after: 0.0,
+                    outcome: Phase::Rest,
+                });
+                return Ok(Some(Outcome::AtRest { t: t_rest }));
+            }
+        }
+        if c.st.phase != Phase::Rest {
+            c.rest_since = None;
+        }
+        Ok(None)
+    }
+}
+
 /// Runs `sys` under `ground` from `initial` for `duration` \[s\] of simulated time (finite,
 /// ≥ 0), pushing the history to `observer`. Ends early when the structure overturns, or
 /// when it has come to rest with the ground at rest for good.
@@ -306,147 +494,58 @@ where
         stats: Stats::default(),
         impacts: 0,
         uplifts: 0,
+        alpha: AlphaTracker::new(sys.alpha()),
     };
-    let quiet_from = ground.end_time();
     let trig = TrigCache::default();
-    let mut st = initial_state(sys, initial)?;
+    let st = initial_state(sys, initial)?;
     let bounds = Bounds::new(sys, &st, sys.overturn_angle());
-    // ∫|ẍg|dt [m/s], for the energy bound.
-    let mut impulse = 0.0;
-    let mut t = 0.0;
-    let mut ag = ground.accel(0.0);
-    let mut acc = sys.accel(st.phase, ag, &st.q, &st.qd);
+    let ag = ground.accel(0.0);
+    let acc = sys.accel(st.phase, ag, &st.q, &st.qd);
     run.stats.rhs_evaluations += 1;
-    run.emit(t, ag, &st, &acc, &trig);
-    (st, acc) = run.uplift_at_rest(t, ag, st, acc);
-    let mut fresh = true;
-    // The event functions at the start of a segment are those at the end of the last one.
-    let mut cached_v0 = None;
-    let mut rock_time = 0.0;
-    let mut rest_since: Option<f64> = if st.phase == Phase::Rest { Some(0.0) } else { None };
+    run.emit(0.0, ag, &st, &acc, &trig);
+    let (st, acc) = run.uplift_at_rest(0.0, ag, st, acc);
+    let mut c = Cursor {
+        st,
+        acc,
+        ag,
+        t: 0.0,
+        fresh: true,
+        cached_v0: None,
+        rock_time: 0.0,
+        rest_since: (st.phase == Phase::Rest).then_some(0.0),
+        impulse: 0.0,
+        next_jump: ground.next_discontinuity(0.0),
+        quiet_from: ground.end_time(),
+    };
     let mut outcome = Outcome::EndOfExcitation;
     let n_steps = (duration / dt - 1e-9).ceil().max(0.0) as u64;
-
-    'steps: for n in 0..n_steps {
+    for n in 0..n_steps {
         let t_end = (n + 1) as f64 * dt;
         let ag_end = ground.accel(t_end);
-        impulse += ag.abs().max(ag_end.abs()) * dt;
-        let mut events_here = 0usize;
-        while t < t_end {
-            // The segment integrator, compiled for the current phase's equations.
-            macro_rules! integrate {
-                ($rhs:expr) => {
-                    segment(
-                        sys,
-                        $rhs,
-                        ground,
-                        &trig,
-                        (&st, &acc, ag, t),
-                        (t_end, ag_end),
-                        fresh,
-                        cached_v0.take(),
-                        &mut run.stats,
-                    )?
-                };
-            }
-            let seg = match st.phase {
-                Phase::Stick => integrate!(&sys.stick_rhs()),
-                Phase::Rock(side) => integrate!(&sys.rock_rhs(side)),
-                Phase::Rest | Phase::Overturned => integrate!(&Still),
-            };
-            if let Some((te, th)) = seg.extremum {
-                run.peaks.theta(th);
-                run.obs.extremum(te, th);
-            }
-            let t_seg = if seg.tau >= 1.0 {
-                t_end
-            } else {
-                t + seg.tau * (t_end - t)
-            };
-            if st.phase.is_rocking() {
-                rock_time += t_seg - t;
-            }
-            match seg.event {
-                None => {
-                    (st, acc, ag) = seg.point;
-                    cached_v0 = seg.end_values;
-                    t = t_end;
-                    fresh = false;
-                }
-                Some(kind) => {
-                    let (before, acc_before, ag_ev) = seg.point;
-                    events_here += 1;
-                    if events_here > EVENT_LIMIT {
-                        return Err(SimError::Chatter {
-                            t: t_end,
-                            phase: st.phase.name(),
-                            limit: EVENT_LIMIT,
-                        });
-                    }
-                    let (after, acc_after) = run.transition(t_seg, ag_ev, kind, &before, &acc_before);
-                    if after.phase == Phase::Overturned {
-                        outcome = Outcome::Overturned { t: t_seg };
-                        t = t_seg;
-                        break 'steps;
-                    }
-                    let (after, acc_after) = run.uplift_at_rest(t_seg, ag_ev, after, acc_after);
-                    if after.phase == Phase::Rest && st.phase != Phase::Rest {
-                        rest_since = Some(t_seg);
-                    }
-                    st = after;
-                    acc = acc_after;
-                    ag = ag_ev;
-                    t = t_seg;
-                    fresh = true;
-                }
-            }
+        c.impulse += c.ag.abs().max(ag_end.abs()) * dt;
+        if let Some(o) = run.step(&mut c, ground, &trig, (t_end, ag_end))? {
+            outcome = o;
+            break;
         }
         run.stats.steps += 1;
-        if !(st.q.iter().chain(st.qd.iter()).all(|x| x.is_finite())) {
-            return Err(SimError::NonFinite {
-                t,
-                phase: st.phase.name(),
-            });
-        }
-        bounds.check(sys, t, &st, impulse)?;
-        run.emit(t, ag, &st, &acc, &trig);
-
-        // Come to rest, with the ground at rest for good?
-        if t >= quiet_from {
-            let still = match st.phase {
-                Phase::Rest => true,
-                Phase::Stick => sys.sticking_is_still(&st),
-                _ => false,
-            };
-            if still {
-                let t_rest = rest_since.unwrap_or(t).max(quiet_from).min(t);
-                run.obs.event(&EventRecord {
-                    t: t_rest,
-                    kind: EventKind::Rest,
-                    theta_dot_before: 0.0,
-                    theta_dot_after: 0.0,
-                    outcome: Phase::Rest,
-                });
-                outcome = Outcome::AtRest { t: t_rest };
-                break 'steps;
-            }
-        }
-        if st.phase != Phase::Rest {
-            rest_since = None;
+        if let Some(o) = run.at_grid(&mut c, ground, &trig, &bounds)? {
+            outcome = o;
+            break;
         }
     }
-
-    let simulated = t;
+    let simulated = c.t;
+    let peaks = run.peaks.finish(sys);
     Ok(Summary {
         outcome,
         impacts: run.impacts,
         uplifts: run.uplifts,
-        peaks: run.peaks.finish(sys),
-        rocking_time_fraction: if simulated > 0.0 { rock_time / simulated } else { 0.0 },
+        peaks,
+        rocking_time_fraction: if simulated > 0.0 { c.rock_time / simulated } else { 0.0 },
         support_tension_flag: run.peaks.support_tension,
         restitution: sys.restitution(),
         simulated_time_s: simulated,
-        excitation_end_s: quiet_from,
+        excitation_end_s: c.quiet_from,
+        alpha: run.alpha.finish(peaks.theta_rad),
         stats: run.stats,
     })
 }

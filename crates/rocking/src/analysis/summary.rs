@@ -65,6 +65,8 @@ pub struct Summary {
     pub simulated_time_s: f64,
     /// Time at which the ground came to rest for good \[s\].
     pub excitation_end_s: f64,
+    /// Passages of |θ| beyond α: the first time, whether it came back, max |θ|/α.
+    pub alpha: super::AlphaPassage,
     /// Work counters.
     pub stats: Stats,
 }

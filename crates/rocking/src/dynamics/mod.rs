@@ -4,6 +4,7 @@
 //! equations need, once; every function of a state is then a pure function of
 //! (phase, state, ground acceleration).
 
+pub mod fall;
 pub mod phase;
 pub mod response;
 pub mod rocking;
@@ -34,10 +35,16 @@ pub struct System {
     pub(crate) axial: Option<Axial>,
     /// γ \[-\].
     pub(crate) gamma: f64,
-    /// Overturning angle θ_ov \[rad\].
+    /// Overturning angle θ_ov \[rad\]: α, θcr, or π/2 for the `fall` criterion.
     pub(crate) theta_ov: f64,
+    /// α \[rad\].
+    pub(crate) alpha: f64,
+    /// Whether the `fall` criterion is used (the energy test once the ground is at rest).
+    pub(crate) fall: bool,
     /// 1/θ_ov, 1/a_up, 1/u_c (0 for a rigid frame): the event functions' normalisations.
     pub(crate) inv_theta_ov: f64,
+    /// The impact function's normalisation: 1/θ_ov, or 1/α for the `fall` criterion.
+    pub(crate) inv_theta_impact: f64,
     pub(crate) inv_a_up: f64,
     pub(crate) inv_u_c: f64,
     /// Uplift acceleration of the rigid model from rest [m/s²]: g tan α, or g α (Housner).
@@ -179,9 +186,11 @@ impl System {
         let theta_cr = structure.theta_cr();
         let alpha = structure.alpha();
         let theta_ov = match analysis.overturn_angle {
+            OverturnAngle::Fall => std::f64::consts::FRAC_PI_2,
             OverturnAngle::Alpha => alpha,
             OverturnAngle::ThetaCr => theta_cr,
         };
+        let fall = analysis.overturn_angle == OverturnAngle::Fall;
         let (m_b, m_yc, m_rcm, i_o, l_ref, phi0, h_ref, b, om_cr) = match structure {
             Structure::AFrame(f) => {
                 let gg = f.gravity;
@@ -237,7 +246,10 @@ impl System {
             axial: None,
             gamma,
             theta_ov,
+            alpha,
+            fall,
             inv_theta_ov: 1.0 / theta_ov,
+            inv_theta_impact: 1.0 / if fall { alpha } else { theta_ov },
             inv_a_up: 1.0 / a_up_rigid,
             inv_u_c: 0.0,
             a_up_rigid,
@@ -324,9 +336,14 @@ impl System {
     pub fn restitution(&self) -> f64 {
         self.gamma
     }
-    /// The overturning angle θ_ov \[rad\].
+    /// The overturning angle θ_ov \[rad\]: the |θ| at which the overturn event fires (α,
+    /// θcr, or π/2 for the `fall` criterion).
     pub fn overturn_angle(&self) -> f64 {
         self.theta_ov
+    }
+    /// α \[rad\], the angle at which the centre of mass is over the pivot.
+    pub fn alpha(&self) -> f64 {
+        self.alpha
     }
     /// The normalising angle θcr \[rad\].
     pub fn theta_cr(&self) -> f64 {

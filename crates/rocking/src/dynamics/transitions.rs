@@ -7,8 +7,8 @@
 //! | stick | `uplift+` | (d_L − u_c)/u_c, d_L = u1 s + u2 c | rock+ |
 //! | stick | `uplift-` | (d_R − u_c)/u_c, d_R = −u1 s + u2 c | rock- |
 //! | rest | `uplift+` / `uplift-` | (∓ẍg − a_up)/a_up | rock± |
-//! | rock± | `impact` | −σθ/θ_ov | stick, rest or rock∓ |
-//! | rock± | `overturn` | (σθ − θ_ov)/θ_ov | overturned |
+//! | rock± | `impact` | −σθ/θ_ov (−σθ/α for `fall`) | stick, rest or rock∓ |
+//! | rock± | `overturn` | (σθ − θ_ov)/θ_ov, θ_ov = α, θcr or π/2 (`fall`) | overturned |
 //!
 //! The θ extremum (σθ̇ changing sign) is located the same way but only recorded.
 
@@ -75,10 +75,10 @@ impl System {
                 ]
             }
             Phase::Rock(side) => {
-                let s = side.sigma() * self.inv_theta_ov;
+                let (si, s) = (side.sigma() * self.inv_theta_impact, side.sigma() * self.inv_theta_ov);
                 let (th, thd) = (state.q[0], state.qd[0]);
                 [
-                    Some((EventKind::Impact, -s * th, -s * thd)),
+                    Some((EventKind::Impact, -si * th, -si * thd)),
                     Some((EventKind::Overturn, s * th - 1.0, s * thd)),
                 ]
             }

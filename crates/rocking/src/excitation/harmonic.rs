@@ -58,4 +58,8 @@ impl GroundMotion for Harmonic {
     fn end_time(&self) -> f64 {
         self.duration
     }
+    /// The cut-off at `duration` (a jump of ẍg, or of its slope where the sine is 0 there).
+    fn next_discontinuity(&self, t: f64) -> f64 {
+        super::stop_after(t, self.duration)
+    }
 }

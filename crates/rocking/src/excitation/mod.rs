@@ -19,6 +19,23 @@ pub trait GroundMotion {
     /// The time \[s\] after which the ground is at rest for good (ẍg ≡ 0); 0 for no motion,
     /// `f64::INFINITY` if it never ends.
     fn end_time(&self) -> f64;
+    /// The first known discontinuity of ẍg, or of its slope where the motion is otherwise
+    /// smooth, strictly after `t` \[s\]: `f64::INFINITY` if there is none. The simulation
+    /// loop ends a step there and starts the next from it (the output grid is kept), so
+    /// that RKN4 keeps its order across the jump. At a discontinuity `accel` gives the
+    /// value before it; the value after is `accel` at the next representable time.
+    fn next_discontinuity(&self, _t: f64) -> f64 {
+        f64::INFINITY
+    }
+}
+
+/// `end` if `t < end`, else `f64::INFINITY`: the discontinuity of a motion that stops at `end`.
+pub(crate) fn stop_after(t: f64, end: f64) -> f64 {
+    if t < end {
+        end
+    } else {
+        f64::INFINITY
+    }
 }
 
 impl<T: GroundMotion + ?Sized> GroundMotion for &T {
@@ -28,6 +45,9 @@ impl<T: GroundMotion + ?Sized> GroundMotion for &T {
     fn end_time(&self) -> f64 {
         (**self).end_time()
     }
+    fn next_discontinuity(&self, t: f64) -> f64 {
+        (**self).next_discontinuity(t)
+    }
 }
 
 impl<T: GroundMotion + ?Sized> GroundMotion for Box<T> {
@@ -36,6 +56,9 @@ impl<T: GroundMotion + ?Sized> GroundMotion for Box<T> {
     }
     fn end_time(&self) -> f64 {
         (**self).end_time()
+    }
+    fn next_discontinuity(&self, t: f64) -> f64 {
+        (**self).next_discontinuity(t)
     }
 }
 
@@ -78,6 +101,9 @@ impl<F: Fn(f64) -> f64> GroundMotion for FnMotion<F> {
     fn end_time(&self) -> f64 {
         self.end
     }
+    fn next_discontinuity(&self, t: f64) -> f64 {
+        stop_after(t, self.end)
+    }
 }
 
 /// A mirrored ground motion, −ẍg(t).
@@ -90,5 +116,8 @@ impl<G: GroundMotion> GroundMotion for Mirrored<G> {
     }
     fn end_time(&self) -> f64 {
         self.0.end_time()
+    }
+    fn next_discontinuity(&self, t: f64) -> f64 {
+        self.0.next_discontinuity(t)
     }
 }

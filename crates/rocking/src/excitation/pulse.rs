@@ -67,6 +67,14 @@ impl GroundMotion for Pulse {
             PulseShape::Ricker => 4.0 * self.period,
         }
     }
+    /// The end of a one-sine (a jump of the slope) or one-cosine pulse (a jump from A to 0);
+    /// the Ricker pulse is smooth to 1e-15 A.
+    fn next_discontinuity(&self, t: f64) -> f64 {
+        match self.shape {
+            PulseShape::Sine | PulseShape::Cosine => super::stop_after(t, self.period),
+            PulseShape::Ricker => f64::INFINITY,
+        }
+    }
 }
 
 #[cfg(test)]

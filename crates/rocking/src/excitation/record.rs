@@ -106,6 +106,12 @@ impl GroundMotion for Record {
     fn end_time(&self) -> f64 {
         (self.values.len() - 1) as f64 * self.dt()
     }
+    /// The last sample, after which the ground is at rest: a jump when its value is not
+    /// zero, a jump of the slope otherwise (the kinks at the other samples are the
+    /// interpolation's own and are not counted).
+    fn next_discontinuity(&self, t: f64) -> f64 {
+        super::stop_after(t, self.end_time())
+    }
 }
 
 #[cfg(test)]

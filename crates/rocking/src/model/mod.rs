@@ -116,13 +116,19 @@ impl Law {
     }
 }
 
-/// The rotation at which the structure is taken to overturn.
+/// When the structure is taken to have overturned.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum OverturnAngle {
-    /// α: the centre of mass is over the pivot (default; the nonlinear restoring moment vanishes).
+    /// As the rocking literature defines it (Zhang & Makris 2001; default): the motion goes
+    /// on past α with the same equations. Overturned when |θ| reaches π/2, or when the
+    /// ground is at rest for good and the exact energy test of the free rotation says it
+    /// falls (moving outward with energy at or above the potential at α, or beyond α without
+    /// the energy to come back).
     #[default]
+    Fall,
+    /// α: overturned the moment the centre of mass is over the pivot (conservative).
     Alpha,
-    /// The paper's θcr = atan(b/h).
+    /// The paper's θcr = atan(b/h) (conservative).
     ThetaCr,
 }
 
@@ -130,6 +136,7 @@ impl OverturnAngle {
     /// The name used in files and on the command line.
     pub fn name(self) -> &'static str {
         match self {
+            OverturnAngle::Fall => "fall",
             OverturnAngle::Alpha => "alpha",
             OverturnAngle::ThetaCr => "theta-cr",
         }
@@ -173,7 +180,7 @@ pub struct Analysis {
     pub law: Law,
     /// Coefficient of restitution (default `momentum`).
     pub restitution: Restitution,
-    /// Overturning angle (default `alpha`).
+    /// Overturning criterion (default `fall`).
     pub overturn_angle: OverturnAngle,
     /// Time step dt \[s\], finite, > 0; default 0.0025 (the paper's).
     pub dt: f64,
@@ -187,7 +194,7 @@ impl Default for Analysis {
             kind: Kind::Flexible,
             law: Law::Nonlinear,
             restitution: Restitution::Momentum,
-            overturn_angle: OverturnAngle::Alpha,
+            overturn_angle: OverturnAngle::Fall,
             dt: 0.0025,
             damping: Damping::default(),
         }
