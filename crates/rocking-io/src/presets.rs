@@ -29,7 +29,7 @@ column_capacity = 3.36e5    # P_cr [N], one column
 [analysis]
 gravity = 9.81              # g [m/s^2]
 # Defaults: kind = "flexible", law = "nonlinear", restitution = "momentum",
-# overturn_angle = "alpha",
+# overturn_angle = "fall",
 # damping = { sticking_horizontal = 0.0, sticking_vertical = 0.0, rocking_axial = 0.0 }.
 # No dt: each run chooses one from the model's fastest mode and the excitation, so that
 # its peaks change by less than 0.5 % when dt is halved, and prints it. A dt given here
@@ -53,7 +53,7 @@ column_capacity = 3.36e5    # P_cr [N], one column
 [analysis]
 gravity = 9.81              # g [m/s^2]
 # Defaults: kind = "flexible", law = "nonlinear", restitution = "momentum",
-# overturn_angle = "alpha",
+# overturn_angle = "fall",
 # damping = { sticking_horizontal = 0.0, sticking_vertical = 0.0, rocking_axial = 0.0 }.
 # No dt: each run chooses one from the model's fastest mode and the excitation, so that
 # its peaks change by less than 0.5 % when dt is halved, and prints it. A dt given here
@@ -74,7 +74,7 @@ column_stiffness = 8.4e8    # k = EA/R [N/m] of one column, as Table I lists it
 [analysis]
 gravity = 9.81              # g [m/s^2]
 # Defaults: kind = "flexible", law = "nonlinear", restitution = "momentum",
-# overturn_angle = "alpha",
+# overturn_angle = "fall",
 # damping = { sticking_horizontal = 0.0, sticking_vertical = 0.0, rocking_axial = 0.0 }.
 # No dt: each run chooses one from the model's fastest mode and the excitation, so that
 # its peaks change by less than 0.5 % when dt is halved, and prints it. A dt given here

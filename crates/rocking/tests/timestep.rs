@@ -121,7 +121,7 @@ fn play(sys: &System, m: Motion) -> Option<(Box<dyn GroundMotion>, Initial, f64,
             if sys.analysis().kind == Kind::Fixed {
                 return None;
             }
-            let theta0 = ratio * sys.overturn_angle();
+            let theta0 = ratio * sys.alpha();
             (Box::new(Quiet), Initial::Free { theta0 }, 5.0, ExcitationScales::none())
         }
     })

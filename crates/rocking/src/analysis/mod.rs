@@ -1,5 +1,7 @@
 //! Analyses: the shared simulation loop, why a run ended, what it found.
 
+pub mod alpha;
+mod bounds;
 pub mod compare;
 pub mod convergence;
 pub mod decimate;
@@ -10,6 +12,7 @@ pub mod summary;
 pub mod sweep;
 pub mod timestep;
 
+pub use alpha::AlphaPassage;
 pub use compare::{compare, fixed_twin, reductions, Level, Reductions, Twin, TwinRun};
 pub use decimate::EveryNth;
 pub use observer::{EventRecord, History, NoHistory, Observer};
