@@ -8,3 +8,6 @@ pub mod model_file;
 pub mod output;
 pub mod presets;
 pub mod records;
+pub mod sweep_model;
+pub mod sweep_results;
+pub mod sweep_spec;

@@ -85,7 +85,7 @@ pub fn peaks_json(p: &Peaks) -> Value {
 
 /// Shortest round-trip digits; in exponent form (`-9.66e-8`) for magnitudes below 1e-4 or
 /// from 1e15 up, where the plain form would spell out many zeros.
-fn push_f64(line: &mut String, x: f64) {
+pub(crate) fn push_f64(line: &mut String, x: f64) {
     let a = x.abs();
     if a != 0.0 && !(1e-4..1e15).contains(&a) {
         let _ = write!(line, "{x:e}");

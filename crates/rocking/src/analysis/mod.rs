@@ -1,6 +1,7 @@
 //! Analyses: the shared simulation loop, why a run ended, what it found.
 
 pub mod compare;
+pub mod grid;
 pub mod observer;
 pub mod outcome;
 pub mod simulate;
@@ -8,8 +9,9 @@ pub mod summary;
 pub mod sweep;
 
 pub use compare::{compare, fixed_twin, reductions, Level, Reductions, Twin, TwinRun};
+pub use grid::{Grid, Shard};
 pub use observer::{EventRecord, History, NoHistory, Observer};
 pub use outcome::Outcome;
 pub use simulate::{simulate, Initial};
 pub use summary::{Peaks, Stats, Summary};
-pub use sweep::sweep;
+pub use sweep::{sweep, sweep_in_order};

@@ -1,0 +1,1002 @@
+//! Sweep specifications: a grid of analyses in TOML (`rocking sweep SPEC.toml`).
+//!
+//! ```toml
+//! [model]
+//! preset = "paper-model"          # or file = "pier.toml" (relative to the spec)
+//! kinds = ["flexible", "fixed"]   # optional; default: the model's own kind
+//!
+//! [vary]                          # optional; any numeric [structure] or [analysis] key
+//! half_width = [0.16, 0.20, 0.24]
+//! height = { from = 1.5, to = 3.0, count = 4 }
+//!
+//! [[motion]]
+//! records = ["elCentro.AT2"]      # relative to the spec; or records_dir = "suite/"
+//! time_scale = 0.125              # optional, default 1
+//! pga = { from = 0.05, to = 0.5, count = 10 }   # [g]; or scale = [...]; neither: as recorded
+//! tail = 5                        # optional, free vibration after the motion [s], default 5
+//!
+//! [[motion]]
+//! pulse = "sine"                  # sine | cosine | ricker, or a list of them
+//! amplitude = [0.1, 0.2]          # [g]
+//! period = { from = 0.2, to = 1.0, count = 5 }  # [s]
+//!
+//! [[motion]]
+//! harmonic = { amplitude = [0.2], frequency = [3.0, 5.5], duration = 10 }  # g, Hz, s
+//!
+//! [[motion]]
+//! synthetic = { seeds = { from = 1, to = 100 }, pga = [0.3], duration = 20 }  # -, g, s
+//! ```
+//!
+//! A list is an array of numbers, one number, or `{ from, to, count }` (count values
+//! evenly spaced from `from` to `to`, both included); seeds are whole numbers, a list or
+//! `{ from, to }` (every seed from `from` to `to`, both included).
+//!
+//! # Case order
+//!
+//! Cases are numbered from 0: the motion blocks in file order; inside a block, the
+//! product of its motion lists (records then `pga`/`scale`; pulse shapes, amplitudes,
+//! periods; harmonic amplitudes, frequencies; seeds, PGAs), then the `[vary]` keys in
+//! file order, then the kinds, the last of these varying fastest (nested loops in that
+//! order, see [`rocking::analysis::Grid`]).
+//!
+//! # Errors
+//!
+//! One line, `FILE:LINE: message`, naming the key, the value and what was expected.
+
+use std::path::{Path, PathBuf};
+
+use crate::records::{Format, Units};
+use rocking::analysis::Grid;
+use rocking::excitation::PulseShape;
+use rocking::model::Kind;
+use toml_edit::{ImDocument, Item, TableLike, Value};
+
+/// What is wrong with a sweep specification: `FILE:LINE: message`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct SpecError(pub String);
+
+/// Where the model comes from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ModelSource {
+    /// A built-in preset, by name.
+    Preset(String),
+    /// A model file: the path as written, and resolved against the spec's folder.
+    File {
+        /// As written in the spec.
+        written: String,
+        /// Resolved.
+        path: PathBuf,
+    },
+}
+
+/// One `[vary]` key: a numeric key of the model file and its values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vary {
+    /// The key as written (`half_width`, `dt`, `damping.rocking_axial`).
+    pub key: String,
+    /// Its line in the spec.
+    pub line: usize,
+    /// The values, in order.
+    pub values: Vec<f64>,
+}
+
+/// A record file of a motion block.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RecordFile {
+    /// The name shown in `results.csv` (as written, or the file's name in `records_dir`).
+    pub name: String,
+    /// The path, resolved against the spec's folder.
+    pub path: PathBuf,
+}
+
+/// How a record is scaled.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Level {
+    /// To each peak ground acceleration \[g\].
+    Pga(Vec<f64>),
+    /// By each factor \[-\].
+    Scale(Vec<f64>),
+    /// As recorded.
+    AsRecorded,
+}
+
+impl Level {
+    fn len(&self) -> usize {
+        match self {
+            Level::Pga(v) | Level::Scale(v) => v.len(),
+            Level::AsRecorded => 1,
+        }
+    }
+}
+
+/// The motions of one `[[motion]]` block.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Motions {
+    /// Recorded accelerograms.
+    Records {
+        /// The files (empty until a `records_dir` is listed by the caller).
+        files: Vec<RecordFile>,
+        /// `records_dir`, resolved, when the files are every record in a folder.
+        dir: Option<PathBuf>,
+        /// Every time multiplied by this \[-\], > 0.
+        time_scale: f64,
+        /// The scaling.
+        level: Level,
+        /// The records' format (default: detected).
+        format: Option<Format>,
+        /// The records' units when a file does not state them.
+        units: Option<Units>,
+    },
+    /// Single pulses.
+    Pulse {
+        /// Shapes.
+        shapes: Vec<PulseShape>,
+        /// Amplitudes \[g\], ≥ 0.
+        amplitude_g: Vec<f64>,
+        /// Periods \[s\], > 0.
+        period_s: Vec<f64>,
+    },
+    /// Harmonic ground accelerations A·g·sin(2πft).
+    Harmonic {
+        /// Amplitudes \[g\], ≥ 0.
+        amplitude_g: Vec<f64>,
+        /// Frequencies \[Hz\], > 0.
+        frequency_hz: Vec<f64>,
+        /// Duration \[s\], > 0.
+        duration_s: f64,
+    },
+    /// Clough-Penzien synthetic motions.
+    Synthetic {
+        /// Seeds.
+        seeds: Vec<u64>,
+        /// PGAs \[g\], > 0.
+        pga_g: Vec<f64>,
+        /// Duration \[s\], > 0.
+        duration_s: f64,
+    },
+}
+
+/// One `[[motion]]` block.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionBlock {
+    /// Its line in the spec.
+    pub line: usize,
+    /// The motions.
+    pub motions: Motions,
+    /// Free vibration after each motion \[s\], ≥ 0; default 5.
+    pub tail_s: f64,
+}
+
+impl MotionBlock {
+    /// The lengths of the block's motion lists, in case order.
+    fn axes(&self) -> Vec<usize> {
+        match &self.motions {
+            Motions::Records { files, level, .. } => vec![files.len(), level.len()],
+            Motions::Pulse {
+                shapes,
+                amplitude_g,
+                period_s,
+            } => vec![shapes.len(), amplitude_g.len(), period_s.len()],
+            Motions::Harmonic {
+                amplitude_g,
+                frequency_hz,
+                ..
+            } => vec![amplitude_g.len(), frequency_hz.len()],
+            Motions::Synthetic { seeds, pga_g, .. } => vec![seeds.len(), pga_g.len()],
+        }
+    }
+
+    /// The motion of digits `d` (one per motion axis).
+    fn motion(&self, d: &[usize]) -> CaseMotion {
+        match &self.motions {
+            Motions::Records { level, .. } => CaseMotion::Record {
+                file: d[0],
+                pga_g: match level {
+                    Level::Pga(v) => Some(v[d[1]]),
+                    _ => None,
+                },
+                scale: match level {
+                    Level::Scale(v) => Some(v[d[1]]),
+                    _ => None,
+                },
+            },
+            Motions::Pulse {
+                shapes,
+                amplitude_g,
+                period_s,
+            } => CaseMotion::Pulse {
+                shape: shapes[d[0]],
+                amplitude_g: amplitude_g[d[1]],
+                period_s: period_s[d[2]],
+            },
+            Motions::Harmonic {
+                amplitude_g,
+                frequency_hz,
+                duration_s,
+            } => CaseMotion::Harmonic {
+                amplitude_g: amplitude_g[d[0]],
+                frequency_hz: frequency_hz[d[1]],
+                duration_s: *duration_s,
+            },
+            Motions::Synthetic {
+                seeds,
+                pga_g,
+                duration_s,
+            } => CaseMotion::Synthetic {
+                seed: seeds[d[0]],
+                pga_g: pga_g[d[1]],
+                duration_s: *duration_s,
+            },
+        }
+    }
+}
+
+/// The motion of one case.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CaseMotion {
+    /// Record number `file` of its block, scaled to `pga_g` \[g\] or by `scale`.
+    Record {
+        /// Index into the block's files.
+        file: usize,
+        /// Target PGA \[g\].
+        pga_g: Option<f64>,
+        /// Scale factor \[-\].
+        scale: Option<f64>,
+    },
+    /// A pulse.
+    Pulse {
+        /// Shape.
+        shape: PulseShape,
+        /// Amplitude \[g\].
+        amplitude_g: f64,
+        /// Period \[s\].
+        period_s: f64,
+    },
+    /// A harmonic motion.
+    Harmonic {
+        /// Amplitude \[g\].
+        amplitude_g: f64,
+        /// Frequency \[Hz\].
+        frequency_hz: f64,
+        /// Duration \[s\].
+        duration_s: f64,
+    },
+    /// A synthetic motion.
+    Synthetic {
+        /// Seed.
+        seed: u64,
+        /// PGA \[g\].
+        pga_g: f64,
+        /// Duration \[s\].
+        duration_s: f64,
+    },
+}
+
+/// One case of a sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// Its number, from 0.
+    pub number: usize,
+    /// Its motion block.
+    pub block: usize,
+    /// Its motion.
+    pub motion: CaseMotion,
+    /// The value of each `[vary]` key, in file order.
+    pub vary: Vec<f64>,
+    /// The model variant: (combination of `[vary]` values) · kinds + kind, an index into
+    /// [`SweepSpec::variants`].
+    pub variant: usize,
+    /// Its kind.
+    pub kind: Kind,
+}
+
+/// A parsed sweep specification.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepSpec {
+    /// The spec's name in messages.
+    pub source: String,
+    /// The spec's text as read.
+    pub text: String,
+    /// The model.
+    pub model: ModelSource,
+    /// The kinds; empty: the model's own (the caller fills it in).
+    pub kinds: Vec<Kind>,
+    /// The `[vary]` keys in file order.
+    pub vary: Vec<Vary>,
+    /// The motion blocks in file order.
+    pub motions: Vec<MotionBlock>,
+}
+
+/// The name of a pulse shape: `sine`, `cosine`, `ricker`.
+pub fn pulse_name(shape: PulseShape) -> &'static str {
+    match shape {
+        PulseShape::Sine => "sine",
+        PulseShape::Cosine => "cosine",
+        PulseShape::Ricker => "ricker",
+    }
+}
+
+impl SweepSpec {
+    fn block_grid(&self, b: &MotionBlock) -> Grid {
+        let mut axes = b.axes();
+        axes.extend(self.vary.iter().map(|v| v.values.len()));
+        axes.push(self.kinds.len().max(1));
+        Grid::new(axes).expect("every list has a value")
+    }
+
+    /// The number of cases.
+    pub fn count(&self) -> usize {
+        self.motions.iter().map(|b| self.block_grid(b).count()).sum()
+    }
+
+    /// The model variants: every combination of `[vary]` values (the last key fastest),
+    /// each with every kind; `variants()[case.variant]`.
+    pub fn variants(&self) -> Vec<(Vec<f64>, Kind)> {
+        let grid = Grid::new(self.vary.iter().map(|v| v.values.len()).collect()).expect("non-empty lists");
+        let mut out = Vec::new();
+        for i in 0..grid.count() {
+            let values: Vec<f64> = grid
+                .digits(i)
+                .iter()
+                .zip(&self.vary)
+                .map(|(&d, v)| v.values[d])
+                .collect();
+            for &k in &self.kinds {
+                out.push((values.clone(), k));
+            }
+        }
+        out
+    }
+
+    /// Case number `n` (< `count()`).
+    pub fn case(&self, n: usize) -> Case {
+        let mut rest = n;
+        for (bi, b) in self.motions.iter().enumerate() {
+            let grid = self.block_grid(b);
+            if rest >= grid.count() {
+                rest -= grid.count();
+                continue;
+            }
+            let d = grid.digits(rest);
+            let m = b.axes().len();
+            let nv = self.vary.len();
+            let vary: Vec<f64> = self.vary.iter().zip(&d[m..m + nv]).map(|(v, &i)| v.values[i]).collect();
+            let combo = d[m..m + nv]
+                .iter()
+                .zip(&self.vary)
+                .fold(0, |acc, (&i, v)| acc * v.values.len() + i);
+            let k = d[m + nv];
+            return Case {
+                number: n,
+                block: bi,
+                motion: b.motion(&d[..m]),
+                vary,
+                variant: combo * self.kinds.len() + k,
+                kind: self.kinds[k],
+            };
+        }
+        panic!("case {n} of a sweep of {} cases", self.count())
+    }
+}
+
+/// Parses the sweep spec `text`; `source` names it in messages, `base` is the folder that
+/// relative paths in it are relative to.
+pub fn parse_spec(text: &str, source: &str, base: &Path) -> Result<SweepSpec, SpecError> {
+    let doc = ImDocument::parse(text).map_err(|e| {
+        let line = e.span().map_or(1, |s| line_of(text, s.start));
+        SpecError(format!(
+            "{source}:{line}: TOML syntax error: {}",
+            e.message().trim().replace('\n', "; ")
+        ))
+    })?;
+    let p = P { text, source, base };
+    p.spec(doc.as_table())
+}
+
+/// 1-based line of the byte offset `pos` in `text`.
+fn line_of(text: &str, pos: usize) -> usize {
+    let pos = pos.min(text.len());
+    text.as_bytes()[..pos].iter().filter(|&&c| c == b'\n').count() + 1
+}
+
+/// The parser: the text, for lines and messages.
+struct P<'a> {
+    text: &'a str,
+    source: &'a str,
+    base: &'a Path,
+}
+
+/// A key of a table: its name with its table, its line, its item.
+struct Key<'a> {
+    full: String,
+    line: usize,
+    item: &'a Item,
+}
+
+const KINDS: [&str; 3] = ["flexible", "rigid", "fixed"];
+const SHAPES: [&str; 3] = ["sine", "cosine", "ricker"];
+
+impl<'a> P<'a> {
+    fn err(&self, line: usize, msg: String) -> SpecError {
+        SpecError(format!("{}:{line}: {msg}", self.source))
+    }
+
+    fn keys(&self, prefix: &str, t: &'a dyn TableLike, line: usize) -> Vec<Key<'a>> {
+        t.iter()
+            .map(|(name, item)| {
+                let span = t
+                    .get_key_value(name)
+                    .and_then(|(k, _)| k.span())
+                    .or_else(|| item.span());
+                Key {
+                    full: format!("{prefix}{name}"),
+                    line: span.map_or(line, |s| line_of(self.text, s.start)),
+                    item,
+                }
+            })
+            .collect()
+    }
+
+    fn shown(&self, k: &Key) -> String {
+        match k.item.as_value().and_then(Value::span) {
+            Some(s) => format!("{} = {}", k.full, self.text[s].trim()),
+            None => k.full.clone(),
+        }
+    }
+
+    fn expected(&self, k: &Key, what: &str) -> SpecError {
+        self.err(k.line, format!("{}: expected {what}", self.shown(k)))
+    }
+
+    fn unknown(&self, k: &Key, allowed: &[&str]) -> SpecError {
+        self.err(
+            k.line,
+            format!("unknown key `{}` (expected one of: {})", k.full, allowed.join(", ")),
+        )
+    }
+
+    fn table(&self, k: &Key<'a>) -> Result<&'a dyn TableLike, SpecError> {
+        k.item.as_table_like().ok_or_else(|| self.expected(k, "a table"))
+    }
+
+    fn string(&self, k: &Key<'a>) -> Result<&'a str, SpecError> {
+        k.item.as_str().ok_or_else(|| self.expected(k, "a string"))
+    }
+
+    fn number(&self, k: &Key, what: &str) -> Result<f64, SpecError> {
+        let x = match k.item.as_value() {
+            Some(Value::Float(f)) => *f.value(),
+            Some(Value::Integer(i)) => *i.value() as f64,
+            _ => return Err(self.expected(k, what)),
+        };
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(self.expected(k, what))
+        }
+    }
+
+    fn spec(&self, root: &'a dyn TableLike) -> Result<SweepSpec, SpecError> {
+        let mut model = None;
+        let mut kinds = Vec::new();
+        let mut vary = Vec::new();
+        let mut motions = Vec::new();
+        for k in self.keys("", root, 1) {
+            match k.full.as_str() {
+                "model" => (model, kinds) = self.model(&k)?,
+                "vary" => vary = self.vary(&k)?,
+                "motion" => motions = self.motions(&k)?,
+                _ => return Err(self.unknown(&k, &["model", "vary", "motion"])),
+            }
+        }
+        let model = model.ok_or_else(|| {
+            self.err(
+                1,
+                "missing table [model] (preset = \"NAME\" or file = \"pier.toml\")".into(),
+            )
+        })?;
+        if motions.is_empty() {
+            return Err(self.err(1, "missing [[motion]]: a sweep needs at least one motion block".into()));
+        }
+        Ok(SweepSpec {
+            source: self.source.to_string(),
+            text: self.text.to_string(),
+            model,
+            kinds,
+            vary,
+            motions,
+        })
+    }
+
+    fn model(&self, k: &Key<'a>) -> Result<(Option<ModelSource>, Vec<Kind>), SpecError> {
+        let t = self.table(k)?;
+        let mut source = None;
+        let mut kinds = Vec::new();
+        for e in self.keys("model.", t, k.line) {
+            let s = match e.full.as_str() {
+                "model.preset" => ModelSource::Preset(self.string(&e)?.to_string()),
+                "model.file" => {
+                    let written = self.string(&e)?.to_string();
+                    let path = self.base.join(&written);
+                    ModelSource::File { written, path }
+                }
+                "model.kinds" => {
+                    kinds = self.kinds(&e)?;
+                    continue;
+                }
+                _ => return Err(self.unknown(&e, &["preset", "file", "kinds"])),
+            };
+            if source.replace(s).is_some() {
+                return Err(self.err(e.line, "[model]: give either preset or file, not both".into()));
+            }
+        }
+        if source.is_none() {
+            return Err(self.err(
+                k.line,
+                "[model]: missing preset = \"NAME\" or file = \"pier.toml\"".into(),
+            ));
+        }
+        Ok((source, kinds))
+    }
+
+    fn kinds(&self, k: &Key) -> Result<Vec<Kind>, SpecError> {
+        let names = self.strings(k, &KINDS)?;
+        Ok(names
+            .iter()
+            .map(|n| match *n {
+                "flexible" => Kind::Flexible,
+                "rigid" => Kind::Rigid,
+                _ => Kind::Fixed,
+            })
+            .collect())
+    }
+
+    /// A string of `choices` or a non-empty array of them, without repeats.
+    fn strings(&self, k: &Key, choices: &[&'static str]) -> Result<Vec<&'static str>, SpecError> {
+        let what = format!("one of {} or an array of them", choices.join(", "));
+        let items: Vec<&Value> = match k.item.as_value() {
+            Some(Value::Array(a)) => a.iter().collect(),
+            Some(v @ Value::String(_)) => vec![v],
+            _ => return Err(self.expected(k, &what)),
+        };
+        let mut out: Vec<&'static str> = Vec::new();
+        for v in items {
+            let c = v
+                .as_str()
+                .and_then(|s| choices.iter().find(|c| **c == s))
+                .ok_or_else(|| self.expected(k, &what))?;
+            if out.contains(c) {
+                return Err(self.err(k.line, format!("{}: `{c}` is given twice", self.shown(k))));
+            }
+            out.push(c);
+        }
+        if out.is_empty() {
+            return Err(self.expected(k, &what));
+        }
+        Ok(out)
+    }
+
+    fn vary(&self, k: &Key<'a>) -> Result<Vec<Vary>, SpecError> {
+        let mut out = Vec::new();
+        self.vary_keys("", self.table(k)?, k.line, &mut out)?;
+        Ok(out)
+    }
+
+    /// The keys of `[vary]`, dotted ones (`damping.rocking_axial`) with their tables.
+    fn vary_keys(&self, prefix: &str, t: &'a dyn TableLike, line: usize, out: &mut Vec<Vary>) -> Result<(), SpecError> {
+        for e in self.keys(prefix, t, line) {
+            match e.item.as_table_like() {
+                Some(sub) if !sub.contains_key("from") => {
+                    self.vary_keys(&format!("{}.", e.full), sub, e.line, out)?;
+                }
+                _ => {
+                    let values = self.list(&e, "numbers")?;
+                    out.push(Vary {
+                        key: e.full.clone(),
+                        line: e.line,
+                        values,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// A non-empty list of finite numbers: an array, one number, or {from, to, count}.
+    fn list(&self, k: &Key<'a>, what: &str) -> Result<Vec<f64>, SpecError> {
+        let expected = format!("{what}: an array, a number or {{ from = A, to = B, count = N }}");
+        if let Some(t) = k.item.as_table_like() {
+            return self.range(k, t, &expected);
+        }
+        let values: Vec<f64> = match k.item.as_value() {
+            Some(Value::Array(a)) => a
+                .iter()
+                .map(|v| match v {
+                    Value::Float(f) if f.value().is_finite() => Ok(*f.value()),
+                    Value::Integer(i) => Ok(*i.value() as f64),
+                    _ => Err(self.expected(k, &expected)),
+                })
+                .collect::<Result<_, _>>()?,
+            _ => vec![self.number(k, &expected)?],
+        };
+        if values.is_empty() {
+            return Err(self.expected(k, &expected));
+        }
+        Ok(values)
+    }
+
+    fn range(&self, k: &Key<'a>, t: &'a dyn TableLike, expected: &str) -> Result<Vec<f64>, SpecError> {
+        let (mut from, mut to, mut count) = (None, None, None);
+        for e in self.keys(&format!("{}.", k.full), t, k.line) {
+            let x = self.number(&e, "a finite number")?;
+            match e.full.rsplit('.').next() {
+                Some("from") => from = Some(x),
+                Some("to") => to = Some(x),
+                Some("count") => count = Some((x, e.line)),
+                _ => return Err(self.unknown(&e, &["from", "to", "count"])),
+            }
+        }
+        let (Some(from), Some(to), Some((count, line))) = (from, to, count) else {
+            return Err(self.expected(k, expected));
+        };
+        if !(count >= 1.0 && count.fract() == 0.0 && count <= 1e7) || (count == 1.0 && from != to) {
+            return Err(self.err(
+                line,
+                format!(
+                    "{}.count = {count}: expected a whole number >= 1 (>= 2 when from != to)",
+                    k.full
+                ),
+            ));
+        }
+        let n = count as usize;
+        Ok((0..n)
+            .map(|i| {
+                if i + 1 == n {
+                    to
+                } else {
+                    from + (to - from) * i as f64 / (n - 1).max(1) as f64
+                }
+            })
+            .collect())
+    }
+
+    /// A list of values each checked by `ok` (its range in words: `> 0 [s]`).
+    fn checked(&self, k: &Key<'a>, what: &str, ok: fn(f64) -> bool) -> Result<Vec<f64>, SpecError> {
+        let v = self.list(k, what)?;
+        if let Some(bad) = v.iter().find(|x| !ok(**x)) {
+            return Err(self.err(
+                k.line,
+                format!("{}: {bad} is out of range: expected {what}", self.shown(k)),
+            ));
+        }
+        Ok(v)
+    }
+
+    fn seeds(&self, k: &Key<'a>) -> Result<Vec<u64>, SpecError> {
+        const WHAT: &str = "seeds: whole numbers >= 0, an array, a number or { from = A, to = B }";
+        let whole = |x: f64| x >= 0.0 && x.fract() == 0.0 && x < 9.0e15;
+        if let Some(t) = k.item.as_table_like() {
+            let (mut from, mut to) = (None, None);
+            for e in self.keys(&format!("{}.", k.full), t, k.line) {
+                let x = self.number(&e, WHAT)?;
+                match e.full.rsplit('.').next() {
+                    Some("from") => from = Some(x),
+                    Some("to") => to = Some(x),
+                    _ => return Err(self.unknown(&e, &["from", "to"])),
+                }
+            }
+            return match (from, to) {
+                (Some(a), Some(b)) if whole(a) && whole(b) && a <= b && b - a < 1e7 => {
+                    Ok((a as u64..=b as u64).collect())
+                }
+                _ => Err(self.expected(k, WHAT)),
+            };
+        }
+        let v = self.list(k, WHAT)?;
+        if v.iter().any(|x| !whole(*x)) {
+            return Err(self.expected(k, WHAT));
+        }
+        Ok(v.iter().map(|x| *x as u64).collect())
+    }
+
+    fn motions(&self, k: &Key<'a>) -> Result<Vec<MotionBlock>, SpecError> {
+        let Item::ArrayOfTables(a) = k.item else {
+            return Err(self.err(k.line, "`motion` must be written as [[motion]] tables".into()));
+        };
+        a.iter()
+            .map(|t| {
+                let line = t.span().map_or(k.line, |s| line_of(self.text, s.start));
+                self.motion_block(t, line)
+            })
+            .collect()
+    }
+
+    fn motion_block(&self, t: &'a dyn TableLike, line: usize) -> Result<MotionBlock, SpecError> {
+        let keys = self.keys("motion.", t, line);
+        let find = |name: &str| keys.iter().find(|k| k.full == format!("motion.{name}"));
+        let mut tail_s = 5.0;
+        if let Some(k) = find("tail") {
+            tail_s = self.number(k, "a finite number >= 0 [s]")?;
+            if tail_s < 0.0 {
+                return Err(self.expected(k, "a finite number >= 0 [s]"));
+            }
+        }
+        let kinds: Vec<&str> = ["records", "records_dir", "pulse", "harmonic", "synthetic"]
+            .into_iter()
+            .filter(|n| find(n).is_some())
+            .collect();
+        if kinds.len() != 1 {
+            return Err(self.err(
+                line,
+                format!(
+                    "[[motion]]: expected exactly one of records, records_dir, pulse, harmonic, synthetic; found {}",
+                    if kinds.is_empty() {
+                        "none".to_string()
+                    } else {
+                        kinds.join(", ")
+                    }
+                ),
+            ));
+        }
+        let motions = match kinds[0] {
+            "records" | "records_dir" => self.records(&keys)?,
+            "pulse" => self.pulse(&keys)?,
+            "harmonic" => self.harmonic(find("harmonic").expect("found"))?,
+            _ => self.synthetic(find("synthetic").expect("found"))?,
+        };
+        Ok(MotionBlock { line, motions, tail_s })
+    }
+
+    fn records(&self, keys: &[Key<'a>]) -> Result<Motions, SpecError> {
+        const ALLOWED: [&str; 8] = [
+            "records",
+            "records_dir",
+            "time_scale",
+            "pga",
+            "scale",
+            "format",
+            "units",
+            "tail",
+        ];
+        let (mut files, mut dir, mut time_scale, mut level) = (Vec::new(), None, 1.0, Level::AsRecorded);
+        let (mut format, mut units) = (None, None);
+        for k in keys {
+            match k.full.as_str() {
+                "motion.records" => files = self.record_files(k)?,
+                "motion.records_dir" => dir = Some(self.base.join(self.string(k)?)),
+                "motion.time_scale" => {
+                    time_scale = self.number(k, "a finite number > 0")?;
+                    if time_scale <= 0.0 {
+                        return Err(self.expected(k, "a finite number > 0"));
+                    }
+                }
+                "motion.pga" | "motion.scale" => {
+                    if level != Level::AsRecorded {
+                        return Err(self.err(k.line, "[[motion]]: give pga or scale, not both".into()));
+                    }
+                    let v = self.checked(k, "numbers > 0", |x| x > 0.0)?;
+                    level = if k.full == "motion.pga" {
+                        Level::Pga(v)
+                    } else {
+                        Level::Scale(v)
+                    };
+                }
+                "motion.format" => {
+                    format = Some(
+                        self.string(k)?
+                            .parse()
+                            .map_err(|e| self.err(k.line, format!("{}: {e}", self.shown(k))))?,
+                    )
+                }
+                "motion.units" => {
+                    units = Some(
+                        self.string(k)?
+                            .parse()
+                            .map_err(|e| self.err(k.line, format!("{}: {e}", self.shown(k))))?,
+                    )
+                }
+                "motion.tail" => {}
+                _ => return Err(self.unknown(k, &ALLOWED)),
+            }
+        }
+        Ok(Motions::Records {
+            files,
+            dir,
+            time_scale,
+            level,
+            format,
+            units,
+        })
+    }
+
+    fn record_files(&self, k: &Key<'a>) -> Result<Vec<RecordFile>, SpecError> {
+        let what = "an array of file names (relative to the spec)";
+        let Some(Value::Array(a)) = k.item.as_value() else {
+            return Err(self.expected(k, what));
+        };
+        let names: Vec<&str> = a
+            .iter()
+            .map(|v| v.as_str().ok_or_else(|| self.expected(k, what)))
+            .collect::<Result<_, _>>()?;
+        if names.is_empty() {
+            return Err(self.expected(k, what));
+        }
+        Ok(names
+            .into_iter()
+            .map(|n| RecordFile {
+                name: n.to_string(),
+                path: self.base.join(n),
+            })
+            .collect())
+    }
+
+    fn pulse(&self, keys: &[Key<'a>]) -> Result<Motions, SpecError> {
+        let (mut shapes, mut amplitude_g, mut period_s) = (Vec::new(), None, None);
+        for k in keys {
+            match k.full.as_str() {
+                "motion.pulse" => {
+                    shapes = self
+                        .strings(k, &SHAPES)?
+                        .into_iter()
+                        .map(|s| match s {
+                            "sine" => PulseShape::Sine,
+                            "cosine" => PulseShape::Cosine,
+                            _ => PulseShape::Ricker,
+                        })
+                        .collect()
+                }
+                "motion.amplitude" => amplitude_g = Some(self.checked(k, "amplitudes >= 0 [g]", |x| x >= 0.0)?),
+                "motion.period" => period_s = Some(self.checked(k, "periods > 0 [s]", |x| x > 0.0)?),
+                "motion.tail" => {}
+                _ => return Err(self.unknown(k, &["pulse", "amplitude", "period", "tail"])),
+            }
+        }
+        let line = keys.first().map_or(1, |k| k.line);
+        Ok(Motions::Pulse {
+            shapes,
+            amplitude_g: amplitude_g
+                .ok_or_else(|| self.err(line, "[[motion]] pulse: missing amplitude = [...] [g]".into()))?,
+            period_s: period_s.ok_or_else(|| self.err(line, "[[motion]] pulse: missing period = [...] [s]".into()))?,
+        })
+    }
+
+    fn harmonic(&self, k: &Key<'a>) -> Result<Motions, SpecError> {
+        let t = self.table(k)?;
+        let (mut amplitude_g, mut frequency_hz, mut duration_s) = (None, None, None);
+        for e in self.keys("motion.harmonic.", t, k.line) {
+            match e.full.as_str() {
+                "motion.harmonic.amplitude" => {
+                    amplitude_g = Some(self.checked(&e, "amplitudes >= 0 [g]", |x| x >= 0.0)?)
+                }
+                "motion.harmonic.frequency" => {
+                    frequency_hz = Some(self.checked(&e, "frequencies > 0 [Hz]", |x| x > 0.0)?)
+                }
+                "motion.harmonic.duration" => duration_s = Some(self.duration(&e)?),
+                _ => return Err(self.unknown(&e, &["amplitude", "frequency", "duration"])),
+            }
+        }
+        let missing = |what: &str| self.err(k.line, format!("motion.harmonic: missing {what}"));
+        Ok(Motions::Harmonic {
+            amplitude_g: amplitude_g.ok_or_else(|| missing("amplitude = [...] [g]"))?,
+            frequency_hz: frequency_hz.ok_or_else(|| missing("frequency = [...] [Hz]"))?,
+            duration_s: duration_s.ok_or_else(|| missing("duration = S [s]"))?,
+        })
+    }
+
+    fn duration(&self, k: &Key) -> Result<f64, SpecError> {
+        let d = self.number(k, "a finite number > 0 [s]")?;
+        if d > 0.0 {
+            Ok(d)
+        } else {
+            Err(self.expected(k, "a finite number > 0 [s]"))
+        }
+    }
+
+    fn synthetic(&self, k: &Key<'a>) -> Result<Motions, SpecError> {
+        let t = self.table(k)?;
+        let (mut seeds, mut pga_g, mut duration_s) = (None, vec![0.3], 20.0);
+        for e in self.keys("motion.synthetic.", t, k.line) {
+            match e.full.as_str() {
+                "motion.synthetic.seeds" => seeds = Some(self.seeds(&e)?),
+                "motion.synthetic.pga" => pga_g = self.checked(&e, "PGAs > 0 [g]", |x| x > 0.0)?,
+                "motion.synthetic.duration" => duration_s = self.duration(&e)?,
+                _ => return Err(self.unknown(&e, &["seeds", "pga", "duration"])),
+            }
+        }
+        Ok(Motions::Synthetic {
+            seeds: seeds.ok_or_else(|| {
+                self.err(
+                    k.line,
+                    "motion.synthetic: missing seeds = { from = 1, to = 100 }".into(),
+                )
+            })?,
+            pga_g,
+            duration_s,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SPEC: &str = r#"
+[model]
+preset = "paper-model"
+kinds = ["flexible", "fixed"]
+
+[vary]
+half_width = [0.16, 0.20, 0.24]
+height = { from = 1.5, to = 3.0, count = 4 }
+
+[[motion]]
+records = ["a.AT2", "b.AT2"]
+time_scale = 0.125
+pga = { from = 0.05, to = 0.5, count = 10 }
+
+[[motion]]
+pulse = "sine"
+amplitude = [0.1, 0.2]
+period = { from = 0.2, to = 1.0, count = 5 }
+
+[[motion]]
+harmonic = { amplitude = [0.2], frequency = [3.0, 5.5], duration = 10 }
+
+[[motion]]
+synthetic = { seeds = { from = 1, to = 100 }, pga = [0.3], duration = 20 }
+"#;
+
+    #[test]
+    fn the_issue_example_has_the_product_of_its_lists() {
+        let s = parse_spec(SPEC, "s.toml", Path::new("/d")).unwrap();
+        let g = 3 * 4 * 2; // vary × kinds
+        assert_eq!(s.count(), (2 * 10 + 2 * 5 + 2 + 100) * g);
+        assert_eq!(s.vary[1].values, [1.5, 2.0, 2.5, 3.0]);
+        // Case 0: first record, first PGA, first of every vary list, first kind.
+        let c0 = s.case(0);
+        assert_eq!(c0.vary, [0.16, 1.5]);
+        assert_eq!(c0.kind, Kind::Flexible);
+        assert_eq!(s.case(1).kind, Kind::Fixed);
+        // Case 2: the next height (the last vary key is faster than the first).
+        assert_eq!(s.case(2).vary, [0.16, 2.0]);
+        // Case g: the second PGA level.
+        let Some(CaseMotion::Record {
+            pga_g: Some(p),
+            file: 0,
+            ..
+        }) = Some(s.case(g).motion)
+        else {
+            panic!()
+        };
+        assert!((p - 0.1).abs() < 1e-15);
+        // The first pulse case follows the 20 record motions.
+        assert!(
+            matches!(s.case(20 * g).motion, CaseMotion::Pulse { amplitude_g, period_s, .. } if amplitude_g == 0.1 && period_s == 0.2)
+        );
+        let last = s.case(s.count() - 1);
+        assert!(matches!(last.motion, CaseMotion::Synthetic { seed: 100, .. }));
+        assert_eq!(last.variant, s.variants().len() - 1);
+        assert_eq!(s.variants()[last.variant], (last.vary.clone(), last.kind));
+    }
+
+    #[test]
+    fn errors_name_the_line_and_the_key() {
+        let bad = SPEC.replace("count = 4", "count = 0");
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        assert!(e.starts_with("s.toml:8: height.count = 0"), "{e}");
+        let bad = SPEC.replace("amplitude = [0.1, 0.2]", "amplitude = [0.1, -0.2]");
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        assert!(
+            e.starts_with("s.toml:17: motion.amplitude = [0.1, -0.2]: -0.2 is out of range"),
+            "{e}"
+        );
+        let bad = SPEC.replace("kinds = [\"flexible\", \"fixed\"]", "kinds = [\"flexible\", \"stiff\"]");
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        assert!(e.contains("s.toml:4:") && e.contains("flexible, rigid, fixed"), "{e}");
+        let e = parse_spec("[model]\npreset = \"x\"\n", "s.toml", Path::new("."))
+            .unwrap_err()
+            .0;
+        assert!(e.contains("missing [[motion]]"), "{e}");
+    }
+}
