@@ -26,6 +26,10 @@ pub enum Command {
     RecordInfo(RecordInfoArgs),
     /// The rocking pier against its fixed-base twin at several PGA levels (the paper's Table II).
     Compare(CompareArgs),
+    /// Run every case of a grid (SPEC.toml) in parallel: DIR/results.csv, one row a case.
+    Sweep(SweepArgs),
+    /// Merge the shards of a sweep (each DIR from `sweep --shard K/N`) into one results.csv.
+    Merge(MergeArgs),
 }
 
 /// Where the model comes from: a built-in preset or a TOML file.
@@ -361,4 +365,46 @@ pub struct CompareArgs {
     /// Write table.csv, table.json and every run's files into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The sweep specification (TOML; see examples/sweeps/).
+    #[arg(value_name = "SPEC.toml")]
+    pub spec: PathBuf,
+    /// The output folder (default: the spec's name without .toml, in the current folder).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Threads (default: one per core).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    pub threads: Option<u16>,
+    /// Complete a sweep that was stopped, in the same DIR.
+    #[arg(long)]
+    pub resume: bool,
+    /// Run every N-th case starting at K (0 <= K < N), for a cluster's job array.
+    #[arg(long, value_name = "K/N", value_parser = parse_shard)]
+    pub shard: Option<rocking::analysis::Shard>,
+    /// Print the cases (CSV) and their count without running them.
+    #[arg(long)]
+    pub list: bool,
+}
+
+fn parse_shard(s: &str) -> Result<rocking::analysis::Shard, String> {
+    let (k, n) = s.split_once('/').ok_or("expected K/N, e.g. 0/4")?;
+    let num = |x: &str| {
+        x.trim()
+            .parse::<usize>()
+            .map_err(|_| format!("`{x}` is not a whole number (expected K/N, e.g. 0/4)"))
+    };
+    rocking::analysis::Shard::new(num(k)?, num(n)?).map_err(|e| e.to_string())
+}
+
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The shards' output folders.
+    #[arg(value_name = "DIR", required = true)]
+    pub dirs: Vec<PathBuf>,
+    /// The folder of the merged results.csv and sweep.json.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
 }

@@ -27,8 +27,8 @@
 //! synthetic = { seeds = { from = 1, to = 100 }, pga = [0.3], duration = 20 }  # -, g, s
 //! ```
 //!
-//! A list is an array of numbers, one number, or `{ from, to, count }` (count values
-//! evenly spaced from `from` to `to`, both included); seeds are whole numbers, a list or
+//! A list is an array of numbers, one number, or `{ from, to, count }` (`count` values
+//! evenly spaced from `from` to `to`, both included: (from·(n−1−i) + to·i)/(n−1), the ends exact); seeds are whole numbers, a list or
 //! `{ from, to }` (every seed from `from` to `to`, both included).
 //!
 //! # Case order
@@ -652,10 +652,12 @@ impl<'a> P<'a> {
         let n = count as usize;
         Ok((0..n)
             .map(|i| {
-                if i + 1 == n {
+                if i == 0 {
+                    from
+                } else if i + 1 == n {
                     to
                 } else {
-                    from + (to - from) * i as f64 / (n - 1).max(1) as f64
+                    (from * (n - 1 - i) as f64 + to * i as f64) / (n - 1) as f64
                 }
             })
             .collect())

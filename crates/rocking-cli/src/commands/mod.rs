@@ -2,10 +2,13 @@
 
 mod compare;
 mod info;
+mod merge;
 mod preset;
 mod record_info;
 mod restitution;
 mod simulate;
+mod sweep;
+mod sweep_plan;
 
 use crate::args::{Cli, Command};
 use anyhow::Result;
@@ -19,5 +22,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Preset(a) => preset::run(&a),
         Command::RecordInfo(a) => record_info::run(&a),
         Command::Compare(a) => compare::run(&a),
+        Command::Sweep(a) => sweep::run(&a),
+        Command::Merge(a) => merge::run(&a),
     }
 }

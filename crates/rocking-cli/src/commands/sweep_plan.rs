@@ -1,0 +1,227 @@
+//! Everything a sweep needs before its first case: the spec, the model of every variant
+//! compiled, every record read and played in time, a hash of every input. Bad input is
+//! found here, before any case runs.
+
+use crate::error::bad;
+use anyhow::{Context, Result};
+use rocking::analysis::{simulate, Initial, NoHistory, Summary};
+use rocking::dynamics::System;
+use rocking::excitation::synthetic::Synthetic;
+use rocking::excitation::{GroundMotion, Harmonic, Pulse, Record};
+use rocking_io::model_file::parse_model;
+use rocking_io::presets;
+use rocking_io::records::{read_bytes, ReadOptions};
+use rocking_io::sweep_model::{check_keys, variant};
+use rocking_io::sweep_results::{row, sha256_hex, Played};
+use rocking_io::sweep_spec::{parse_spec, Case, CaseMotion, ModelSource, Motions, RecordFile, SweepSpec};
+use std::fs;
+use std::path::{Path, PathBuf};
+
+/// A sweep ready to run.
+pub struct Plan {
+    /// The spec, with its kinds and record folders filled in.
+    pub spec: SweepSpec,
+    /// The compiled model of every variant ([`SweepSpec::variants`]).
+    pub systems: Vec<System>,
+    /// Per motion block, its records played in time (empty for other blocks).
+    pub records: Vec<Vec<Record>>,
+    /// (name, SHA-256) of the spec, the model and every record.
+    pub inputs: Vec<(String, String)>,
+}
+
+fn read(path: &Path, what: &str) -> Result<Vec<u8>> {
+    fs::read(path).map_err(|e| bad(format!("{}: cannot read the {what}: {e}", path.display())))
+}
+
+impl Plan {
+    /// Reads the spec at `path` and everything it names.
+    pub fn load(path: &Path) -> Result<Plan> {
+        let shown = path.display().to_string();
+        let bytes = read(path, "sweep spec")?;
+        let text = String::from_utf8(bytes).map_err(|_| bad(format!("{shown}: the sweep spec is not UTF-8 text")))?;
+        let base = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+        let mut spec = parse_spec(&text, &shown, &base).map_err(|e| bad(e.0))?;
+        check_keys(&spec).map_err(|e| bad(e.0))?;
+        let mut inputs = vec![("spec".to_string(), sha256_hex(text.as_bytes()))];
+        let (model_text, model_name) = model_text(&spec)?;
+        inputs.push((model_name.clone(), sha256_hex(model_text.as_bytes())));
+        if spec.kinds.is_empty() {
+            let m = parse_model(&model_text, &model_name)?;
+            spec.kinds.push(m.analysis.kind);
+        }
+        let systems = spec
+            .variants()
+            .into_iter()
+            .map(|(values, kind)| {
+                let m = variant(&spec, &model_text, &model_name, &values, Some(kind)).map_err(|e| bad(e.0))?;
+                System::new(&m.structure, &m.analysis)
+                    .map_err(|e| bad(format!("{shown}: {model_name} with kind = {}: {e}", kind.name())))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let records = load_records(&mut spec, &mut inputs)?;
+        Ok(Plan {
+            spec,
+            systems,
+            records,
+            inputs,
+        })
+    }
+
+    /// The PGA of the case's motion as played \[g\].
+    fn pga_g(&self, case: &Case, g: f64) -> f64 {
+        match case.motion {
+            CaseMotion::Record { file, pga_g, scale } => {
+                pga_g.unwrap_or_else(|| self.records[case.block][file].pga() * scale.unwrap_or(1.0) / g)
+            }
+            CaseMotion::Pulse { amplitude_g, .. } | CaseMotion::Harmonic { amplitude_g, .. } => amplitude_g,
+            CaseMotion::Synthetic { pga_g, .. } => pga_g,
+        }
+    }
+
+    /// What case `case` plays, for its row.
+    pub fn played(&self, case: &Case) -> Played {
+        let sys = &self.systems[case.variant];
+        Played {
+            pga_g: Some(self.pga_g(case, sys.gravity())),
+            dt_s: Some(sys.analysis().dt),
+        }
+    }
+
+    /// The ground motion of a case, in m/s².
+    fn motion(&self, case: &Case, g: f64) -> Result<Box<dyn GroundMotion>, rocking::ModelError> {
+        Ok(match case.motion {
+            CaseMotion::Record { file, pga_g, scale } => {
+                let mut r = self.records[case.block][file].clone();
+                if let Some(f) = scale {
+                    r = r.scaled(f)?;
+                }
+                if let Some(p) = pga_g {
+                    r = r.scaled_to_pga(p * g)?;
+                }
+                Box::new(r)
+            }
+            CaseMotion::Pulse {
+                shape,
+                amplitude_g,
+                period_s,
+            } => Box::new(Pulse::new(shape, amplitude_g * g, period_s)?),
+            CaseMotion::Harmonic {
+                amplitude_g,
+                frequency_hz,
+                duration_s,
+            } => Box::new(Harmonic::new(amplitude_g * g, frequency_hz, duration_s, 0.0)?),
+            CaseMotion::Synthetic {
+                seed,
+                pga_g,
+                duration_s,
+            } => Box::new(Synthetic::new(seed, pga_g * g, duration_s)?.generate()?),
+        })
+    }
+
+    /// Runs case `n` from rest for its motion plus the block's tail; its summary or why
+    /// it could not be computed.
+    pub fn run(&self, case: &Case) -> Result<Summary, String> {
+        let sys = &self.systems[case.variant];
+        let ground = self.motion(case, sys.gravity()).map_err(|e| e.to_string())?;
+        let duration = ground.end_time() + self.spec.motions[case.block].tail_s;
+        simulate(sys, &ground, Initial::AtRest, duration, &mut NoHistory).map_err(|e| e.to_string())
+    }
+
+    /// Runs case `n` and returns its row and whether it failed.
+    pub fn row(&self, n: usize) -> (String, bool) {
+        let case = self.spec.case(n);
+        let result = self.run(&case);
+        let r = row(
+            &self.spec,
+            &case,
+            self.played(&case),
+            result.as_ref().map_err(String::as_str),
+        );
+        (r, result.is_err())
+    }
+}
+
+/// The model file's text and its name.
+fn model_text(spec: &SweepSpec) -> Result<(String, String)> {
+    match &spec.model {
+        ModelSource::Preset(name) => {
+            let text = presets::preset_toml(name).ok_or_else(|| {
+                bad(format!(
+                    "{}: [model] preset = \"{name}\": unknown preset, expected one of {}",
+                    spec.source,
+                    presets::names().join(", ")
+                ))
+            })?;
+            Ok((text, format!("preset `{name}`")))
+        }
+        ModelSource::File { written, path } => {
+            let bytes = read(path, "model file")?;
+            let text = String::from_utf8(bytes)
+                .map_err(|_| bad(format!("{}: the model file is not UTF-8 text", path.display())))?;
+            Ok((text, written.clone()))
+        }
+    }
+}
+
+/// Reads and plays in time every record of every block (listing `records_dir` folders).
+fn load_records(spec: &mut SweepSpec, inputs: &mut Vec<(String, String)>) -> Result<Vec<Vec<Record>>> {
+    let mut out = Vec::new();
+    for block in &mut spec.motions {
+        let Motions::Records {
+            files,
+            dir,
+            time_scale,
+            format,
+            units,
+            ..
+        } = &mut block.motions
+        else {
+            out.push(Vec::new());
+            continue;
+        };
+        let opts = ReadOptions {
+            format: *format,
+            units: *units,
+            dt: None,
+            channel: None,
+        };
+        if let Some(d) = dir {
+            *files = list_records(d, &opts)?;
+        }
+        let mut played = Vec::new();
+        for f in files.iter() {
+            let bytes = read(&f.path, "record")?;
+            inputs.push((f.name.clone(), sha256_hex(&bytes)));
+            let gr = read_bytes(&bytes, &f.path.display().to_string(), &opts)?;
+            let rec = gr.to_record().with_context(|| f.path.display().to_string())?;
+            played.push(rec.time_scaled(*time_scale).context("time_scale")?);
+        }
+        out.push(played);
+    }
+    Ok(out)
+}
+
+/// Every file of `dir` that reads as a record, by name; the others are named on stderr.
+fn list_records(dir: &Path, opts: &ReadOptions) -> Result<Vec<RecordFile>> {
+    let entries = fs::read_dir(dir).map_err(|e| bad(format!("{}: cannot list records_dir: {e}", dir.display())))?;
+    let mut names: Vec<String> = entries
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_type().is_ok_and(|t| t.is_file()))
+        .filter_map(|e| e.file_name().into_string().ok())
+        .filter(|n| !n.starts_with('.'))
+        .collect();
+    names.sort();
+    let mut out = Vec::new();
+    for name in names {
+        let path = dir.join(&name);
+        match fs::read(&path).map(|b| read_bytes(&b, &name, opts)) {
+            Ok(Ok(_)) => out.push(RecordFile { name, path }),
+            Ok(Err(e)) => eprintln!("note: records_dir: skipped {name}: not a record ({e})"),
+            Err(e) => eprintln!("note: records_dir: skipped {name}: {e}"),
+        }
+    }
+    if out.is_empty() {
+        return Err(bad(format!("{}: records_dir holds no readable record", dir.display())));
+    }
+    Ok(out)
+}
