@@ -101,7 +101,7 @@ mod tests {
     #[test]
     fn shards_partition_the_cases() {
         for n in 1..6 {
-            let mut seen = vec![0; 17];
+            let mut seen = [0; 17];
             for k in 0..n {
                 let s = Shard::new(k, n).unwrap();
                 assert_eq!(s.cases(17).count(), s.len(17));
