@@ -418,7 +418,7 @@ mod tests {
         let b = ("b".to_string(), b"case,kind,x\n1,r,2\n".to_vec());
         let m = merge(&[a.clone(), b.clone()], H, 3).unwrap();
         assert_eq!(m, b"case,kind,x\n0,r,\"1,5\"\n1,r,2\n2,r,3\n");
-        assert!(merge(&[a.clone()], H, 3)
+        assert!(merge(std::slice::from_ref(&a), H, 3)
             .unwrap_err()
             .0
             .contains("1 of 3 cases are missing"));
