@@ -54,6 +54,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         pool.current_num_threads(),
         out.display()
     );
+    warn_if_coarse(&plan);
     let bar = progress(shard.len(total) as u64, start.done as u64);
     let partial = partial_name(&out.join("results.csv"));
     let written = sweep_in_order(
@@ -81,6 +82,25 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     let results = out.join("results.csv");
     fs::rename(&partial, &results).with_context(|| format!("cannot write {}", results.display()))?;
     finish(&results, shard.len(total), start.errors)
+}
+
+/// One warning for the model variants whose dt is coarse for their fastest mode.
+fn warn_if_coarse(plan: &Plan) {
+    let coarse: Vec<&rocking::dynamics::System> = plan
+        .systems
+        .iter()
+        .filter(|s| s.fastest_omega() * s.analysis().dt > 0.5)
+        .collect();
+    if let Some(first) = coarse.first() {
+        eprintln!(
+            "warning: dt is coarse (ω·dt > 0.5) for the fastest mode of {} of {} model variants, e.g. the {} one (dt = {} s, {:.1} Hz); vary dt or set it in the model to resolve it",
+            coarse.len(),
+            plan.systems.len(),
+            first.analysis().kind.name(),
+            first.analysis().dt,
+            first.fastest_omega() / std::f64::consts::TAU
+        );
+    }
 }
 
 /// What the run found, and exit status 1 if a case failed.
