@@ -5,6 +5,7 @@ pub mod grid;
 pub mod observer;
 pub mod outcome;
 pub mod simulate;
+pub mod spectrum;
 pub mod summary;
 pub mod sweep;
 
