@@ -249,7 +249,7 @@ pub fn overturning_boundaries(
     if !(tol.is_finite() && tol > 0.0) {
         return Err(ModelError::out_of_range("tol", tol, "a finite number > 0").into());
     }
-    if amplitudes.windows(2).any(|w| !(w[0] < w[1])) || amplitudes.iter().any(|a| !(a.is_finite() && *a >= 0.0)) {
+    if amplitudes.windows(2).any(|w| w[0] >= w[1]) || amplitudes.iter().any(|a| !(a.is_finite() && *a >= 0.0)) {
         return Err(ModelError::NotApplicable("the amplitudes must increase, each finite and >= 0".into()).into());
     }
     let sys = case.system(o)?;
