@@ -295,7 +295,7 @@ mod tests {
 
     #[test]
     fn the_pulse_ends_on_the_grid() {
-        for (p, t) in [(2.0, 0.785398), (2.0, 62.83), (0.3, 0.1), (7.0, 3.0)] {
+        for (p, t) in [(2.0, 0.7), (2.0, 62.83), (0.3, 0.1), (7.0, 3.0)] {
             let dt = time_step(p, t);
             let n = (t / dt).round();
             assert_eq!(n * dt, t);
