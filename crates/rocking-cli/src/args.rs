@@ -30,6 +30,8 @@ pub enum Command {
     Sweep(SweepArgs),
     /// Merge the shards of a sweep (each DIR from `sweep --shard K/N`) into one results.csv.
     Merge(MergeArgs),
+    /// Rocking and overturning spectra of the rigid rocking block.
+    Spectrum(SpectrumArgs),
 }
 
 /// Where the model comes from: a built-in preset or a TOML file.
@@ -407,4 +409,91 @@ pub struct MergeArgs {
     /// The folder of the merged results.csv and sweep.json.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct SpectrumArgs {
+    #[command(subcommand)]
+    pub which: SpectrumKind,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum SpectrumKind {
+    /// Peak θ/α of the rigid block of slenderness α against its frequency parameter p.
+    Rocking(RockingSpectrumArgs),
+    /// The pulse amplitudes at which the block's outcome flips, against ωp/p.
+    Overturning(OverturningSpectrumArgs),
+}
+
+/// The block and how it is analysed.
+#[derive(Debug, Args)]
+pub struct BlockArgs {
+    /// Slenderness α = atan(b/h) [rad], 0 < α < π/2.
+    #[arg(long, value_name = "RAD")]
+    pub alpha: f64,
+    /// Coefficient of restitution: momentum (γ = 1 − 1.5 sin²α; default) or a number in (0, 1].
+    #[arg(long, value_name = "R")]
+    pub restitution: Option<String>,
+    /// When the block counts as overturned (default: the model's default).
+    #[arg(long, value_enum, value_name = "A")]
+    pub overturn_angle: Option<OverturnArg>,
+    /// Write the spectrum's CSV files into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// The motion of a rocking spectrum: exactly one.
+#[derive(Debug, Args)]
+#[group(required = true, multiple = false)]
+pub struct SpectrumMotionArgs {
+    /// A recorded accelerogram.
+    #[arg(long, value_name = "FILE")]
+    pub record: Option<PathBuf>,
+    /// A single pulse: one-sine, one-cosine or Ricker, amplitude in g, period in s.
+    #[arg(long, value_name = "sine|cosine|ricker,AMP_G,PERIOD_S", value_parser = parse_pulse)]
+    pub pulse: Option<PulseSpec>,
+}
+
+#[derive(Debug, Args)]
+pub struct RockingSpectrumArgs {
+    #[command(flatten)]
+    pub motion: SpectrumMotionArgs,
+    #[command(flatten)]
+    pub record: RecordArgs,
+    /// Scale the record to this peak ground acceleration [g].
+    #[arg(long, value_name = "G")]
+    pub pga: Option<f64>,
+    /// Frequency parameters p = √(3g/4R) [rad/s]: FROM:TO:COUNT, evenly spaced, both included.
+    #[arg(long, value_name = "FROM:TO:COUNT")]
+    pub p: String,
+    #[command(flatten)]
+    pub block: BlockArgs,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PulseShapeArg {
+    Sine,
+    Cosine,
+    Ricker,
+}
+
+#[derive(Debug, Args)]
+pub struct OverturningSpectrumArgs {
+    /// The pulse's shape.
+    #[arg(long, value_enum)]
+    pub pulse: PulseShapeArg,
+    /// The block's frequency parameter p = √(3g/4R) [rad/s].
+    #[arg(long, value_name = "P")]
+    pub p: f64,
+    /// ωp/p (ωp = 2π/T of the pulse): FROM:TO:COUNT, evenly spaced, both included.
+    #[arg(long, value_name = "FROM:TO:COUNT")]
+    pub ratio: String,
+    /// The amplitude grid to scan, in units of g·tanα: FROM:TO:STEP, both included.
+    #[arg(long, value_name = "FROM:TO:STEP")]
+    pub amplitude: String,
+    /// Each flip is bisected to this, in units of g·tanα (default 1e-4).
+    #[arg(long, value_name = "TOL", default_value_t = 1e-4)]
+    pub tol: f64,
+    #[command(flatten)]
+    pub block: BlockArgs,
 }

@@ -7,6 +7,7 @@ mod preset;
 mod record_info;
 mod restitution;
 mod simulate;
+mod spectrum;
 mod sweep;
 mod sweep_plan;
 
@@ -24,5 +25,6 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Compare(a) => compare::run(&a),
         Command::Sweep(a) => sweep::run(&a),
         Command::Merge(a) => merge::run(&a),
+        Command::Spectrum(a) => spectrum::run(&a),
     }
 }

@@ -1,0 +1,219 @@
+//! `rocking spectrum rocking|overturning`: the rocking spectrum of the rigid block (peak
+//! θ/α against p) and its overturning spectrum under a pulse (every amplitude at which
+//! the outcome flips, against ωp/p). The numerics are in `rocking::analysis::spectrum`.
+
+use crate::args::{
+    BlockArgs, OverturnArg, OverturningSpectrumArgs, PulseShapeArg, RockingSpectrumArgs, SpectrumArgs, SpectrumKind,
+};
+use crate::commands::simulate::write_atomically;
+use crate::error::bad;
+use crate::motion;
+use anyhow::{Context, Result};
+use rocking::analysis::spectrum::{
+    block, minimum, overturning_boundaries, rocking_spectrum, BlockOptions, Boundary, GridPulse, PulseCase,
+    RockingPoint,
+};
+use rocking::excitation::{Pulse, PulseShape};
+use rocking::model::{OverturnAngle, Restitution};
+use std::fmt::Write as _;
+use std::io::Write;
+use std::path::Path;
+
+pub fn run(a: &SpectrumArgs) -> Result<()> {
+    match &a.which {
+        SpectrumKind::Rocking(r) => rocking(r),
+        SpectrumKind::Overturning(o) => overturning(o),
+    }
+}
+
+/// The block's options from the command line, with α checked.
+fn options(b: &BlockArgs) -> Result<BlockOptions> {
+    let mut o = BlockOptions::default();
+    if let Some(r) = &b.restitution {
+        o.restitution = match r.as_str() {
+            "momentum" => Restitution::Momentum,
+            s => {
+                let v: f64 = s
+                    .parse()
+                    .map_err(|_| bad(format!("--restitution `{s}`: expected momentum or a number in (0, 1]")))?;
+                Restitution::value(v).context("--restitution")?
+            }
+        };
+    }
+    if let Some(c) = b.overturn_angle {
+        o.overturn_angle = match c {
+            OverturnArg::Alpha => OverturnAngle::Alpha,
+            OverturnArg::ThetaCr => OverturnAngle::ThetaCr,
+        };
+    }
+    block(b.alpha, 1.0, o.gravity).map_err(|e| bad(format!("--alpha {}: {e}", b.alpha)))?;
+    Ok(o)
+}
+
+/// FROM:TO:N, three numbers.
+fn three(opt: &str, s: &str, what: &str) -> Result<[f64; 3]> {
+    let v: Vec<Option<f64>> = s
+        .split(':')
+        .map(|x| x.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+        .collect();
+    match v.as_slice() {
+        [Some(a), Some(b), Some(c)] => Ok([*a, *b, *c]),
+        _ => Err(bad(format!(
+            "{opt} `{s}`: expected {what}, three numbers separated by `:`"
+        ))),
+    }
+}
+
+/// FROM:TO:COUNT: COUNT values > 0, evenly spaced, both ends included.
+fn counted(opt: &str, s: &str) -> Result<Vec<f64>> {
+    let [from, to, count] = three(opt, s, "FROM:TO:COUNT")?;
+    if !(from > 0.0 && to >= from && count >= 1.0 && count.fract() == 0.0 && count <= 1e5)
+        || (count == 1.0 && to != from)
+    {
+        return Err(bad(format!(
+            "{opt} `{s}`: expected 0 < FROM <= TO and a whole COUNT from 1 (FROM = TO) to 100000"
+        )));
+    }
+    let n = count as usize;
+    Ok((0..n)
+        .map(|i| match i {
+            0 => from,
+            _ if i + 1 == n => to,
+            _ => (from * (n - 1 - i) as f64 + to * i as f64) / (n - 1) as f64,
+        })
+        .collect())
+}
+
+/// FROM:TO:STEP: FROM, FROM + STEP, ... up to TO, both included.
+fn stepped(opt: &str, s: &str) -> Result<Vec<f64>> {
+    let [from, to, step] = three(opt, s, "FROM:TO:STEP")?;
+    if !(from >= 0.0 && to > from && step > 0.0) {
+        return Err(bad(format!("{opt} `{s}`: expected 0 <= FROM < TO and STEP > 0")));
+    }
+    let n = ((to - from) / step + 1e-9).floor() as usize;
+    if n > 100_000 {
+        return Err(bad(format!("{opt} `{s}`: more than 100000 amplitudes")));
+    }
+    Ok((0..=n).map(|i| from + i as f64 * step).collect())
+}
+
+fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
+    let o = options(&a.block)?;
+    let ps = counted("--p", &a.p)?;
+    if a.record.tail.is_some() {
+        return Err(bad(
+            "--tail does not apply: each run lasts the motion plus 20/p of free rocking",
+        ));
+    }
+    let g = o.gravity;
+    let points = match (&a.motion.record, &a.motion.pulse) {
+        (Some(path), _) => {
+            let (_, rec, _) = motion::record(path, &a.record)?;
+            let played = motion::play(rec, &a.record, None, a.pga.map(|p| p * g))?;
+            let t = 10.0 * played.dt();
+            rocking_spectrum(a.block.alpha, &ps, &played, t, &o)?
+        }
+        (None, Some(p)) => {
+            if a.pga.is_some() || a.record.time_scale.is_some() {
+                return Err(bad(
+                    "--pga and --time-scale apply to --record; a pulse's amplitude is in --pulse",
+                ));
+            }
+            let pulse = Pulse::new(p.shape, p.amp_g * g, p.period_s).context("--pulse")?;
+            rocking_spectrum(a.block.alpha, &ps, &GridPulse(pulse), p.period_s, &o)?
+        }
+        (None, None) => return Err(bad("give --record FILE or --pulse SHAPE,AMP_G,PERIOD_S")),
+    };
+    let mut csv = String::from("p_rad_s,size_r_m,theta_max_over_alpha,overturned\n");
+    println!("{:>10} {:>10} {:>10}  outcome", "p (rad/s)", "R (m)", "θmax/α");
+    for RockingPoint {
+        p,
+        size_r_m,
+        theta_max_over_alpha,
+        overturned,
+    } in &points
+    {
+        writeln!(csv, "{p},{size_r_m},{theta_max_over_alpha},{overturned}")?;
+        let outcome = if *overturned { "overturned" } else { "" };
+        println!("{p:>10.4} {size_r_m:>10.4} {theta_max_over_alpha:>10.4}  {outcome}");
+    }
+    write_out(a.block.out.as_deref(), &[("rocking-spectrum.csv", csv)])
+}
+
+fn overturning(a: &OverturningSpectrumArgs) -> Result<()> {
+    let o = options(&a.block)?;
+    let ratios = counted("--ratio", &a.ratio)?;
+    let amplitudes = stepped("--amplitude", &a.amplitude)?;
+    if !(a.tol.is_finite() && a.tol > 0.0) {
+        return Err(bad(format!("--tol {}: expected a number > 0", a.tol)));
+    }
+    block(a.block.alpha, a.p, o.gravity).map_err(|e| bad(format!("--p {}: {e}", a.p)))?;
+    let shape = match a.pulse {
+        PulseShapeArg::Sine => PulseShape::Sine,
+        PulseShapeArg::Cosine => PulseShape::Cosine,
+        PulseShapeArg::Ricker => PulseShape::Ricker,
+    };
+    let mut csv = String::from("omega_p_over_p,boundary,amplitude_over_g_tan_alpha,direction\n");
+    let mut min_csv = String::from("omega_p_over_p,minimum_amplitude_over_g_tan_alpha\n");
+    for &ratio in &ratios {
+        let case = PulseCase {
+            shape,
+            alpha: a.block.alpha,
+            p: a.p,
+            ratio,
+        };
+        let b = overturning_boundaries(&case, &amplitudes, a.tol, &o)?;
+        for (i, Boundary { amplitude, direction }) in b.iter().enumerate() {
+            writeln!(csv, "{ratio},{},{amplitude},{}", i + 1, direction.name())?;
+        }
+        let m = minimum(&b);
+        writeln!(min_csv, "{ratio},{}", m.map_or(String::new(), |m| m.to_string()))?;
+        print_ratio(ratio, &b, m, &amplitudes);
+    }
+    write_out(
+        a.block.out.as_deref(),
+        &[("overturning-spectrum.csv", csv), ("overturning-minimum.csv", min_csv)],
+    )
+}
+
+fn print_ratio(ratio: f64, b: &[Boundary], m: Option<f64>, amplitudes: &[f64]) {
+    let flips: Vec<String> = b
+        .iter()
+        .map(|x| format!("{:.4} ({} above)", x.amplitude, x.direction.name()))
+        .collect();
+    let min = match m {
+        Some(m) => format!("{m:.4}"),
+        None if b.is_empty() => format!(
+            "— (one outcome on the whole grid {}..{})",
+            amplitudes[0],
+            amplitudes[amplitudes.len() - 1]
+        ),
+        None => "— (it overturns at the grid's first amplitude: lower FROM)".into(),
+    };
+    println!(
+        "ωp/p = {ratio:<8} minimum {min}; flips: {}",
+        if flips.is_empty() {
+            "none".into()
+        } else {
+            flips.join(", ")
+        }
+    );
+}
+
+/// Writes each (name, text) into `out`, complete or not at all.
+fn write_out(out: Option<&Path>, files: &[(&str, String)]) -> Result<()> {
+    let Some(dir) = out else { return Ok(()) };
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    for (name, text) in files {
+        write_atomically(&dir.join(name), |w| w.write_all(text.as_bytes()))?;
+    }
+    println!(
+        "wrote {}",
+        files
+            .iter()
+            .map(|(n, _)| dir.join(n).display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    Ok(())
+}
