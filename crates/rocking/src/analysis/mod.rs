@@ -1,5 +1,7 @@
 //! Analyses: the shared simulation loop, why a run ended, what it found.
 
+pub mod alpha;
+mod bounds;
 pub mod compare;
 pub mod grid;
 pub mod observer;
@@ -9,6 +11,7 @@ pub mod spectrum;
 pub mod summary;
 pub mod sweep;
 
+pub use alpha::AlphaPassage;
 pub use compare::{compare, fixed_twin, reductions, Level, Reductions, Twin, TwinRun};
 pub use grid::{Grid, Shard};
 pub use observer::{EventRecord, History, NoHistory, Observer};
