@@ -11,7 +11,8 @@
 //! `impacts`, then the values of `summary.json` under the same names: `uplifts`,
 //! `rest_time_s`, every peak (`deck_accel_g`, ..., `tension_over_p_cr`),
 //! `rocking_time_fraction`, `support_tension_flag`, `restitution`, `simulated_time_s`,
-//! `excitation_end_s`, and `message` (why a case failed). A field that does not apply
+//! `excitation_end_s`, `alpha_passed_first_s`, `alpha_came_back`, `max_theta_over_alpha`,
+//! and `message` (why a case failed). A field that does not apply
 //! is empty. Numbers are written with the shortest round-trip digits, so the file is
 //! the same byte for byte on every run.
 //!
@@ -30,7 +31,7 @@ use sha2::{Digest, Sha256};
 /// The columns of every `results.csv` before the `[vary]` keys.
 const LEADING: [&str; 2] = ["case", "kind"];
 /// The columns after them.
-const TRAILING: [&str; 31] = [
+const TRAILING: [&str; 34] = [
     "motion",
     "pga_g",
     "scale",
@@ -61,6 +62,9 @@ const TRAILING: [&str; 31] = [
     "restitution",
     "simulated_time_s",
     "excitation_end_s",
+    "alpha_passed_first_s",
+    "alpha_came_back",
+    "max_theta_over_alpha",
     "message",
 ];
 
@@ -136,7 +140,7 @@ fn motion_fields(spec: &SweepSpec, case: &Case, pga_g: Option<f64>) -> [String; 
 }
 
 /// The number of columns from `outcome` to `message`.
-const RESULT_FIELDS: usize = 23;
+const RESULT_FIELDS: usize = 26;
 
 /// The result columns `outcome` .. `message` of a finished or failed case.
 fn result_fields(result: Result<&Summary, &str>) -> Vec<String> {
@@ -177,6 +181,9 @@ fn result_fields(result: Result<&Summary, &str>) -> Vec<String> {
         num(Some(s.restitution)),
         num(Some(s.simulated_time_s)),
         num(Some(s.excitation_end_s)),
+        num(s.alpha.first_time_s),
+        s.alpha.came_back.to_string(),
+        num(Some(s.alpha.max_theta_over_alpha)),
         String::new(),
     ]
 }

@@ -23,7 +23,7 @@ fn options(criterion: OverturnAngle) -> BlockOptions {
 }
 
 /// The overturning criterion these tests use.
-const CRITERION: OverturnAngle = OverturnAngle::Alpha;
+const CRITERION: OverturnAngle = OverturnAngle::Fall;
 
 /// For long pulses (ωp/p → 0) the pulse is quasi-static: the block uplifts when the
 /// ground acceleration reaches g·tanα (its static uplift value, Housner 1963) and, with
@@ -55,10 +55,15 @@ fn long_pulses_overturn_at_the_quasi_static_uplift_value() {
 
 /// The rigid block integrated here with the classical RK4 on (θ, θ̇), the exact law
 /// θ̈ = −p²[σ sin(α − σθ) + (ẍg/g) cos(α − σθ)], σ the side, impacts found by bisecting the
-/// step and θ̇ ← γθ̇ (γ = 1 − (3/2) sin²α), uplift from rest when |ẍg| > g·tanα. Overturned
-/// when σθ reaches α; safe when, the ground at rest, the energy θ̇²/(2p²) + cos(α − σθ) is
-/// below its value at α (1), so that it can never reach α again.
-fn overturns_rk4(alpha: f64, p: f64, pulse: &Pulse, steps_per_period: f64) -> bool {
+/// step and θ̇ ← γθ̇ (γ = 1 − (3/2) sin²α), uplift from rest when |ẍg| > g·tanα.
+///
+/// With `fall`, the block is overturned when it lies on its side (σθ = π/2), or, the
+/// ground at rest, when its energy e = θ̇²/(2p²) + cos(α − σθ) (potential at most 1, at
+/// σθ = α) lets it go over: past α moving out, or past α moving in without e > 1 to come
+/// back over the top, or short of α moving out with e ≥ 1. Without `fall`, it is
+/// overturned when σθ reaches α. Either way it is safe when, the ground at rest, e < 1
+/// short of α: it can never reach α again (impacts only take energy away).
+fn overturns_rk4(alpha: f64, p: f64, pulse: &Pulse, steps_per_period: f64, fall: bool) -> bool {
     let gamma = 1.0 - 1.5 * alpha.sin().powi(2);
     let a_up = G * alpha.tan();
     let h = pulse.period / steps_per_period;
@@ -127,11 +132,18 @@ fn overturns_rk4(alpha: f64, p: f64, pulse: &Pulse, steps_per_period: f64) -> bo
             continue;
         }
         (t, th, w) = (if t < end && t + h >= end { end } else { t + h }, th1, w1);
-        if sigma * th >= alpha {
+        let (q, qdot) = (sigma * th, sigma * w);
+        let e = w * w / (2.0 * p * p) + (alpha - q).cos();
+        if (!fall && q >= alpha) || q >= std::f64::consts::FRAC_PI_2 {
             return true;
         }
-        if t > end && w * w / (2.0 * p * p) + (alpha - sigma * th).cos() < 1.0 {
-            return false;
+        if t >= end {
+            if q < alpha && e < 1.0 {
+                return false;
+            }
+            if fall && ((q >= alpha && (qdot >= 0.0 || e <= 1.0)) || (q < alpha && qdot > 0.0 && e >= 1.0)) {
+                return true;
+            }
         }
     }
     panic!("undecided after {t} s");
@@ -167,17 +179,17 @@ fn the_first_boundary_agrees_with_a_separate_integrator() {
     let lib = minimum(&b).expect("a first overturning boundary");
     let own = first_boundary(&grid(1.0, 8.0, 0.25), 1e-5, |a| {
         let pulse = Pulse::new(PulseShape::Sine, a * G * alpha.tan(), case.period()).unwrap();
-        overturns_rk4(alpha, p, &pulse, 2000.0)
+        overturns_rk4(alpha, p, &pulse, 2000.0, CRITERION == OverturnAngle::Fall)
     });
     eprintln!("ωp/p = {ratio}: first boundary {lib:.5} (library), {own:.5} (RK4 here); all: {b:?}");
     // The bisection's tolerance (1e-4) and the two integrators' errors.
     assert!((lib - own).abs() < 3e-4, "{lib} against {own}");
 }
 
-/// Non-monotonic overturning: under the one-cosine pulse at ωp/p = 4 (α = 0.2, p = 2)
+/// Non-monotonic overturning: under the one-cosine pulse at ωp/p = 3 (α = 0.2, p = 2)
 /// the block overturns above a first amplitude, is safe again in an island above it, and
-/// overturns again higher up (the two modes of Zhang & Makris 2001, with and without an
-/// impact). Every flip is reported, the directions alternate, and each one is where the
+/// overturns again higher up (the two modes of Zhang & Makris 2001, after an impact and
+/// without one). Every flip is reported, the directions alternate, and each one is where the
 /// separate integrator above puts it.
 #[test]
 fn every_flip_is_reported_and_each_is_where_a_separate_integrator_puts_it() {
@@ -186,7 +198,7 @@ fn every_flip_is_reported_and_each_is_where_a_separate_integrator_puts_it() {
         shape: PulseShape::Cosine,
         alpha,
         p,
-        ratio: 4.0,
+        ratio: 3.0,
     };
     let b = overturning_boundaries(&case, &grid(1.0, 12.0, 0.1), 1e-4, &options(CRITERION)).unwrap();
     eprintln!("{b:?}");
@@ -199,7 +211,7 @@ fn every_flip_is_reported_and_each_is_where_a_separate_integrator_puts_it() {
     for x in &b {
         let overturns = |a: f64| {
             let pulse = Pulse::new(PulseShape::Cosine, a * G * alpha.tan(), case.period()).unwrap();
-            overturns_rk4(alpha, p, &pulse, 2000.0)
+            overturns_rk4(alpha, p, &pulse, 2000.0, CRITERION == OverturnAngle::Fall)
         };
         let (mut lo, mut hi) = (x.amplitude - 0.05, x.amplitude + 0.05);
         let above = overturns(hi);
@@ -268,5 +280,5 @@ fn the_rocking_spectrum_marks_overturning() {
         !b.overturned && b.theta_max_over_alpha > 0.0 && b.theta_max_over_alpha < 1.0,
         "{b:?}"
     );
-    assert!(a.overturned && a.theta_max_over_alpha >= 1.0 - 1e-9, "{a:?}");
+    assert!(a.overturned, "{a:?}");
 }

@@ -10,8 +10,7 @@ use crate::error::bad;
 use crate::motion;
 use anyhow::{Context, Result};
 use rocking::analysis::spectrum::{
-    block, minimum, overturning_boundaries, rocking_spectrum, BlockOptions, Boundary, GridPulse, PulseCase,
-    RockingPoint,
+    block, minimum, overturning_boundaries, rocking_spectrum, BlockOptions, Boundary, PulseCase, RockingPoint,
 };
 use rocking::excitation::{Pulse, PulseShape};
 use rocking::model::{OverturnAngle, Restitution};
@@ -42,6 +41,7 @@ fn options(b: &BlockArgs) -> Result<BlockOptions> {
     }
     if let Some(c) = b.overturn_angle {
         o.overturn_angle = match c {
+            OverturnArg::Fall => OverturnAngle::Fall,
             OverturnArg::Alpha => OverturnAngle::Alpha,
             OverturnArg::ThetaCr => OverturnAngle::ThetaCr,
         };
@@ -120,7 +120,7 @@ fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
                 ));
             }
             let pulse = Pulse::new(p.shape, p.amp_g * g, p.period_s).context("--pulse")?;
-            rocking_spectrum(a.block.alpha, &ps, &GridPulse(pulse), p.period_s, &o)?
+            rocking_spectrum(a.block.alpha, &ps, &pulse, p.period_s, &o)?
         }
         (None, None) => return Err(bad("give --record FILE or --pulse SHAPE,AMP_G,PERIOD_S")),
     };
@@ -133,9 +133,14 @@ fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
         overturned,
     } in &points
     {
-        writeln!(csv, "{p},{size_r_m},{theta_max_over_alpha},{overturned}")?;
-        let outcome = if *overturned { "overturned" } else { "" };
-        println!("{p:>10.4} {size_r_m:>10.4} {theta_max_over_alpha:>10.4}  {outcome}");
+        // An overturned block has no peak response: its θ/α is left empty.
+        if *overturned {
+            writeln!(csv, "{p},{size_r_m},,true")?;
+            println!("{p:>10.4} {size_r_m:>10.4} {:>10}  overturned", "—");
+        } else {
+            writeln!(csv, "{p},{size_r_m},{theta_max_over_alpha},false")?;
+            println!("{p:>10.4} {size_r_m:>10.4} {theta_max_over_alpha:>10.4}");
+        }
     }
     write_out(a.block.out.as_deref(), &[("rocking-spectrum.csv", csv)])
 }

@@ -15,13 +15,10 @@
 //!   amplitude), so the amplitude grid is scanned and every flip between two neighbours
 //!   is bisected.
 //!
-//! Each run starts from rest and lasts the motion plus [`TAIL_OVER_P`]/p of free rocking.
-//! Under a pulse the time step is T/2^k, the largest such step not above
-//! min(T, 2π/p)/[`STEPS_PER_PERIOD`], so that the pulse's end T is a grid time exactly;
-//! there the one-cosine pulse jumps from A to 0, and [`GridPulse`] gives it the mean of
-//! the two, A/2, so that the errors of the steps on either side cancel to first order
-//! (without it the jump costs an error of order dt in θ̇, a shift of 5e-3 g·tanα in a
-//! boundary at 500 steps a period).
+//! Each run starts from rest and lasts the motion plus [`TAIL_OVER_P`]/p of free rocking
+//! (a run that the overturning criterion decides ends earlier). Under a pulse the time
+//! step is T/2^k, the largest such step not above min(T, 2π/p)/[`STEPS_PER_PERIOD`]; the
+//! one-cosine pulse's jump at its end ends a step (`GroundMotion::next_discontinuity`).
 
 use super::{simulate, sweep, Initial, NoHistory, Outcome, Summary};
 use crate::dynamics::System;
@@ -109,26 +106,6 @@ pub fn time_step(p: f64, t: f64) -> f64 {
     t / 2f64.powi(n as i32)
 }
 
-/// A pulse that takes the mean of its two sides, A·(value at T)/2, at its end T, where
-/// the one-cosine pulse jumps (see the module's documentation).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GridPulse(pub Pulse);
-
-impl GroundMotion for GridPulse {
-    #[inline]
-    fn accel(&self, t: f64) -> f64 {
-        let a = self.0.accel(t);
-        if t == self.0.end_time() {
-            0.5 * a
-        } else {
-            a
-        }
-    }
-    fn end_time(&self) -> f64 {
-        self.0.end_time()
-    }
-}
-
 /// Runs `sys` (a block of frequency parameter `p`) from rest under `motion`.
 fn run<G: GroundMotion>(sys: &System, p: f64, motion: &G) -> Result<Summary, SimError> {
     simulate(
@@ -147,7 +124,8 @@ pub struct RockingPoint {
     pub p: f64,
     /// The block's half-diagonal R = 3g/(4p²) \[m\].
     pub size_r_m: f64,
-    /// Peak |θ|/α \[-\] (≥ 1 when it overturned).
+    /// Peak |θ|/α \[-\]; for a block that overturned, the largest |θ|/α before the
+    /// overturning criterion decided (under `fall`, perhaps still below 1).
     pub theta_max_over_alpha: f64,
     /// Whether it overturned.
     pub overturned: bool,
@@ -227,7 +205,7 @@ impl PulseCase {
     /// Whether the block overturns under the pulse of amplitude `a`·g·tanα.
     pub fn overturns(&self, sys: &System, a: f64) -> Result<bool, SimError> {
         let g = sys.gravity();
-        let pulse = GridPulse(Pulse::new(self.shape, a * g * self.alpha.tan(), self.period())?);
+        let pulse = Pulse::new(self.shape, a * g * self.alpha.tan(), self.period())?;
         Ok(matches!(run(sys, self.p, &pulse)?.outcome, Outcome::Overturned { .. }))
     }
 
