@@ -32,6 +32,8 @@ pub enum Command {
     Merge(MergeArgs),
     /// Rocking and overturning spectra of the rigid rocking block.
     Spectrum(SpectrumArgs),
+    /// Lognormal fragility functions (maximum likelihood) from a sweep's results.csv.
+    Fragility(FragilityArgs),
 }
 
 /// Where the model comes from: a built-in preset or a TOML file.
@@ -498,4 +500,23 @@ pub struct OverturningSpectrumArgs {
     pub tol: f64,
     #[command(flatten)]
     pub block: BlockArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct FragilityArgs {
+    /// The folder of a finished sweep (its results.csv).
+    #[arg(value_name = "SWEEP_DIR")]
+    pub dir: PathBuf,
+    /// The intensity measure: a column of results.csv (e.g. pga_g).
+    #[arg(long, value_name = "COLUMN")]
+    pub im: String,
+    /// The demand compared with the limits: a column of results.csv (e.g. theta_over_theta_cr).
+    #[arg(long, value_name = "COLUMN")]
+    pub edp: String,
+    /// Limit states: values of the demand, or `overturned`, comma-separated.
+    #[arg(long, value_name = "LIST")]
+    pub limits: String,
+    /// Write fragility.csv and fragility-fit.csv here (default: SWEEP_DIR).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }

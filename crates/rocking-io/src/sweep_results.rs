@@ -317,6 +317,32 @@ pub fn merge(shards: &[(String, Vec<u8>)], header: &str, total: usize) -> Result
     Ok(out)
 }
 
+/// The columns `wanted` of the results file `bytes` (named `name`), row by row, as text.
+pub fn read_columns(bytes: &[u8], name: &str, wanted: &[&str]) -> Result<Vec<Vec<String>>, ResultsError> {
+    let mut r = csv::ReaderBuilder::new().from_reader(bytes);
+    let header = r
+        .headers()
+        .map_err(|e| ResultsError(format!("{name}: not a results file: {e}")))?
+        .clone();
+    let idx: Vec<usize> = wanted
+        .iter()
+        .map(|w| {
+            header.iter().position(|h| h == *w).ok_or_else(|| {
+                ResultsError(format!(
+                    "{name}: no column `{w}` (the columns are: {})",
+                    header.iter().collect::<Vec<_>>().join(", ")
+                ))
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let mut rows = Vec::new();
+    for (i, rec) in r.records().enumerate() {
+        let rec = rec.map_err(|e| ResultsError(format!("{name}: row {}: {e}", i + 1)))?;
+        rows.push(idx.iter().map(|&k| rec.get(k).unwrap_or("").to_string()).collect());
+    }
+    Ok(rows)
+}
+
 /// SHA-256 of `bytes`, in hexadecimal.
 pub fn sha256_hex(bytes: &[u8]) -> String {
     Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()

@@ -1,6 +1,7 @@
 //! The commands.
 
 mod compare;
+mod fragility;
 mod info;
 mod merge;
 mod preset;
@@ -26,5 +27,6 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Sweep(a) => sweep::run(&a),
         Command::Merge(a) => merge::run(&a),
         Command::Spectrum(a) => spectrum::run(&a),
+        Command::Fragility(a) => fragility::run(&a),
     }
 }

@@ -3,6 +3,7 @@
 pub mod alpha;
 mod bounds;
 pub mod compare;
+pub mod fragility;
 pub mod grid;
 pub mod observer;
 pub mod outcome;
