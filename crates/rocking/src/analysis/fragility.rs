@@ -167,7 +167,7 @@ pub fn fit(levels: &[Level]) -> Result<Fragility, ModelError> {
         };
         let done = (na - a).abs() < 1e-12 * (1.0 + a.abs()) && (nb - b).abs() < 1e-12 * (1.0 + b.abs());
         (a, b, ll) = (na, nb, nll);
-        if !(b > 0.0) || b * spread > 1e6 {
+        if b.is_nan() || b <= 0.0 || b * spread > 1e6 {
             return Err(separated());
         }
         if done {
