@@ -312,6 +312,11 @@ fn bad_specs_name_the_line() {
             "spec.toml:7: [vary] width: not a numeric key",
         ),
         ("preset = \"paper-model\"", "preset = \"paper\"", "unknown preset"),
+        (
+            "duration = 4 }",
+            "duration = 1e9 }",
+            "spec.toml:14: [[motion]]: its longest case lasts 1000000005 s",
+        ),
     ] {
         let sp = spec(&dir, 2, "");
         fs::write(&sp, fs::read_to_string(&sp).unwrap().replace(from, to)).unwrap();

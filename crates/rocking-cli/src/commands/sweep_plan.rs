@@ -59,6 +59,7 @@ impl Plan {
             })
             .collect::<Result<Vec<_>>>()?;
         let records = load_records(&mut spec, &mut inputs)?;
+        check_length(&spec, &systems, &records)?;
         Ok(Plan {
             spec,
             systems,
@@ -139,6 +140,40 @@ impl Plan {
         );
         (r, result.is_err())
     }
+}
+
+/// The most grid steps one case may take: about half a minute of computing.
+const STEP_LIMIT: f64 = 1e8;
+
+/// Refuses a block whose longest case would take more than [`STEP_LIMIT`] steps at the
+/// finest dt of the variants (a typo such as `duration = 1e9`).
+fn check_length(spec: &SweepSpec, systems: &[System], records: &[Vec<Record>]) -> Result<()> {
+    let dt = systems.iter().map(|s| s.analysis().dt).fold(f64::INFINITY, f64::min);
+    for (b, recs) in spec.motions.iter().zip(records) {
+        let motion = match &b.motions {
+            Motions::Records { .. } => recs.iter().map(|r| r.end_time()).fold(0.0, f64::max),
+            Motions::Pulse { shapes, period_s, .. } => {
+                let longest = period_s.iter().copied().fold(0.0, f64::max);
+                let ricker = shapes.contains(&rocking::excitation::PulseShape::Ricker);
+                if ricker {
+                    4.0 * longest
+                } else {
+                    longest
+                }
+            }
+            Motions::Harmonic { duration_s, .. } | Motions::Synthetic { duration_s, .. } => *duration_s,
+        };
+        let steps = (motion + b.tail_s) / dt;
+        if steps > STEP_LIMIT {
+            return Err(bad(format!(
+                "{}:{}: [[motion]]: its longest case lasts {} s, {steps:.3e} steps at dt = {dt} s: more than {STEP_LIMIT:e}; shorten the motion or the tail",
+                spec.source,
+                b.line,
+                motion + b.tail_s
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// The model file's text and its name.
