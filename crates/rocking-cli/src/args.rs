@@ -432,9 +432,9 @@ pub enum SpectrumKind {
 /// The block and how it is analysed.
 #[derive(Debug, Args)]
 pub struct BlockArgs {
-    /// Slenderness α = atan(b/h) [rad], 0 < α < π/2.
+    /// Slenderness α = atan(b/h) [rad], 0 < α < π/2, of the rectangular block.
     #[arg(long, value_name = "RAD")]
-    pub alpha: f64,
+    pub alpha: Option<f64>,
     /// Coefficient of restitution: momentum (γ = 1 − 1.5 sin²α; default) or a number in (0, 1].
     #[arg(long, value_name = "R")]
     pub restitution: Option<String>,
@@ -472,6 +472,12 @@ pub struct RockingSpectrumArgs {
     pub p: String,
     #[command(flatten)]
     pub block: BlockArgs,
+    /// Instead of --alpha: a built-in model, rocking as a rigid body, scaled in size to each p.
+    #[arg(long, value_name = "NAME", conflicts_with_all = ["alpha", "model"])]
+    pub preset: Option<String>,
+    /// Instead of --alpha: a model file, rocking as a rigid body, scaled in size to each p.
+    #[arg(long, value_name = "MODEL.toml", conflicts_with = "alpha")]
+    pub model: Option<PathBuf>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -282,3 +282,30 @@ fn the_rocking_spectrum_marks_overturning() {
     );
     assert!(a.overturned, "{a:?}");
 }
+
+/// The spectrum of a model scaled in size is the spectrum of its (α, p): the sample block
+/// (b = 0.2 m, h = 1 m, 1000 kg) scaled to each p behaves as the block of that (α, p),
+/// whose mass does not enter the equations.
+#[test]
+fn a_scaled_model_has_the_spectrum_of_its_alpha_and_p() {
+    use rocking::analysis::spectrum::rocking_spectrum_scaled;
+    use rocking::model::{Analysis, Structure};
+    let st = Structure::Block(rocking::samples::block());
+    let o = options(CRITERION);
+    let analysis = Analysis {
+        overturn_angle: CRITERION,
+        ..Analysis::default()
+    };
+    let pulse = Pulse::new(PulseShape::Sine, 0.3 * G, 0.5).unwrap();
+    let ps = [1.0, 2.0, 3.0, 5.0];
+    let a = rocking_spectrum_scaled(&st, &analysis, &ps, &pulse, 0.5).unwrap();
+    let b = rocking_spectrum(st.alpha(), &ps, &pulse, 0.5, &o).unwrap();
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(x.overturned, y.overturned, "{x:?} {y:?}");
+        assert!(
+            (x.theta_max_over_alpha - y.theta_max_over_alpha).abs() < 1e-9,
+            "{x:?} {y:?}"
+        );
+        assert!((x.size_r_m - y.size_r_m).abs() < 1e-12 * y.size_r_m, "{x:?} {y:?}");
+    }
+}

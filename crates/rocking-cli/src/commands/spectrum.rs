@@ -3,16 +3,19 @@
 //! the outcome flips, against ωp/p). The numerics are in `rocking::analysis::spectrum`.
 
 use crate::args::{
-    BlockArgs, OverturnArg, OverturningSpectrumArgs, PulseShapeArg, RockingSpectrumArgs, SpectrumArgs, SpectrumKind,
+    BlockArgs, ModelArgs, OverturnArg, OverturningSpectrumArgs, PulseShapeArg, RockingSpectrumArgs, SpectrumArgs,
+    SpectrumKind,
 };
 use crate::commands::simulate::write_atomically;
 use crate::error::bad;
+use crate::model_source;
 use crate::motion;
 use anyhow::{Context, Result};
 use rocking::analysis::spectrum::{
-    block, minimum, overturning_boundaries, rocking_spectrum, BlockOptions, Boundary, PulseCase, RockingPoint,
+    block, minimum, overturning_boundaries, rocking_spectrum, rocking_spectrum_scaled, BlockOptions, Boundary,
+    PulseCase, RockingPoint,
 };
-use rocking::excitation::{Pulse, PulseShape};
+use rocking::excitation::{GroundMotion, Pulse, PulseShape};
 use rocking::model::{OverturnAngle, Restitution};
 use std::fmt::Write as _;
 use std::io::Write;
@@ -25,19 +28,28 @@ pub fn run(a: &SpectrumArgs) -> Result<()> {
     }
 }
 
-/// The block's options from the command line, with α checked.
+/// α, required.
+fn alpha(b: &BlockArgs) -> Result<f64> {
+    b.alpha
+        .ok_or_else(|| bad("--alpha RAD is required (the block's slenderness)"))
+}
+
+/// `momentum` or a number in (0, 1].
+fn restitution(s: &str) -> Result<Restitution> {
+    if s == "momentum" {
+        return Ok(Restitution::Momentum);
+    }
+    let v: f64 = s
+        .parse()
+        .map_err(|_| bad(format!("--restitution `{s}`: expected momentum or a number in (0, 1]")))?;
+    Ok(Restitution::value(v).context("--restitution")?)
+}
+
+/// The block's options from the command line, with α checked when it is given.
 fn options(b: &BlockArgs) -> Result<BlockOptions> {
     let mut o = BlockOptions::default();
     if let Some(r) = &b.restitution {
-        o.restitution = match r.as_str() {
-            "momentum" => Restitution::Momentum,
-            s => {
-                let v: f64 = s
-                    .parse()
-                    .map_err(|_| bad(format!("--restitution `{s}`: expected momentum or a number in (0, 1]")))?;
-                Restitution::value(v).context("--restitution")?
-            }
-        };
+        o.restitution = restitution(r)?;
     }
     if let Some(c) = b.overturn_angle {
         o.overturn_angle = match c {
@@ -46,7 +58,9 @@ fn options(b: &BlockArgs) -> Result<BlockOptions> {
             OverturnArg::ThetaCr => OverturnAngle::ThetaCr,
         };
     }
-    block(b.alpha, 1.0, o.gravity).map_err(|e| bad(format!("--alpha {}: {e}", b.alpha)))?;
+    if let Some(a) = b.alpha {
+        block(a, 1.0, o.gravity).map_err(|e| bad(format!("--alpha {a}: {e}")))?;
+    }
     Ok(o)
 }
 
@@ -97,21 +111,19 @@ fn stepped(opt: &str, s: &str) -> Result<Vec<f64>> {
     Ok((0..=n).map(|i| from + i as f64 * step).collect())
 }
 
-fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
-    let o = options(&a.block)?;
-    let ps = counted("--p", &a.p)?;
+/// A record or a pulse as played, and its time scale for the time step \[s\].
+fn spectrum_motion(a: &RockingSpectrumArgs, g: f64) -> Result<(Box<dyn GroundMotion + Sync>, f64)> {
     if a.record.tail.is_some() {
         return Err(bad(
             "--tail does not apply: each run lasts the motion plus 20/p of free rocking",
         ));
     }
-    let g = o.gravity;
-    let points = match (&a.motion.record, &a.motion.pulse) {
+    match (&a.motion.record, &a.motion.pulse) {
         (Some(path), _) => {
             let (_, rec, _) = motion::record(path, &a.record)?;
             let played = motion::play(rec, &a.record, None, a.pga.map(|p| p * g))?;
             let t = 10.0 * played.dt();
-            rocking_spectrum(a.block.alpha, &ps, &played, t, &o)?
+            Ok((Box::new(played), t))
         }
         (None, Some(p)) => {
             if a.pga.is_some() || a.record.time_scale.is_some() {
@@ -120,9 +132,33 @@ fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
                 ));
             }
             let pulse = Pulse::new(p.shape, p.amp_g * g, p.period_s).context("--pulse")?;
-            rocking_spectrum(a.block.alpha, &ps, &pulse, p.period_s, &o)?
+            Ok((Box::new(pulse), p.period_s))
         }
-        (None, None) => return Err(bad("give --record FILE or --pulse SHAPE,AMP_G,PERIOD_S")),
+        (None, None) => Err(bad("give --record FILE or --pulse SHAPE,AMP_G,PERIOD_S")),
+    }
+}
+
+fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
+    let o = options(&a.block)?;
+    let ps = counted("--p", &a.p)?;
+    let points = if a.preset.is_some() || a.model.is_some() {
+        let args = ModelArgs {
+            preset: a.preset.clone(),
+            model: a.model.clone(),
+        };
+        let (mut m, _) = model_source::load(&args)?;
+        if let Some(r) = &a.block.restitution {
+            m.analysis.restitution = restitution(r)?;
+        }
+        if a.block.overturn_angle.is_some() {
+            m.analysis.overturn_angle = o.overturn_angle;
+        }
+        let (ground, t) = spectrum_motion(a, m.structure.gravity())?;
+        rocking_spectrum_scaled(&m.structure, &m.analysis, &ps, &ground, t)?
+    } else {
+        let alpha = alpha(&a.block)?;
+        let (ground, t) = spectrum_motion(a, o.gravity)?;
+        rocking_spectrum(alpha, &ps, &ground, t, &o)?
     };
     let mut csv = String::from("p_rad_s,size_r_m,theta_max_over_alpha,overturned\n");
     println!("{:>10} {:>10} {:>10}  outcome", "p (rad/s)", "R (m)", "θmax/α");
@@ -152,7 +188,8 @@ fn overturning(a: &OverturningSpectrumArgs) -> Result<()> {
     if !(a.tol.is_finite() && a.tol > 0.0) {
         return Err(bad(format!("--tol {}: expected a number > 0", a.tol)));
     }
-    block(a.block.alpha, a.p, o.gravity).map_err(|e| bad(format!("--p {}: {e}", a.p)))?;
+    let alpha = alpha(&a.block)?;
+    block(alpha, a.p, o.gravity).map_err(|e| bad(format!("--p {}: {e}", a.p)))?;
     let shape = match a.pulse {
         PulseShapeArg::Sine => PulseShape::Sine,
         PulseShapeArg::Cosine => PulseShape::Cosine,
@@ -163,7 +200,7 @@ fn overturning(a: &OverturningSpectrumArgs) -> Result<()> {
     for &ratio in &ratios {
         let case = PulseCase {
             shape,
-            alpha: a.block.alpha,
+            alpha,
             p: a.p,
             ratio,
         };

@@ -155,6 +155,67 @@ pub fn rocking_spectrum<G: GroundMotion + Sync>(
     .collect()
 }
 
+/// `structure` scaled in size by `s` (finite, > 0): every length multiplied by s, the
+/// weights and the mass kept, so that its slenderness is kept and its frequency parameter
+/// p = √(M g R_cm / I_o) becomes p/√s.
+pub fn scaled(structure: &Structure, s: f64) -> Structure {
+    match structure {
+        Structure::AFrame(f) => Structure::AFrame(crate::model::AFrame {
+            height: f.height * s,
+            half_width: f.half_width * s,
+            ..f.clone()
+        }),
+        Structure::Block(b) => Structure::Block(Block {
+            half_width: b.half_width * s,
+            half_height: b.half_height * s,
+            ..b.clone()
+        }),
+    }
+}
+
+/// The frequency parameter p = √(M g R_cm / I_o) \[rad/s\] of a structure rocking as a
+/// rigid body, and the distance R_cm from a pivot to its centre of mass \[m\].
+pub fn frequency_parameter(structure: &Structure) -> (f64, f64) {
+    match structure {
+        Structure::AFrame(f) => (f.p(), f.r_cm()),
+        Structure::Block(b) => (b.p(), b.r()),
+    }
+}
+
+/// The rocking spectrum of `structure` (as a rigid body, with the law, restitution and
+/// overturning criterion of `analysis`) scaled in size to each p of `ps` \[rad/s\]: the
+/// same frame, larger or smaller. θ/α uses the structure's α; `size_r_m` is its R_cm.
+pub fn rocking_spectrum_scaled<G: GroundMotion + Sync>(
+    structure: &Structure,
+    analysis: &Analysis,
+    ps: &[f64],
+    motion: &G,
+    time_scale: f64,
+) -> Result<Vec<RockingPoint>, SimError> {
+    let (p0, _) = frequency_parameter(structure);
+    sweep(ps, |_, &p| {
+        if !(p.is_finite() && p > 0.0) {
+            return Err(ModelError::out_of_range("p", p, "a frequency parameter > 0 [rad/s]").into());
+        }
+        let st = scaled(structure, (p0 / p).powi(2));
+        let a = Analysis {
+            kind: Kind::Rigid,
+            dt: time_step(p, time_scale),
+            ..*analysis
+        };
+        let sys = System::new(&st, &a)?;
+        let s = run(&sys, p, motion)?;
+        Ok(RockingPoint {
+            p,
+            size_r_m: frequency_parameter(&st).1,
+            theta_max_over_alpha: s.peaks.theta_rad / st.alpha(),
+            overturned: matches!(s.outcome, Outcome::Overturned { .. }),
+        })
+    })
+    .into_iter()
+    .collect()
+}
+
 /// Which side of a boundary overturns.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Direction {
@@ -270,6 +331,21 @@ pub fn minimum(boundaries: &[Boundary]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn scaling_keeps_alpha_and_divides_p_by_the_root_of_the_factor() {
+        for st in [
+            Structure::AFrame(crate::samples::paper_model()),
+            Structure::Block(crate::samples::block()),
+        ] {
+            let big = scaled(&st, 4.0);
+            assert!((big.alpha() - st.alpha()).abs() < 1e-15);
+            let (p0, r0) = frequency_parameter(&st);
+            let (p1, r1) = frequency_parameter(&big);
+            assert!((p1 - p0 / 2.0).abs() < 1e-12 * p0);
+            assert!((r1 - 4.0 * r0).abs() < 1e-12 * r0);
+        }
+    }
 
     #[test]
     fn the_pulse_ends_on_the_grid() {
