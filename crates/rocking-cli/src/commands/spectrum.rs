@@ -42,7 +42,7 @@ fn restitution(s: &str) -> Result<Restitution> {
     let v: f64 = s
         .parse()
         .map_err(|_| bad(format!("--restitution `{s}`: expected momentum or a number in (0, 1]")))?;
-    Ok(Restitution::value(v).context("--restitution")?)
+    Restitution::value(v).context("--restitution")
 }
 
 /// The block's options from the command line, with α checked when it is given.
