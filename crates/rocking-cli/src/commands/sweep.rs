@@ -173,14 +173,13 @@ fn prepare(out: &Path, manifest: &Value, plan: &Plan, shard: Shard, resume: bool
     let total = plan.spec.count();
     let name = partial.display().to_string();
     let prefix = read_prefix(&bytes, &name, &head, shard.cases(total)).map_err(|e| bad(e.0))?;
-    let file = OpenOptions::new()
-        .write(true)
+    // Cut the file after its last complete row (a torn line, or a torn header, goes).
+    let keep = prefix.len;
+    let mut file = OpenOptions::new()
+        .append(true)
         .open(&partial)
+        .and_then(|f| f.set_len(keep as u64).map(|()| f))
         .with_context(|| format!("cannot write {}", partial.display()))?;
-    let keep = if prefix.len == 0 { 0 } else { prefix.len };
-    file.set_len(keep as u64)
-        .with_context(|| format!("cannot write {}", partial.display()))?;
-    let mut file = OpenOptions::new().append(true).open(&partial)?;
     if keep == 0 {
         file.write_all(head.as_bytes())
             .with_context(|| format!("cannot write {}", partial.display()))?;
