@@ -325,3 +325,71 @@ fn bad_specs_name_the_line() {
         assert!(stderr(&o).contains(expect), "{to}: {}", stderr(&o));
     }
 }
+
+/// A `[vary]` grid of 65 × 64 = 4,160 model variants, more than the sweep keeps compiled
+/// (each case compiles its own again): rows match `rocking simulate` of the same model.
+#[test]
+fn a_large_vary_grid_matches_single_runs() {
+    let dir = out_dir("sweep-many-variants");
+    fs::create_dir_all(&dir).unwrap();
+    let spec = "[model]\npreset = \"paper-model\"\nkinds = [\"rigid\"]\n[vary]\n\
+        half_width = { from = 0.1, to = 0.3, count = 65 }\nheight = { from = 1.5, to = 2.5, count = 64 }\n\
+        [[motion]]\npulse = \"sine\"\namplitude = 0.3\nperiod = 0.2\ntail = 1\n";
+    let sp = dir.join("spec.toml");
+    fs::write(&sp, spec).unwrap();
+    let out = dir.join("o");
+    rocking_ok(&["sweep", s(&sp), "--out", s(&out)]);
+    let (h, rows) = csv(&out.join("results.csv"));
+    assert_eq!(rows.len(), 65 * 64);
+    let col = |name: &str| h.iter().position(|c| c == name).unwrap();
+    for n in [0, 2079, 4159] {
+        let r = &rows[n];
+        let model = presets_with(&r[col("half_width")], &r[col("height")]);
+        let m = dir.join(format!("m{n}.toml"));
+        fs::write(&m, model).unwrap();
+        let run = dir.join(format!("run{n}"));
+        rocking_ok(&[
+            "simulate",
+            s(&m),
+            "--kind",
+            "rigid",
+            "--pulse",
+            "sine,0.3,0.2",
+            "--duration",
+            "1.2",
+            "--out",
+            s(&run),
+        ]);
+        let v = json(&run.join("summary.json"));
+        assert_eq!(r[col("impacts")], v["impacts"].to_string(), "case {n}");
+        // The number as written (serde_json's reader may round the last digit).
+        let text = fs::read_to_string(run.join("summary.json")).unwrap();
+        let written = text
+            .split("\"deck_accel_g\": ")
+            .nth(1)
+            .unwrap()
+            .split([',', '\n'])
+            .next()
+            .unwrap();
+        assert_eq!(r[col("deck_accel_g")], written, "case {n}");
+    }
+}
+
+/// The paper-model preset with b and h replaced.
+fn presets_with(b: &str, h: &str) -> String {
+    let o = rocking_ok(&["preset", "paper-model"]);
+    String::from_utf8(o.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| {
+            if l.starts_with("half_width") {
+                format!("half_width = {b}")
+            } else if l.starts_with("height") {
+                format!("height = {h}")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}

@@ -330,23 +330,28 @@ impl SweepSpec {
         self.motions.iter().map(|b| self.block_grid(b).count()).sum()
     }
 
-    /// The model variants: every combination of `[vary]` values (the last key fastest),
-    /// each with every kind; `variants()[case.variant]`.
-    pub fn variants(&self) -> Vec<(Vec<f64>, Kind)> {
+    /// The number of model variants: combinations of `[vary]` values × kinds.
+    pub fn variant_count(&self) -> usize {
+        self.vary.iter().map(|v| v.values.len()).product::<usize>() * self.kinds.len()
+    }
+
+    /// Model variant `i` (< `variant_count()`): the `[vary]` values and the kind, the
+    /// kind fastest, then the last `[vary]` key; `case.variant` indexes these.
+    pub fn variant(&self, i: usize) -> (Vec<f64>, Kind) {
+        let k = self.kinds.len();
         let grid = Grid::new(self.vary.iter().map(|v| v.values.len()).collect()).expect("non-empty lists");
-        let mut out = Vec::new();
-        for i in 0..grid.count() {
-            let values: Vec<f64> = grid
-                .digits(i)
-                .iter()
-                .zip(&self.vary)
-                .map(|(&d, v)| v.values[d])
-                .collect();
-            for &k in &self.kinds {
-                out.push((values.clone(), k));
-            }
-        }
-        out
+        let values = grid
+            .digits(i / k)
+            .iter()
+            .zip(&self.vary)
+            .map(|(&d, v)| v.values[d])
+            .collect();
+        (values, self.kinds[i % k])
+    }
+
+    /// Every model variant, in order.
+    pub fn variants(&self) -> Vec<(Vec<f64>, Kind)> {
+        (0..self.variant_count()).map(|i| self.variant(i)).collect()
     }
 
     /// Case number `n` (< `count()`).

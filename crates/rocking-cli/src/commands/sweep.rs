@@ -86,19 +86,12 @@ pub fn run(a: &SweepArgs) -> Result<()> {
 
 /// One warning for the model variants whose dt is coarse for their fastest mode.
 fn warn_if_coarse(plan: &Plan) {
-    let coarse: Vec<&rocking::dynamics::System> = plan
-        .systems
-        .iter()
-        .filter(|s| s.fastest_omega() * s.analysis().dt > 0.5)
-        .collect();
-    if let Some(first) = coarse.first() {
+    let v = &plan.variants;
+    if let (n, Some((kind, dt, hz))) = v.coarse {
         eprintln!(
-            "warning: dt is coarse (ω·dt > 0.5) for the fastest mode of {} of {} model variants, e.g. the {} one (dt = {} s, {:.1} Hz); vary dt or set it in the model to resolve it",
-            coarse.len(),
-            plan.systems.len(),
-            first.analysis().kind.name(),
-            first.analysis().dt,
-            first.fastest_omega() / std::f64::consts::TAU
+            "warning: dt is coarse (ω·dt > 0.5) for the fastest mode of {n} of {} model variants, e.g. the {} one (dt = {dt} s, {hz:.1} Hz); vary dt or set it in the model to resolve it",
+            v.count,
+            kind.name(),
         );
     }
 }
@@ -244,7 +237,8 @@ fn list(plan: &Plan, shard: Shard) -> Result<()> {
     }
     for n in shard.cases(total) {
         let case = plan.spec.case(n);
-        let row = rocking_io::sweep_results::row(&plan.spec, &case, plan.played(&case), Err(""));
+        let sys = plan.variants.system(&plan.spec, case.variant);
+        let row = rocking_io::sweep_results::row(&plan.spec, &case, plan.played(&case, &sys), Err(""));
         let fields: Vec<&str> = split_fields(&row, upto);
         if !emit(format!("{}\n", fields.join(","))) {
             return Ok(());

@@ -8,12 +8,14 @@ use rocking::analysis::{simulate, Initial, NoHistory, Summary};
 use rocking::dynamics::System;
 use rocking::excitation::synthetic::Synthetic;
 use rocking::excitation::{GroundMotion, Harmonic, Pulse, Record};
+use rocking::model::Kind;
 use rocking_io::model_file::parse_model;
 use rocking_io::presets;
 use rocking_io::records::{read_bytes, ReadOptions};
 use rocking_io::sweep_model::{check_keys, variant};
 use rocking_io::sweep_results::{row, sha256_hex, Played};
 use rocking_io::sweep_spec::{parse_spec, Case, CaseMotion, ModelSource, Motions, RecordFile, SweepSpec};
+use std::borrow::Cow;
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -21,8 +23,8 @@ use std::path::{Path, PathBuf};
 pub struct Plan {
     /// The spec, with its kinds and record folders filled in.
     pub spec: SweepSpec,
-    /// The compiled model of every variant ([`SweepSpec::variants`]).
-    pub systems: Vec<System>,
+    /// The model of every variant ([`SweepSpec::variant`]).
+    pub variants: Variants,
     /// Per motion block, its records played in time (empty for other blocks).
     pub records: Vec<Vec<Record>>,
     /// (name, SHA-256) of the spec, the model and every record.
@@ -49,20 +51,12 @@ impl Plan {
             let m = parse_model(&model_text, &model_name)?;
             spec.kinds.push(m.analysis.kind);
         }
-        let systems = spec
-            .variants()
-            .into_iter()
-            .map(|(values, kind)| {
-                let m = variant(&spec, &model_text, &model_name, &values, Some(kind)).map_err(|e| bad(e.0))?;
-                System::new(&m.structure, &m.analysis)
-                    .map_err(|e| bad(format!("{shown}: {model_name} with kind = {}: {e}", kind.name())))
-            })
-            .collect::<Result<Vec<_>>>()?;
+        let variants = Variants::check(&spec, model_text, model_name)?;
         let records = load_records(&mut spec, &mut inputs)?;
-        check_length(&spec, &systems, &records)?;
+        check_length(&spec, variants.min_dt, &records)?;
         Ok(Plan {
             spec,
-            systems,
+            variants,
             records,
             inputs,
         })
@@ -79,9 +73,8 @@ impl Plan {
         }
     }
 
-    /// What case `case` plays, for its row.
-    pub fn played(&self, case: &Case) -> Played {
-        let sys = &self.systems[case.variant];
+    /// What case `case` plays on `sys`, for its row.
+    pub fn played(&self, case: &Case, sys: &System) -> Played {
         Played {
             pga_g: Some(self.pga_g(case, sys.gravity())),
             dt_s: Some(sys.analysis().dt),
@@ -121,8 +114,7 @@ impl Plan {
 
     /// Runs case `n` from rest for its motion plus the block's tail; its summary or why
     /// it could not be computed.
-    pub fn run(&self, case: &Case) -> Result<Summary, String> {
-        let sys = &self.systems[case.variant];
+    pub fn run(&self, case: &Case, sys: &System) -> Result<Summary, String> {
         let ground = self.motion(case, sys.gravity()).map_err(|e| e.to_string())?;
         let duration = ground.end_time() + self.spec.motions[case.block].tail_s;
         simulate(sys, &ground, Initial::AtRest, duration, &mut NoHistory).map_err(|e| e.to_string())
@@ -131,14 +123,87 @@ impl Plan {
     /// Runs case `n` and returns its row and whether it failed.
     pub fn row(&self, n: usize) -> (String, bool) {
         let case = self.spec.case(n);
-        let result = self.run(&case);
+        let sys = self.variants.system(&self.spec, case.variant);
+        let result = self.run(&case, &sys);
         let r = row(
             &self.spec,
             &case,
-            self.played(&case),
+            self.played(&case, &sys),
             result.as_ref().map_err(String::as_str),
         );
         (r, result.is_err())
+    }
+}
+
+/// Model variants kept compiled; more are compiled again for each case, so that memory
+/// stays bounded however large the `[vary]` grid.
+const KEEP_VARIANTS: usize = 4096;
+
+/// The model variants of a sweep, every one checked before the first case.
+pub struct Variants {
+    kept: Vec<System>,
+    model_text: String,
+    model_name: String,
+    /// How many.
+    pub count: usize,
+    /// The finest dt among them \[s\].
+    pub min_dt: f64,
+    /// How many have a dt coarse for their fastest mode (ω·dt > 0.5), and the first.
+    pub coarse: (usize, Option<(Kind, f64, f64)>),
+}
+
+impl Variants {
+    /// Compiles every variant (bad input names the spec's line), keeping them if they are
+    /// few.
+    fn check(spec: &SweepSpec, model_text: String, model_name: String) -> Result<Variants> {
+        let count = spec.variant_count();
+        let mut v = Variants {
+            kept: Vec::new(),
+            model_text,
+            model_name,
+            count,
+            min_dt: f64::INFINITY,
+            coarse: (0, None),
+        };
+        for i in 0..count {
+            let sys = v.compile(spec, i)?;
+            let (dt, w) = (sys.analysis().dt, sys.fastest_omega());
+            v.min_dt = v.min_dt.min(dt);
+            if w * dt > 0.5 {
+                v.coarse.0 += 1;
+                v.coarse
+                    .1
+                    .get_or_insert((sys.analysis().kind, dt, w / std::f64::consts::TAU));
+            }
+            if count <= KEEP_VARIANTS {
+                v.kept.push(sys);
+            }
+        }
+        Ok(v)
+    }
+
+    fn compile(&self, spec: &SweepSpec, i: usize) -> Result<System> {
+        let (values, kind) = spec.variant(i);
+        let m = variant(spec, &self.model_text, &self.model_name, &values, Some(kind)).map_err(|e| bad(e.0))?;
+        System::new(&m.structure, &m.analysis).map_err(|e| {
+            bad(format!(
+                "{}: {} with kind = {}: {e}",
+                spec.source,
+                self.model_name,
+                kind.name()
+            ))
+        })
+    }
+
+    /// Variant `i`'s compiled model.
+    pub fn system(&self, spec: &SweepSpec, i: usize) -> Cow<'_, System> {
+        match self.kept.get(i) {
+            Some(s) => Cow::Borrowed(s),
+            None => Cow::Owned(
+                self.compile(spec, i)
+                    .expect("every variant was checked before the first case"),
+            ),
+        }
     }
 }
 
@@ -147,8 +212,7 @@ const STEP_LIMIT: f64 = 1e8;
 
 /// Refuses a block whose longest case would take more than [`STEP_LIMIT`] steps at the
 /// finest dt of the variants (a typo such as `duration = 1e9`).
-fn check_length(spec: &SweepSpec, systems: &[System], records: &[Vec<Record>]) -> Result<()> {
-    let dt = systems.iter().map(|s| s.analysis().dt).fold(f64::INFINITY, f64::min);
+fn check_length(spec: &SweepSpec, dt: f64, records: &[Vec<Record>]) -> Result<()> {
     for (b, recs) in spec.motions.iter().zip(records) {
         let motion = match &b.motions {
             Motions::Records { .. } => recs.iter().map(|r| r.end_time()).fold(0.0, f64::max),
