@@ -12,3 +12,6 @@ pub mod presets;
 pub mod records;
 pub mod report;
 pub mod results;
+pub mod sweep_model;
+pub mod sweep_results;
+pub mod sweep_spec;

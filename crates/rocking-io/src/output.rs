@@ -91,7 +91,7 @@ pub fn peaks_json(p: &Peaks) -> Value {
 /// Shortest round-trip digits (the Żmij algorithm of the `zmij` crate: reading the field
 /// back gives the same `f64` bit for bit); exponent form (`-9.66e-8`) for small and large
 /// magnitudes, as the crate chooses. A non-finite value is written `NaN`, `inf` or `-inf`.
-fn push_f64(line: &mut String, x: f64) {
+pub(crate) fn push_f64(line: &mut String, x: f64) {
     let mut buf = zmij::Buffer::new();
     line.push_str(buf.format(x));
 }

@@ -2,13 +2,18 @@
 
 mod compare;
 mod demo;
+mod fragility;
 mod info;
+mod merge;
 mod plot;
 mod preset;
 mod record_info;
 mod report;
 mod restitution;
 mod simulate;
+mod spectrum;
+mod sweep;
+mod sweep_plan;
 
 use crate::args::{Cli, Command};
 use anyhow::Result;
@@ -25,6 +30,10 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Plot(a) => plot::run(&a),
         Command::Report(a) => report::run(&a),
         Command::Demo(a) => demo::run(&a),
+        Command::Sweep(a) => sweep::run(&a),
+        Command::Merge(a) => merge::run(&a),
+        Command::Spectrum(a) => spectrum::run(&a),
+        Command::Fragility(a) => fragility::run(&a),
     }
 }
 

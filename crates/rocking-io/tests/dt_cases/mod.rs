@@ -5,7 +5,7 @@
 
 use rocking::analysis::convergence::{largest_change, peak_changes};
 use rocking::analysis::timestep::{at_dt, ExcitationScales};
-use rocking::analysis::{simulate, Initial, NoHistory, Peaks};
+use rocking::analysis::{simulate, Initial, NoHistory, Outcome, Peaks, Summary};
 use rocking::dynamics::System;
 use rocking::excitation::synthetic::Synthetic;
 use rocking::excitation::{GroundMotion, Harmonic, Pulse, PulseShape, Quiet, Record};
@@ -114,23 +114,35 @@ pub fn el_centro() -> Option<Record> {
 }
 
 pub fn peaks(sys: &System, m: &Motion, dt: f64) -> Option<Peaks> {
-    let s = at_dt(sys, dt).ok()?;
-    simulate(&s, &*m.ground, m.initial, m.duration, &mut NoHistory)
-        .ok()
-        .map(|s| s.peaks)
+    run(sys, m, dt).map(|s| s.peaks)
 }
 
-/// (largest change, its peak's key) between dt and dt/2, leaving out the peak `skip`.
+/// The summary of the run at `dt`.
+fn run(sys: &System, m: &Motion, dt: f64) -> Option<Summary> {
+    let s = at_dt(sys, dt).ok()?;
+    simulate(&s, &*m.ground, m.initial, m.duration, &mut NoHistory).ok()
+}
+
+/// (largest change, its peak's key) between dt and dt/2, leaving out the peak `skip`. A
+/// structure that overturns at both steps is compared by its overturning time: under the
+/// default criterion "fall" its peaks include the fall to π/2 (the deck acceleration near
+/// π/2 is no result an engineer reads), and the time is what the run answers.
 pub fn change_without(sys: &System, m: &Motion, dt: f64, skip: Option<&str>) -> (f64, &'static str) {
-    match (peaks(sys, m, dt), peaks(sys, m, dt / 2.0)) {
-        (Some(a), Some(b)) => {
-            let c: Vec<_> = peak_changes(&a, &b)
-                .into_iter()
-                .filter(|c| Some(c.key) != skip)
-                .collect();
-            let worst = c.iter().max_by(|x, y| x.relative.total_cmp(&y.relative));
-            (largest_change(&c), worst.map_or("-", |w| w.key))
-        }
+    match (run(sys, m, dt), run(sys, m, dt / 2.0)) {
+        (Some(a), Some(b)) => match (a.outcome, b.outcome) {
+            (Outcome::Overturned { t: ta }, Outcome::Overturned { t: tb }) => {
+                (((ta - tb) / tb).abs(), "overturn_time_s")
+            }
+            (Outcome::Overturned { .. }, _) | (_, Outcome::Overturned { .. }) => (f64::INFINITY, "outcome"),
+            _ => {
+                let c: Vec<_> = peak_changes(&a.peaks, &b.peaks)
+                    .into_iter()
+                    .filter(|c| Some(c.key) != skip)
+                    .collect();
+                let worst = c.iter().max_by(|x, y| x.relative.total_cmp(&y.relative));
+                (largest_change(&c), worst.map_or("-", |w| w.key))
+            }
+        },
         _ => (f64::INFINITY, "failed"),
     }
 }

@@ -1,0 +1,328 @@
+//! Everything a sweep needs before its first case: the spec, the model of every variant
+//! compiled, every record read and played in time, a hash of every input. Bad input is
+//! found here, before any case runs.
+
+use crate::error::bad;
+use anyhow::{Context, Result};
+use rocking::analysis::{simulate, Initial, NoHistory, Summary};
+use rocking::dynamics::System;
+use rocking::excitation::synthetic::Synthetic;
+use rocking::excitation::{GroundMotion, Harmonic, Pulse, Record};
+use rocking::model::Kind;
+use rocking_io::model_file::parse_model;
+use rocking_io::presets;
+use rocking_io::records::{read_bytes, ReadOptions};
+use rocking_io::sweep_model::{check_keys, variant};
+use rocking_io::sweep_results::{row, sha256_hex, Played};
+use rocking_io::sweep_spec::{parse_spec, Case, CaseMotion, ModelSource, Motions, RecordFile, SweepSpec};
+use std::borrow::Cow;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+/// A sweep ready to run.
+pub struct Plan {
+    /// The spec, with its kinds and record folders filled in.
+    pub spec: SweepSpec,
+    /// The model of every variant ([`SweepSpec::variant`]).
+    pub variants: Variants,
+    /// Per motion block, its records played in time (empty for other blocks).
+    pub records: Vec<Vec<Record>>,
+    /// (name, SHA-256) of the spec, the model and every record.
+    pub inputs: Vec<(String, String)>,
+}
+
+fn read(path: &Path, what: &str) -> Result<Vec<u8>> {
+    fs::read(path).map_err(|e| bad(format!("{}: cannot read the {what}: {e}", path.display())))
+}
+
+impl Plan {
+    /// Reads the spec at `path` and everything it names.
+    pub fn load(path: &Path) -> Result<Plan> {
+        let shown = path.display().to_string();
+        let bytes = read(path, "sweep spec")?;
+        let text = String::from_utf8(bytes).map_err(|_| bad(format!("{shown}: the sweep spec is not UTF-8 text")))?;
+        let base = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+        let mut spec = parse_spec(&text, &shown, &base).map_err(|e| bad(e.0))?;
+        check_keys(&spec).map_err(|e| bad(e.0))?;
+        let mut inputs = vec![("spec".to_string(), sha256_hex(text.as_bytes()))];
+        let (model_text, model_name) = model_text(&spec)?;
+        inputs.push((model_name.clone(), sha256_hex(model_text.as_bytes())));
+        if spec.kinds.is_empty() {
+            let m = parse_model(&model_text, &model_name)?;
+            spec.kinds.push(m.analysis.kind);
+        }
+        // Records in g are read with the model's g, as `simulate` reads them.
+        let gravity = parse_model(&model_text, &model_name)?.structure.gravity();
+        let variants = Variants::check(&spec, model_text, model_name)?;
+        let records = load_records(&mut spec, &mut inputs, gravity)?;
+        check_length(&spec, variants.min_dt, &records)?;
+        Ok(Plan {
+            spec,
+            variants,
+            records,
+            inputs,
+        })
+    }
+
+    /// The PGA of the case's motion as played \[g\].
+    fn pga_g(&self, case: &Case, g: f64) -> f64 {
+        match case.motion {
+            CaseMotion::Record { file, pga_g, scale } => {
+                pga_g.unwrap_or_else(|| self.records[case.block][file].pga() * scale.unwrap_or(1.0) / g)
+            }
+            CaseMotion::Pulse { amplitude_g, .. } | CaseMotion::Harmonic { amplitude_g, .. } => amplitude_g,
+            CaseMotion::Synthetic { pga_g, .. } => pga_g,
+        }
+    }
+
+    /// What case `case` plays on `sys`, for its row.
+    pub fn played(&self, case: &Case, sys: &System) -> Played {
+        Played {
+            pga_g: Some(self.pga_g(case, sys.gravity())),
+            dt_s: Some(sys.analysis().dt),
+        }
+    }
+
+    /// The ground motion of a case, in m/s².
+    fn motion(&self, case: &Case, g: f64) -> Result<Box<dyn GroundMotion>, rocking::ModelError> {
+        Ok(match case.motion {
+            CaseMotion::Record { file, pga_g, scale } => {
+                let mut r = self.records[case.block][file].clone();
+                if let Some(f) = scale {
+                    r = r.scaled(f)?;
+                }
+                if let Some(p) = pga_g {
+                    r = r.scaled_to_pga(p * g)?;
+                }
+                Box::new(r)
+            }
+            CaseMotion::Pulse {
+                shape,
+                amplitude_g,
+                period_s,
+            } => Box::new(Pulse::new(shape, amplitude_g * g, period_s)?),
+            CaseMotion::Harmonic {
+                amplitude_g,
+                frequency_hz,
+                duration_s,
+            } => Box::new(Harmonic::new(amplitude_g * g, frequency_hz, duration_s, 0.0)?),
+            CaseMotion::Synthetic {
+                seed,
+                pga_g,
+                duration_s,
+            } => Box::new(Synthetic::new(seed, pga_g * g, duration_s)?.generate()?),
+        })
+    }
+
+    /// Runs case `n` from rest for its motion plus the block's tail; its summary or why
+    /// it could not be computed.
+    pub fn run(&self, case: &Case, sys: &System) -> Result<Summary, String> {
+        let ground = self.motion(case, sys.gravity()).map_err(|e| e.to_string())?;
+        let duration = ground.end_time() + self.spec.motions[case.block].tail_s;
+        simulate(sys, &ground, Initial::AtRest, duration, &mut NoHistory).map_err(|e| e.to_string())
+    }
+
+    /// Runs case `n` and returns its row and whether it failed.
+    pub fn row(&self, n: usize) -> (String, bool) {
+        let case = self.spec.case(n);
+        let sys = self.variants.system(&self.spec, case.variant);
+        let result = self.run(&case, &sys);
+        let r = row(
+            &self.spec,
+            &case,
+            self.played(&case, &sys),
+            result.as_ref().map_err(String::as_str),
+        );
+        (r, result.is_err())
+    }
+}
+
+/// Model variants kept compiled; more are compiled again for each case, so that memory
+/// stays bounded however large the `[vary]` grid.
+const KEEP_VARIANTS: usize = 4096;
+
+/// The model variants of a sweep, every one checked before the first case.
+pub struct Variants {
+    kept: Vec<System>,
+    model_text: String,
+    model_name: String,
+    /// How many.
+    pub count: usize,
+    /// The finest dt among them \[s\].
+    pub min_dt: f64,
+    /// How many have a dt coarse for their fastest mode (ω·dt > 0.5), and the first.
+    pub coarse: (usize, Option<(Kind, f64, f64)>),
+}
+
+impl Variants {
+    /// Compiles every variant (bad input names the spec's line), keeping them if they are
+    /// few.
+    fn check(spec: &SweepSpec, model_text: String, model_name: String) -> Result<Variants> {
+        let count = spec.variant_count();
+        let mut v = Variants {
+            kept: Vec::new(),
+            model_text,
+            model_name,
+            count,
+            min_dt: f64::INFINITY,
+            coarse: (0, None),
+        };
+        for i in 0..count {
+            let sys = v.compile(spec, i)?;
+            let (dt, w) = (sys.analysis().dt, sys.fastest_omega());
+            v.min_dt = v.min_dt.min(dt);
+            if w * dt > 0.5 {
+                v.coarse.0 += 1;
+                v.coarse
+                    .1
+                    .get_or_insert((sys.analysis().kind, dt, w / std::f64::consts::TAU));
+            }
+            if count <= KEEP_VARIANTS {
+                v.kept.push(sys);
+            }
+        }
+        Ok(v)
+    }
+
+    fn compile(&self, spec: &SweepSpec, i: usize) -> Result<System> {
+        let (values, kind) = spec.variant(i);
+        let m = variant(spec, &self.model_text, &self.model_name, &values, Some(kind)).map_err(|e| bad(e.0))?;
+        System::new(&m.structure, &m.analysis).map_err(|e| {
+            bad(format!(
+                "{}: {} with kind = {}: {e}",
+                spec.source,
+                self.model_name,
+                kind.name()
+            ))
+        })
+    }
+
+    /// Variant `i`'s compiled model.
+    pub fn system(&self, spec: &SweepSpec, i: usize) -> Cow<'_, System> {
+        match self.kept.get(i) {
+            Some(s) => Cow::Borrowed(s),
+            None => Cow::Owned(
+                self.compile(spec, i)
+                    .expect("every variant was checked before the first case"),
+            ),
+        }
+    }
+}
+
+/// The most grid steps one case may take: about half a minute of computing.
+const STEP_LIMIT: f64 = 1e8;
+
+/// Refuses a block whose longest case would take more than [`STEP_LIMIT`] steps at the
+/// finest dt of the variants (a typo such as `duration = 1e9`).
+fn check_length(spec: &SweepSpec, dt: f64, records: &[Vec<Record>]) -> Result<()> {
+    for (b, recs) in spec.motions.iter().zip(records) {
+        let motion = match &b.motions {
+            Motions::Records { .. } => recs.iter().map(|r| r.end_time()).fold(0.0, f64::max),
+            Motions::Pulse { shapes, period_s, .. } => {
+                let longest = period_s.iter().copied().fold(0.0, f64::max);
+                let ricker = shapes.contains(&rocking::excitation::PulseShape::Ricker);
+                if ricker {
+                    4.0 * longest
+                } else {
+                    longest
+                }
+            }
+            Motions::Harmonic { duration_s, .. } | Motions::Synthetic { duration_s, .. } => *duration_s,
+        };
+        let steps = (motion + b.tail_s) / dt;
+        if steps > STEP_LIMIT {
+            return Err(bad(format!(
+                "{}:{}: [[motion]]: its longest case lasts {} s, {steps:.3e} steps at dt = {dt} s: more than {STEP_LIMIT:e}; shorten the motion or the tail",
+                spec.source,
+                b.line,
+                motion + b.tail_s
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The model file's text and its name.
+fn model_text(spec: &SweepSpec) -> Result<(String, String)> {
+    match &spec.model {
+        ModelSource::Preset(name) => {
+            let text = presets::preset_toml(name).ok_or_else(|| {
+                bad(format!(
+                    "{}: [model] preset = \"{name}\": unknown preset, expected one of {}",
+                    spec.source,
+                    presets::names().join(", ")
+                ))
+            })?;
+            Ok((text, format!("preset `{name}`")))
+        }
+        ModelSource::File { written, path } => {
+            let bytes = read(path, "model file")?;
+            let text = String::from_utf8(bytes)
+                .map_err(|_| bad(format!("{}: the model file is not UTF-8 text", path.display())))?;
+            Ok((text, written.clone()))
+        }
+    }
+}
+
+/// Reads and plays in time every record of every block (listing `records_dir` folders).
+fn load_records(spec: &mut SweepSpec, inputs: &mut Vec<(String, String)>, gravity: f64) -> Result<Vec<Vec<Record>>> {
+    let mut out = Vec::new();
+    for block in &mut spec.motions {
+        let Motions::Records {
+            files,
+            dir,
+            time_scale,
+            format,
+            units,
+            ..
+        } = &mut block.motions
+        else {
+            out.push(Vec::new());
+            continue;
+        };
+        let opts = ReadOptions {
+            format: *format,
+            units: *units,
+            gravity: Some(gravity),
+            ..ReadOptions::default()
+        };
+        if let Some(d) = dir {
+            *files = list_records(d, &opts)?;
+        }
+        let mut played = Vec::new();
+        for f in files.iter() {
+            let bytes = read(&f.path, "record")?;
+            inputs.push((f.name.clone(), sha256_hex(&bytes)));
+            let gr = read_bytes(&bytes, &f.path.display().to_string(), &opts)?;
+            let rec = gr.to_record().with_context(|| f.path.display().to_string())?;
+            played.push(rec.time_scaled(*time_scale).context("time_scale")?);
+        }
+        out.push(played);
+    }
+    Ok(out)
+}
+
+/// Every file of `dir` that reads as a record, by name; the others are named on stderr.
+fn list_records(dir: &Path, opts: &ReadOptions) -> Result<Vec<RecordFile>> {
+    let entries = fs::read_dir(dir).map_err(|e| bad(format!("{}: cannot list records_dir: {e}", dir.display())))?;
+    let mut names: Vec<String> = entries
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_type().is_ok_and(|t| t.is_file()))
+        .filter_map(|e| e.file_name().into_string().ok())
+        .filter(|n| !n.starts_with('.'))
+        .collect();
+    names.sort();
+    let mut out = Vec::new();
+    for name in names {
+        let path = dir.join(&name);
+        match fs::read(&path).map(|b| read_bytes(&b, &name, opts)) {
+            Ok(Ok(_)) => out.push(RecordFile { name, path }),
+            Ok(Err(e)) => eprintln!("note: records_dir: skipped {name}: not a record ({e})"),
+            Err(e) => eprintln!("note: records_dir: skipped {name}: {e}"),
+        }
+    }
+    if out.is_empty() {
+        return Err(bad(format!("{}: records_dir holds no readable record", dir.display())));
+    }
+    Ok(out)
+}
