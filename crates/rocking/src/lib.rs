@@ -22,12 +22,15 @@
 //! ```
 
 pub mod analysis;
+pub mod calibrate;
 pub mod dynamics;
 pub mod error;
 pub mod excitation;
+pub mod identify;
 pub mod integrator;
 pub mod model;
 pub mod samples;
+pub mod similitude;
 pub mod units;
 
 pub use error::{ModelError, SimError};

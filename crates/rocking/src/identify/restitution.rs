@@ -1,0 +1,389 @@
+//! The coefficient of restitution from a free-rocking record: each impact's angular
+//! velocity just before (θ̇⁻) and just after (θ̇⁺) and their ratio θ̇⁺/θ̇⁻, which the
+//! momentum model predicts as γ = 1 − 2Mb²/I_o.
+//!
+//! **From θ̇** (an angular-velocity record): θ̇ is nearly linear between impacts (the
+//! paper's observation) and jumps towards zero at each impact. The record is cut at the
+//! zeros of θ̇ (the rotation's extrema, located by a local cubic fit); between two zeros
+//! lies one impact, at the sample interval where the two sides' local fits (a line, or a
+//! quadratic when there are 8 samples or more) fit best. Free rocking is conservative and
+//! time-reversible between impacts, so each stretch is symmetric about its θ̇ zero m:
+//! t*_{j+1} = 2m_j − t*_j. Each impact is known to lie in its sample interval; the
+//! neighbours' intervals, mirrored through the zeros between (and widened by three times
+//! the zeros' standard errors at each step), narrow it down to a fraction of a sample.
+//! θ̇⁻ and θ̇⁺ are the two sides' fits at the impact time t*.
+//!
+//! Impacts slower than a tenth of the fastest are left out of the statistics, and so are
+//! ratios more than five scaled median absolute deviations from the median (both
+//! counted). The half-periods between successive impacts shorten with the amplitude.
+//!
+//! **From θ** (a rotation record): each impact is a zero of θ; quadratic fits on each side
+//! give the crossing time (their mean) and θ̇⁻, θ̇⁺ as their slopes there.
+
+use super::polyfit::{polyfit, Poly};
+use super::signal::check_signal;
+use super::IdentifyError;
+
+/// Which quantity the record holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Signal {
+    /// Angular velocity θ̇ \[rad/s\].
+    ThetaDot,
+    /// Rotation θ \[rad\].
+    Theta,
+}
+
+/// One impact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Impact {
+    /// Time of the impact \[s\].
+    pub t: f64,
+    /// θ̇⁻, just before \[rad/s\].
+    pub theta_dot_before: f64,
+    /// θ̇⁺, just after \[rad/s\].
+    pub theta_dot_after: f64,
+    /// θ̇⁺/θ̇⁻ \[-\].
+    pub ratio: f64,
+    /// Time to the next impact found (the amplitude-dependent half-period) \[s\], if any.
+    pub half_period_after: Option<f64>,
+}
+
+/// The impacts of a record and their statistics.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RestitutionEstimate {
+    /// The impacts, in time order.
+    pub impacts: Vec<Impact>,
+    /// Mean of the ratios \[-\].
+    pub mean_ratio: f64,
+    /// Sample standard deviation of the ratios (0 for one impact) \[-\].
+    pub std_ratio: f64,
+    /// Robust estimate of the record's white noise (units of the record).
+    pub noise: f64,
+    /// Impacts found but left out: slower than [`MIN_SPEED_FRACTION`] of the fastest.
+    pub skipped: usize,
+    /// Impacts left out as outliers (ratio beyond [`OUTLIER_MADS`] deviations of the median).
+    pub outliers: usize,
+}
+
+/// Ratios farther from the median than this many scaled median absolute deviations are
+/// outliers.
+pub const OUTLIER_MADS: f64 = 5.0;
+
+/// Fewest samples on each side of an impact.
+pub const MIN_SIDE: usize = 3;
+
+/// Impacts with |θ̇⁻| below this fraction of the fastest are left out: near rest they have
+/// few samples between them and the noise dominates, so their ratios are unreliable.
+pub const MIN_SPEED_FRACTION: f64 = 0.1;
+
+/// Finds the impacts of a free-rocking record `x(t)` of quantity `signal`; `name` names
+/// the record in errors. `t` strictly increasing \[s\].
+pub fn identify_restitution(
+    t: &[f64],
+    x: &[f64],
+    signal: Signal,
+    name: &str,
+) -> Result<RestitutionEstimate, IdentifyError> {
+    check_record(t, x, name)?;
+    let noise = noise_level(x);
+    let found = match signal {
+        Signal::ThetaDot => from_theta_dot(t, x, noise),
+        Signal::Theta => from_theta(t, x, noise),
+    };
+    let fastest = found.iter().fold(0.0f64, |m, i| m.max(i.theta_dot_before.abs()));
+    let (fast, slow): (Vec<Impact>, Vec<Impact>) = found
+        .into_iter()
+        .partition(|i| i.theta_dot_before.abs() >= MIN_SPEED_FRACTION * fastest);
+    let (impacts, outliers) = reject_outliers(fast);
+    if impacts.is_empty() {
+        return Err(IdentifyError::NoImpacts {
+            signal: name.to_string(),
+            found: 0,
+            needed: 1,
+        });
+    }
+    let n = impacts.len() as f64;
+    let mean = impacts.iter().map(|i| i.ratio).sum::<f64>() / n;
+    let var = if impacts.len() > 1 {
+        impacts.iter().map(|i| (i.ratio - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    } else {
+        0.0
+    };
+    Ok(RestitutionEstimate {
+        impacts,
+        mean_ratio: mean,
+        std_ratio: var.sqrt(),
+        noise,
+        skipped: slow.len(),
+        outliers: outliers.len(),
+    })
+}
+
+/// Splits off the ratios farther than [`OUTLIER_MADS`] scaled median absolute deviations
+/// from the median (a wrongly placed impact in a noisy record).
+fn reject_outliers(impacts: Vec<Impact>) -> (Vec<Impact>, Vec<Impact>) {
+    let median = |mut v: Vec<f64>| -> f64 {
+        if v.is_empty() {
+            return 0.0;
+        }
+        v.sort_by(f64::total_cmp);
+        let n = v.len();
+        if n % 2 == 1 {
+            v[n / 2]
+        } else {
+            0.5 * (v[n / 2 - 1] + v[n / 2])
+        }
+    };
+    let m = median(impacts.iter().map(|i| i.ratio).collect());
+    let mad = 1.4826 * median(impacts.iter().map(|i| (i.ratio - m).abs()).collect());
+    if mad == 0.0 {
+        return (impacts, Vec::new());
+    }
+    impacts
+        .into_iter()
+        .partition(|i| (i.ratio - m).abs() <= OUTLIER_MADS * mad)
+}
+
+fn check_record(t: &[f64], x: &[f64], name: &str) -> Result<(), IdentifyError> {
+    if t.len() != x.len() {
+        return Err(IdentifyError::LengthMismatch {
+            input: t.len(),
+            output: x.len(),
+        });
+    }
+    check_signal(&format!("{name} (time)"), t)?;
+    check_signal(name, x)?;
+    if t.len() < 4 * MIN_SIDE {
+        return Err(IdentifyError::TooFewSamples {
+            got: t.len(),
+            needed: 4 * MIN_SIDE,
+            what: format!("{name}: a free-rocking record"),
+        });
+    }
+    if let Some(k) = t.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(IdentifyError::range(
+            "time",
+            format!("{} after {} (sample {})", t[k + 1], t[k], k + 1),
+            "strictly increasing times [s]",
+        ));
+    }
+    Ok(())
+}
+
+/// The white noise of a piecewise-smooth record: 1.4826·median|Δ²x|/√6 (Δ²x of white noise
+/// of deviation σ has deviation σ√6; the median ignores the few impacts).
+fn noise_level(x: &[f64]) -> f64 {
+    let mut d: Vec<f64> = x.windows(3).map(|w| (w[2] - 2.0 * w[1] + w[0]).abs()).collect();
+    if d.is_empty() {
+        return 0.0;
+    }
+    let mid = d.len() / 2;
+    let (_, m, _) = d.select_nth_unstable_by(mid, f64::total_cmp);
+    1.4826 * *m / 6f64.sqrt()
+}
+
+/// Sign changes of x with hysteresis: pairs (last sample beyond −band/+band on one side,
+/// first beyond it on the other).
+fn crossings(x: &[f64], band: f64) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    let mut last: Option<(usize, bool)> = None;
+    for (k, &v) in x.iter().enumerate() {
+        if v.abs() <= band {
+            continue;
+        }
+        let positive = v > 0.0;
+        match last {
+            Some((i, s)) if s != positive => out.push((i, k)),
+            _ => {}
+        }
+        last = Some((k, positive));
+    }
+    out
+}
+
+/// Samples whose times lie in [a, b], as an index range.
+fn span(t: &[f64], a: f64, b: f64) -> std::ops::Range<usize> {
+    let lo = t.partition_point(|v| *v < a);
+    let hi = t.partition_point(|v| *v <= b);
+    lo..hi.max(lo)
+}
+
+/// A zero of θ̇ (a rotation extremum): its time and standard error \[s\].
+#[derive(Debug, Clone, Copy)]
+struct Zero {
+    t: f64,
+    sigma: f64,
+}
+
+/// The zeros of θ̇ by a local cubic (a line with fewer than 12 samples) over a quarter of
+/// the distance to the neighbouring crossings on each side.
+fn zeros(t: &[f64], x: &[f64], band: f64) -> Vec<Zero> {
+    let crude: Vec<f64> = crossings(x, band).iter().map(|&(i, k)| 0.5 * (t[i] + t[k])).collect();
+    let (first, last) = (t[0], t[t.len() - 1]);
+    (0..crude.len())
+        .filter_map(|j| {
+            let before = if j > 0 { crude[j - 1] } else { first };
+            let after = crude.get(j + 1).copied().unwrap_or(last);
+            let w = 0.25 * (crude[j] - before).min(after - crude[j]);
+            let r = span(t, crude[j] - w, crude[j] + w);
+            let degree = if r.len() >= 12 { 3 } else { 1 };
+            let p = polyfit(&t[r.clone()], &x[r.clone()], degree)?;
+            let z = p.root_near(crude[j])?;
+            let slope = p.slope(z).abs();
+            let sigma = p.residual_rms / (slope * (p.n as f64).sqrt()).max(f64::MIN_POSITIVE);
+            (z > crude[j] - w && z < crude[j] + w).then_some(Zero { t: z, sigma })
+        })
+        .collect()
+}
+
+/// An impact's sample interval and the fits on either side.
+struct Bracket {
+    lo: f64,
+    hi: f64,
+    left: Poly,
+    right: Poly,
+}
+
+/// The local fit of the `n` samples ending at `end` (inclusive) or starting at `start`.
+fn side_fit(t: &[f64], x: &[f64], r: std::ops::Range<usize>) -> Option<Poly> {
+    let degree = if r.len() >= 8 { 2 } else { 1 };
+    polyfit(&t[r.clone()], &x[r], degree)
+}
+
+/// The impact between two θ̇ zeros (or the record's ends): samples `r`.
+fn bracket(t: &[f64], x: &[f64], r: std::ops::Range<usize>, noise: f64) -> Option<Bracket> {
+    if r.len() < 2 * MIN_SIDE {
+        return None;
+    }
+    let peak = r.clone().max_by(|&a, &b| x[a].abs().total_cmp(&x[b].abs()))?;
+    // The split (between k and k+1) whose two lines, over a quarter of the stretch each,
+    // fit best, among the samples near the largest |θ̇|.
+    let w = (r.len() / 4).max(MIN_SIDE);
+    let reach = (r.len() / 10).max(3);
+    let split_sse = |k: usize| -> Option<f64> {
+        let l = (k + 1).saturating_sub(w).max(r.start)..k + 1;
+        let rr = k + 1..(k + 1 + w).min(r.end);
+        if l.len() < MIN_SIDE || rr.len() < MIN_SIDE {
+            return None;
+        }
+        let (a, b) = (
+            polyfit(&t[l.clone()], &x[l.clone()], 1)?,
+            polyfit(&t[rr.clone()], &x[rr.clone()], 1)?,
+        );
+        Some(a.residual_rms.powi(2) * l.len() as f64 + b.residual_rms.powi(2) * rr.len() as f64)
+    };
+    let k = (peak.saturating_sub(reach)..=peak + reach)
+        .filter(|&k| k >= r.start && k + 1 < r.end)
+        .filter_map(|k| split_sse(k).map(|s| (k, s)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))?
+        .0;
+    let (n_left, n_right) = (k + 1 - r.start, r.end - k - 1);
+    let left = side_fit(t, x, k + 1 - (n_left / 2).max(MIN_SIDE).min(n_left)..k + 1)?;
+    let right = side_fit(t, x, k + 1..k + 1 + (n_right / 2).max(MIN_SIDE).min(n_right))?;
+    let (before, after) = (left.value(t[k]), right.value(t[k + 1]));
+    let clear = 5.0 * noise;
+    (before.signum() == after.signum() && before.abs() > clear && after.abs() > clear).then_some(Bracket {
+        lo: t[k],
+        hi: t[k + 1],
+        left,
+        right,
+    })
+}
+
+fn from_theta_dot(t: &[f64], x: &[f64], noise: f64) -> Vec<Impact> {
+    let amp = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let band = (0.02 * amp).max(4.0 * noise);
+    let zs = zeros(t, x, band);
+    let mut bounds = vec![t[0]];
+    bounds.extend(zs.iter().map(|z| z.t));
+    bounds.push(t[t.len() - 1]);
+    let brackets: Vec<Option<Bracket>> = bounds
+        .windows(2)
+        .map(|w| bracket(t, x, span(t, w[0], w[1]), noise))
+        .collect();
+    let times = chain_times(&brackets, &zs);
+    let impacts = brackets
+        .iter()
+        .zip(times)
+        .filter_map(|(b, ts)| b.as_ref().map(|b| impact(ts, b.left.value(ts), b.right.value(ts))))
+        .collect();
+    with_half_periods(impacts)
+}
+
+/// Impact times: each bracket's interval narrowed by its neighbours' intervals mirrored
+/// through the θ̇ zeros between (bracket j lies between zero j−1 and zero j).
+fn chain_times(brackets: &[Option<Bracket>], zs: &[Zero]) -> Vec<f64> {
+    let n = brackets.len();
+    let own: Vec<Option<(f64, f64)>> = brackets.iter().map(|b| b.as_ref().map(|b| (b.lo, b.hi))).collect();
+    let mirror = |iv: (f64, f64), z: &Zero| {
+        let w = 6.0 * z.sigma;
+        (2.0 * z.t - iv.1 - w, 2.0 * z.t - iv.0 + w)
+    };
+    let meet = |a: (f64, f64), b: Option<(f64, f64)>| match b {
+        Some(b) if a.0.max(b.0) <= a.1.min(b.1) => (a.0.max(b.0), a.1.min(b.1)),
+        _ => a,
+    };
+    let mut fwd = own.clone();
+    for j in 1..n {
+        if let (Some(cur), Some(prev)) = (fwd[j], fwd[j - 1]) {
+            fwd[j] = Some(meet(cur, Some(mirror(prev, &zs[j - 1]))));
+        }
+    }
+    let mut bwd = own.clone();
+    for j in (0..n.saturating_sub(1)).rev() {
+        if let (Some(cur), Some(next)) = (bwd[j], bwd[j + 1]) {
+            bwd[j] = Some(meet(cur, Some(mirror(next, &zs[j]))));
+        }
+    }
+    (0..n)
+        .map(|j| match (fwd[j], bwd[j]) {
+            (Some(f), b) => {
+                let iv = meet(f, b);
+                0.5 * (iv.0 + iv.1)
+            }
+            _ => f64::NAN,
+        })
+        .collect()
+}
+
+fn impact(t: f64, before: f64, after: f64) -> Impact {
+    Impact {
+        t,
+        theta_dot_before: before,
+        theta_dot_after: after,
+        ratio: after / before,
+        half_period_after: None,
+    }
+}
+
+fn with_half_periods(mut impacts: Vec<Impact>) -> Vec<Impact> {
+    for j in 1..impacts.len() {
+        impacts[j - 1].half_period_after = Some(impacts[j].t - impacts[j - 1].t);
+    }
+    impacts
+}
+
+fn from_theta(t: &[f64], x: &[f64], noise: f64) -> Vec<Impact> {
+    let amp = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let band = (1e-3 * amp).max(4.0 * noise);
+    let cs = crossings(x, band);
+    let mid = |(i, k): (usize, usize)| 0.5 * (t[i] + t[k]);
+    let impacts = (0..cs.len())
+        .filter_map(|j| {
+            let c = mid(cs[j]);
+            let before = if j > 0 { mid(cs[j - 1]) } else { t[0] };
+            let after = cs.get(j + 1).map(|&p| mid(p)).unwrap_or(t[t.len() - 1]);
+            let (i, k) = cs[j];
+            let left = side_fit(t, x, span(t, c - 0.25 * (c - before), t[i]))?;
+            let right = side_fit(t, x, span(t, t[k], c + 0.25 * (after - c)))?;
+            if left.n < MIN_SIDE || right.n < MIN_SIDE {
+                return None;
+            }
+            let ts = 0.5 * (left.root_near(c)? + right.root_near(c)?);
+            let (vb, va) = (left.slope(ts), right.slope(ts));
+            let clear = 5.0 * noise / (t[k] - t[i]).max(f64::MIN_POSITIVE);
+            (vb.signum() == va.signum() && vb.abs() > clear).then(|| impact(ts, vb, va))
+        })
+        .collect();
+    with_half_periods(impacts)
+}
