@@ -5,6 +5,8 @@
 //! only the command-line program opens paths.
 
 pub mod model_file;
+pub mod model_writer;
 pub mod output;
 pub mod presets;
 pub mod records;
+pub mod table;

@@ -1,10 +1,13 @@
 //! The commands.
 
+mod calibrate;
 mod compare;
+mod identify;
 mod info;
 mod preset;
 mod record_info;
 mod restitution;
+mod scale;
 mod simulate;
 
 use crate::args::{Cli, Command};
@@ -19,5 +22,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Preset(a) => preset::run(&a),
         Command::RecordInfo(a) => record_info::run(&a),
         Command::Compare(a) => compare::run(&a),
+        Command::Identify(a) => identify::run(&a),
+        Command::Calibrate(a) => calibrate::run(&a),
+        Command::Scale(a) => scale::run(&a),
     }
 }

@@ -150,7 +150,7 @@ pub fn repeating_exponents(d: Dim) -> [f64; 3] {
         .lu()
         .solve(&d.vector())
         .expect("h, g and E are dimensionally independent");
-    [x[0], x[1], x[2]]
+    [x[0] + 0.0, x[1] + 0.0, x[2] + 0.0]
 }
 
 /// The n − 3 Π groups of [`VARIABLES`]: a basis of the null space of the dimensional matrix.

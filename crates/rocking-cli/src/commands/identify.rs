@@ -1,0 +1,438 @@
+//! `rocking identify arx` and `rocking identify restitution`.
+
+use crate::args::{ArxArgs, IdentifyArgs, IdentifyCommand, QuantityArg, RestitutionIdArgs};
+use crate::commands::simulate::write_atomically;
+use crate::error::bad;
+use crate::model_source;
+use anyhow::Result;
+use rocking::identify::prefilter::{decimate, low_pass};
+use rocking::identify::{
+    fit_arx, identify_restitution, select_order, sliding_windows, ArxFit, ArxOrder, IdentifyError, Mode,
+    OrderSelection, Signal,
+};
+use rocking::model::{Restitution, Structure};
+use rocking_io::records::{read_record, ReadOptions};
+use rocking_io::table::read_columns;
+use serde_json::{json, Value};
+use std::fs::File;
+use std::io::{BufReader, Write};
+use std::path::Path;
+
+pub fn run(a: &IdentifyArgs) -> Result<()> {
+    match &a.what {
+        IdentifyCommand::Arx(x) => arx(x),
+        IdentifyCommand::Restitution(x) => restitution(x),
+    }
+}
+
+/// Two signals on one time step, and what was done to them.
+struct Signals {
+    u: Vec<f64>,
+    y: Vec<f64>,
+    dt: f64,
+    source: String,
+    notes: Vec<String>,
+}
+
+fn arx(a: &ArxArgs) -> Result<()> {
+    let mut s = load_signals(a)?;
+    prefilter(a, &mut s)?;
+    let ctx = |e: IdentifyError| bad(format!("{}: {e}", s.source));
+    let (fit, selection) = if a.order.trim() == "auto" {
+        let sel = select_order(&s.u, &s.y, s.dt, a.delay, a.max_order).map_err(ctx)?;
+        (sel.fit().clone(), Some(sel))
+    } else {
+        let order = parse_order(&a.order, a.delay)?;
+        (fit_arx(&s.u, &s.y, s.dt, order).map_err(ctx)?, None)
+    };
+    if let (Some(w), Some(out)) = (a.window, &a.window_out) {
+        let est = sliding_windows(&s.u, &s.y, s.dt, fit.order, w).map_err(ctx)?;
+        write_atomically(out, |f| {
+            writeln!(f, "t_start_s,t_end_s,t_mid_s,mode,frequency_hz,damping_ratio")?;
+            for e in &est {
+                let mid = 0.5 * (e.t_start + e.t_end);
+                if e.modes.is_empty() {
+                    writeln!(f, "{},{},{},,,", e.t_start, e.t_end, mid)?;
+                }
+                for (i, m) in e.modes.iter().enumerate() {
+                    writeln!(
+                        f,
+                        "{},{},{},{},{},{}",
+                        e.t_start,
+                        e.t_end,
+                        mid,
+                        i + 1,
+                        m.frequency_hz,
+                        m.damping_ratio
+                    )?;
+                }
+            }
+            Ok(())
+        })?;
+        s.notes
+            .push(format!("{} windows of {w} s written to {}", est.len(), out.display()));
+    }
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&arx_json(&fit, selection.as_ref(), &s))?
+        );
+    } else {
+        print_arx(&fit, selection.as_ref(), &s);
+    }
+    Ok(())
+}
+
+fn parse_order(s: &str, nk: usize) -> Result<ArxOrder> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let nums: Option<Vec<usize>> = parts.iter().map(|p| p.parse().ok()).collect();
+    match nums.as_deref() {
+        Some([na, nb]) => {
+            let o = ArxOrder { na: *na, nb: *nb, nk };
+            o.validate().map_err(|e| bad(format!("--order {s}: {e}")))?;
+            Ok(o)
+        }
+        _ => Err(bad(format!(
+            "--order `{s}`: expected NA,NB (two whole numbers) or auto"
+        ))),
+    }
+}
+
+fn load_signals(a: &ArxArgs) -> Result<Signals> {
+    if let Some(spec) = &a.columns {
+        return from_columns(spec);
+    }
+    let (ip, op) = (a.input.as_ref().expect("clap"), a.output.as_ref().expect("clap"));
+    let opts = ReadOptions {
+        format: a.format,
+        units: a.units,
+        dt: a.dt_record,
+        channel: None,
+    };
+    let (u, du) = read_signal(ip, &opts)?;
+    let (y, dy) = read_signal(op, &opts)?;
+    let source = format!("{} → {}", ip.display(), op.display());
+    let same_dt = (du - dy).abs() <= 1e-9 * du.max(dy);
+    if same_dt && u.len() == y.len() {
+        return Ok(Signals {
+            u,
+            y,
+            dt: du,
+            source,
+            notes: Vec::new(),
+        });
+    }
+    if !a.resample {
+        let what = if same_dt {
+            format!(
+                "{} has {} samples and {} has {}",
+                ip.display(),
+                u.len(),
+                op.display(),
+                y.len()
+            )
+        } else {
+            format!("{} has dt = {du} s and {} has dt = {dy} s", ip.display(), op.display())
+        };
+        return Err(bad(format!(
+            "{what}: expected the same time step and length (or give --resample)"
+        )));
+    }
+    let dt = du.min(dy);
+    let duration = ((u.len() - 1) as f64 * du).min((y.len() - 1) as f64 * dy);
+    let n = (duration / dt + 1e-9).floor() as usize + 1;
+    let note = format!("resampled to dt = {dt} s over {duration} s ({n} samples, linear interpolation)");
+    Ok(Signals {
+        u: resample(&u, du, dt, n),
+        y: resample(&y, dy, dt, n),
+        dt,
+        source,
+        notes: vec![note],
+    })
+}
+
+fn read_signal(path: &Path, opts: &ReadOptions) -> Result<(Vec<f64>, f64)> {
+    let shown = path.display().to_string();
+    let file = File::open(path).map_err(|e| bad(format!("{shown}: cannot open the record: {e}")))?;
+    let gr = read_record(BufReader::new(file), &shown, opts)?;
+    let rec = gr.to_record().map_err(|e| bad(format!("{shown}: {e}")))?;
+    Ok((rec.samples().collect(), rec.dt()))
+}
+
+/// x sampled every `from` resampled every `to` at n points, linearly.
+fn resample(x: &[f64], from: f64, to: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|k| {
+            let s = k as f64 * to / from;
+            let i = (s.floor() as usize).min(x.len() - 1);
+            let f = s - i as f64;
+            if i + 1 < x.len() {
+                x[i] + f * (x[i + 1] - x[i])
+            } else {
+                x[i]
+            }
+        })
+        .collect()
+}
+
+fn from_columns(spec: &str) -> Result<Signals> {
+    let (file, names) = spec
+        .rsplit_once(':')
+        .ok_or_else(|| bad(format!("--columns `{spec}`: expected FILE:TIME,INPUT,OUTPUT")))?;
+    let names: Vec<&str> = names.split(',').map(str::trim).collect();
+    if names.len() != 3 {
+        return Err(bad(format!(
+            "--columns `{spec}`: expected three column names TIME,INPUT,OUTPUT"
+        )));
+    }
+    let f = File::open(file).map_err(|e| bad(format!("{file}: cannot open: {e}")))?;
+    let cols = read_columns(BufReader::new(f), file, &names).map_err(|e| bad(e.to_string()))?;
+    let dt = uniform_dt(&cols[0], file, names[0])?;
+    Ok(Signals {
+        u: cols[1].clone(),
+        y: cols[2].clone(),
+        dt,
+        source: file.to_string(),
+        notes: Vec::new(),
+    })
+}
+
+/// The time step of a uniform time column (within 1e-6 relative).
+fn uniform_dt(t: &[f64], file: &str, name: &str) -> Result<f64> {
+    if t.len() < 2 {
+        return Err(bad(format!(
+            "{file}: {} rows: expected a record of many samples",
+            t.len()
+        )));
+    }
+    let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
+    if let Some(k) = t.windows(2).position(|w| ((w[1] - w[0]) - dt).abs() > 1e-6 * dt) {
+        return Err(bad(format!(
+            "{file}: column `{name}` is not uniform: {} after {} (row {}), expected steps of {dt} s",
+            t[k + 1],
+            t[k],
+            k + 2
+        )));
+    }
+    Ok(dt)
+}
+
+fn prefilter(a: &ArxArgs, s: &mut Signals) -> Result<()> {
+    let Some(fc) = a.low_pass else { return Ok(()) };
+    let e = |e: IdentifyError| bad(format!("--low-pass: {e}"));
+    s.u = low_pass(&s.u, s.dt, fc).map_err(e)?;
+    s.y = low_pass(&s.y, s.dt, fc).map_err(e)?;
+    s.notes
+        .push(format!("both signals low-passed at {fc} Hz (Butterworth, order 4)"));
+    if let Some(n) = a.decimate {
+        if n == 0 {
+            return Err(bad("--decimate 0: expected a whole number >= 1"));
+        }
+        s.u = decimate(&s.u, n);
+        s.y = decimate(&s.y, n);
+        s.dt *= n as f64;
+        s.notes.push(format!("decimated by {n} to dt = {} s", s.dt));
+    }
+    Ok(())
+}
+
+fn mode_json(m: &Mode) -> Value {
+    json!({
+        "frequency_hz": m.frequency_hz,
+        "damping_ratio": m.damping_ratio,
+        "peak_gain": m.peak_gain,
+        "pole": [m.pole.re, m.pole.im],
+        "flag": m.flag.name(),
+    })
+}
+
+fn arx_json(fit: &ArxFit, sel: Option<&OrderSelection>, s: &Signals) -> Value {
+    let candidates: Vec<Value> = sel
+        .map(|sel| {
+            sel.candidates
+                .iter()
+                .map(|c| {
+                    json!({
+                        "na": c.order.na, "nb": c.order.nb, "nk": c.order.nk,
+                        "aic": c.aic, "mdl": c.mdl,
+                        "residual_rms": c.fit.as_ref().map(|f| f.residual_rms),
+                        "physical_modes": c.fit.as_ref().map(|f| f.physical_modes().count()),
+                        "spurious_poles": c.has_spurious_poles(),
+                        "unstable": c.is_unstable(),
+                        "rank_deficient": c.fit.is_none(),
+                    })
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    json!({
+        "modes": fit.physical_modes().map(mode_json).collect::<Vec<_>>(),
+        "other_poles": fit.modes.iter().filter(|m| !m.is_physical()).map(mode_json).collect::<Vec<_>>(),
+        "order": { "na": fit.order.na, "nb": fit.order.nb, "nk": fit.order.nk },
+        "fit": {
+            "residual_rms": fit.residual_rms,
+            "variance_explained": fit.variance_explained,
+            "condition_number": fit.condition_number,
+            "rows": fit.rows,
+        },
+        "dt_s": s.dt,
+        "decided_by": sel.map(|x| x.decided_by.name()),
+        "aic_choice": sel.map(|x| { let o = x.candidates[x.aic_choice].order; json!({"na": o.na, "nb": o.nb}) }),
+        "candidates": candidates,
+        "source": s.source,
+        "notes": s.notes,
+    })
+}
+
+fn print_arx(fit: &ArxFit, sel: Option<&OrderSelection>, s: &Signals) {
+    println!("{}", s.source);
+    for n in &s.notes {
+        println!("  {n}");
+    }
+    let o = fit.order;
+    println!(
+        "ARX(na = {}, nb = {}, nk = {}), dt = {} s, {} rows",
+        o.na, o.nb, o.nk, s.dt, fit.rows
+    );
+    if let Some(sel) = sel {
+        let aic = sel.candidates[sel.aic_choice].order;
+        println!(
+            "order chosen by {} (AIC would choose na = {}, nb = {})",
+            sel.decided_by.name(),
+            aic.na,
+            aic.nb
+        );
+    }
+    println!(
+        "residual RMS {:.6e}   variance explained {:.6}   condition number {:.3e}",
+        fit.residual_rms, fit.variance_explained, fit.condition_number
+    );
+    println!("  mode   frequency (Hz)   damping ratio   peak gain   flag");
+    for (i, m) in fit.modes.iter().enumerate() {
+        println!(
+            "  {:>4}   {:>14.6}   {:>13.6}   {:>9.3}   {}",
+            i + 1,
+            m.frequency_hz,
+            m.damping_ratio,
+            m.peak_gain,
+            m.flag.name()
+        );
+    }
+    if let Some(sel) = sel {
+        println!("candidates:\n    na   nb          MDL          AIC   residual RMS   physical   marked");
+        for (i, c) in sel.candidates.iter().enumerate() {
+            let mark = if i == sel.chosen { "*" } else { " " };
+            match &c.fit {
+                Some(f) => println!(
+                    "  {mark}{:>3}  {:>3}  {:>11.1}  {:>11.1}   {:>12.4e}   {:>8}   {}",
+                    c.order.na,
+                    c.order.nb,
+                    c.mdl.unwrap_or(f64::NAN),
+                    c.aic.unwrap_or(f64::NAN),
+                    f.residual_rms,
+                    f.physical_modes().count(),
+                    if c.is_unstable() {
+                        "unstable"
+                    } else if c.has_spurious_poles() {
+                        "spurious poles"
+                    } else {
+                        ""
+                    }
+                ),
+                None => println!("  {mark}{:>3}  {:>3}  rank deficient", c.order.na, c.order.nb),
+            }
+        }
+    }
+}
+
+fn restitution(a: &RestitutionIdArgs) -> Result<()> {
+    let shown = a.input.display().to_string();
+    let names: Vec<&str> = a.columns.split(',').map(str::trim).collect();
+    if names.len() != 2 {
+        return Err(bad(format!("--columns `{}`: expected TIME,VALUE", a.columns)));
+    }
+    let quantity = a
+        .quantity
+        .unwrap_or(if names[1].starts_with("theta") && !names[1].contains("dot") {
+            QuantityArg::Theta
+        } else {
+            QuantityArg::ThetaDot
+        });
+    let signal = match quantity {
+        QuantityArg::ThetaDot => Signal::ThetaDot,
+        QuantityArg::Theta => Signal::Theta,
+    };
+    let f = File::open(&a.input).map_err(|e| bad(format!("{shown}: cannot open: {e}")))?;
+    let cols = read_columns(BufReader::new(f), &shown, &names).map_err(|e| bad(e.to_string()))?;
+    let est = identify_restitution(&cols[0], &cols[1], signal, &shown).map_err(|e| bad(e.to_string()))?;
+    let gamma = model_gamma(a)?;
+    if a.json {
+        let impacts: Vec<Value> = est
+            .impacts
+            .iter()
+            .map(|i| {
+                json!({
+                    "t_s": i.t,
+                    "theta_dot_before_rad_s": i.theta_dot_before,
+                    "theta_dot_after_rad_s": i.theta_dot_after,
+                    "ratio": i.ratio,
+                    "half_period_after_s": i.half_period_after,
+                })
+            })
+            .collect();
+        let v = json!({
+            "impacts": impacts,
+            "mean_ratio": est.mean_ratio,
+            "std_ratio": est.std_ratio,
+            "model_gamma": gamma,
+            "skipped_slow": est.skipped,
+            "outliers": est.outliers,
+            "noise": est.noise,
+            "source": shown,
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    println!("{shown}: {} impacts", est.impacts.len());
+    println!("       t (s)   θ̇⁻ (rad/s)   θ̇⁺ (rad/s)      ratio   half-period after (s)");
+    for i in &est.impacts {
+        let hp = i.half_period_after.map(|h| format!("{h:.5}")).unwrap_or_default();
+        println!(
+            "  {:>10.5}  {:>11.6}  {:>11.6}  {:>9.6}   {hp}",
+            i.t, i.theta_dot_before, i.theta_dot_after, i.ratio
+        );
+    }
+    println!(
+        "mean ratio {:.6}, standard deviation {:.6}",
+        est.mean_ratio, est.std_ratio
+    );
+    println!(
+        "left out: {} slower than a tenth of the fastest, {} outliers",
+        est.skipped, est.outliers
+    );
+    if let Some(g) = gamma {
+        println!("model γ {g:.6}");
+    }
+    Ok(())
+}
+
+fn model_gamma(a: &RestitutionIdArgs) -> Result<Option<f64>> {
+    if a.preset.is_none() && a.model.is_none() {
+        return Ok(None);
+    }
+    let args = crate::args::ModelArgs {
+        preset: a.preset.clone(),
+        model: a.model.clone(),
+    };
+    let (m, _) = model_source::load(&args)?;
+    Ok(Some(gamma_of(&m.structure, m.analysis.restitution)))
+}
+
+/// The γ a model uses.
+pub fn gamma_of(s: &Structure, r: Restitution) -> f64 {
+    match r {
+        Restitution::Momentum => s.restitution_momentum(),
+        Restitution::Paper => s.restitution_paper().unwrap_or_else(|| s.restitution_momentum()),
+        Restitution::Value(v) => v,
+    }
+}
