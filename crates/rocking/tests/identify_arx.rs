@@ -70,52 +70,96 @@ fn with_noise(x: &[f64], fraction: f64, seed: u64) -> Vec<f64> {
     x.iter().zip(n).map(|(a, b)| a + b).collect()
 }
 
+/// The fixed-base pier's own horizontal frequency f1 = ω1/2π (Eq. 2) [Hz].
+fn f1() -> f64 {
+    paper_model().omega1().unwrap() / (2.0 * PI)
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a / b - 1.0).abs()
+}
+
+/// Noise-free, the sampled response of a linear structure to an input linear between
+/// samples obeys ARX(2,3) exactly, and its poles are e^(λ dt): the identified f1 and ζ are
+/// the model's own to the simulator's accuracy (issue: 1e-4 and 1e-3 relative).
 #[test]
-fn explore() {
-    let f1 = paper_model().omega1().unwrap() / (2.0 * PI);
+fn noise_free_fixed_base_pier_identifies_its_own_frequency_and_damping() {
     for dt_s in [0.01, 0.001] {
         let (u, y) = table_and_deck(dt_s);
         let fit = fit_arx(&u, &y, dt_s, ArxOrder { na: 2, nb: 3, nk: 0 }).unwrap();
-        let m = fit.modes[0];
+        let m = fit.physical_modes().next().expect("one physical mode");
         println!(
-            "dt {dt_s}: clean f {} ({:e}) zeta {} ({:e}) cond {:e}",
+            "dt {dt_s}: f {} Hz (rel {:.1e}), ζ {} (rel {:.1e}), cond {:.1}",
             m.frequency_hz,
-            m.frequency_hz / f1 - 1.0,
+            rel(m.frequency_hz, f1()),
             m.damping_ratio,
-            m.damping_ratio / ZETA - 1.0,
+            rel(m.damping_ratio, ZETA),
             fit.condition_number
         );
-        let un = with_noise(&u, 0.05, 1);
-        let yn = with_noise(&y, 0.05, 2);
-        let (un, yn, dtf) = if dt_s < 0.005 {
-            let d = (0.01 / dt_s) as usize;
-            (
-                decimate(&low_pass(&un, dt_s, 25.0).unwrap(), d),
-                decimate(&low_pass(&yn, dt_s, 25.0).unwrap(), d),
-                0.01,
-            )
-        } else {
-            (un, yn, dt_s)
-        };
-        let sel = select_order(&un, &yn, dtf, 0, 30).unwrap();
-        for c in &sel.candidates {
-            let Some(f) = &c.fit else { continue };
-            let phys: Vec<String> = f
-                .physical_modes()
-                .take(3)
-                .map(|m| format!("{:.4}/{:.4}/{:.2}", m.frequency_hz, m.damping_ratio, m.peak_gain))
-                .collect();
-            println!(
-                "  na {} mdl {:.1} aic {:.1} {:?}",
-                c.order.na,
-                c.mdl.unwrap(),
-                c.aic.unwrap(),
-                phys
-            );
+        assert!(rel(m.frequency_hz, f1()) < 1e-4);
+        assert!(rel(m.damping_ratio, ZETA) < 1e-3);
+        assert!(fit.variance_explained > 1.0 - 1e-12);
+    }
+}
+
+/// 5 % white noise (of each signal's RMS) on both signals: within 1 % and 15 % (issue).
+/// At 100 Hz the order is chosen by MDL; at 1 kHz both signals are first low-passed at
+/// 25 Hz and decimated to 100 Hz (the same filter on both keeps their relation).
+#[test]
+fn five_percent_noise_on_both_signals() {
+    for dt_s in [0.01, 0.001] {
+        let (u, y) = table_and_deck(dt_s);
+        let (mut un, mut yn) = (with_noise(&u, 0.05, 1), with_noise(&y, 0.05, 2));
+        let mut dt = dt_s;
+        if dt_s < 0.01 {
+            let n = (0.01 / dt_s).round() as usize;
+            un = decimate(&low_pass(&un, dt_s, 25.0).unwrap(), n);
+            yn = decimate(&low_pass(&yn, dt_s, 25.0).unwrap(), n);
+            dt = 0.01;
         }
+        let sel = select_order(&un, &yn, dt, 0, 20).unwrap();
+        let m = *sel.fit().physical_modes().next().unwrap();
         println!(
-            "  chosen {} aic {}",
-            sel.candidates[sel.chosen].order.na, sel.candidates[sel.aic_choice].order.na
+            "dt {dt_s}: na {} f {} Hz (rel {:.1e}), ζ {} (rel {:.1e})",
+            sel.fit().order.na,
+            m.frequency_hz,
+            rel(m.frequency_hz, f1()),
+            m.damping_ratio,
+            rel(m.damping_ratio, ZETA)
         );
+        assert!(rel(m.frequency_hz, f1()) < 0.01);
+        assert!(rel(m.damping_ratio, ZETA) < 0.15);
+    }
+}
+
+/// Two modes (5 Hz, 2 %; 17 Hz, 4 %) given by their exact discrete poles e^(λ dt): an
+/// ARX(4,4) fit returns both.
+#[test]
+fn a_two_mode_system_gives_both_modes() {
+    let dt = 0.01;
+    let modes = [(5.0, 0.02), (17.0, 0.04)];
+    let u = noise(20_000, 1.0, 9);
+    let mut y = vec![0.0; u.len()];
+    for (f, zeta) in modes {
+        let w = 2.0 * PI * f;
+        let (re, im) = (-zeta * w * dt, w * (1.0 - zeta * zeta).sqrt() * dt);
+        let (a1, a2) = (-2.0 * re.exp() * im.cos(), (2.0 * re).exp());
+        let mut out = [0.0f64; 2];
+        for k in 0..u.len() {
+            let prev = if k > 0 { u[k - 1] } else { 0.0 };
+            let v = u[k] + 0.3 * prev - a1 * out[0] - a2 * out[1];
+            out = [v, out[0]];
+            y[k] += v;
+        }
+    }
+    let fit = fit_arx(&u, &y, dt, ArxOrder { na: 4, nb: 4, nk: 0 }).unwrap();
+    let mut found: Vec<(f64, f64)> = fit
+        .physical_modes()
+        .map(|m| (m.frequency_hz, m.damping_ratio))
+        .collect();
+    found.sort_by(|a, b| a.0.total_cmp(&b.0));
+    assert_eq!(found.len(), 2, "{found:?}");
+    for ((f, z), (ef, ez)) in found.iter().zip(modes) {
+        assert!(rel(*f, ef) < 1e-9 && rel(*z, ez) < 1e-9, "{f} {z}");
     }
 }

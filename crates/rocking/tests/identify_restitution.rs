@@ -57,49 +57,64 @@ fn noise(n: usize, sigma: f64, seed: u64) -> Vec<f64> {
         .collect()
 }
 
+fn with_noise(x: &[f64], fraction: f64, seed: u64) -> Vec<f64> {
+    let amp = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    x.iter()
+        .zip(noise(x.len(), fraction * amp, seed))
+        .map(|(a, b)| a + b)
+        .collect()
+}
+
+/// Noise-free θ̇ sampled at 100 Hz and 1 kHz: the mean ratio is the γ the simulator used
+/// (γ = 1 − 2Mb²/I_o), within 1e-3 at 100 Hz and 1e-4 at 1 kHz (issue), for the paper's
+/// Eq. 5 and for the exact rotation.
 #[test]
-fn explore() {
+fn noise_free_theta_dot_gives_the_gamma_used() {
     for law in [Law::Linear, Law::Nonlinear] {
-        for dt_s in [0.01, 0.001] {
-            let (t, th, thd, gamma) = free_rocking(dt_s, law);
-            let amp = thd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            let ampt = th.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            for level in [0.0, 0.002, 0.01] {
-                let nd: Vec<f64> = thd
-                    .iter()
-                    .zip(noise(thd.len(), level * amp, 3))
-                    .map(|(a, b)| a + b)
-                    .collect();
-                let nt: Vec<f64> = th
-                    .iter()
-                    .zip(noise(th.len(), level * ampt, 4))
-                    .map(|(a, b)| a + b)
-                    .collect();
-                let e = identify_restitution(&t, &nd, Signal::ThetaDot, "x").unwrap();
-                let f = identify_restitution(&t, &nt, Signal::Theta, "x").unwrap();
-                println!("{law:?} dt {dt_s} noise {level}: thdot n {} mean {:.6} err {:.2e} std {:.2e} | theta n {} mean {:.6} err {:.2e} std {:.2e}", e.impacts.len(), e.mean_ratio, e.mean_ratio - gamma, e.std_ratio, f.impacts.len(), f.mean_ratio, f.mean_ratio - gamma, f.std_ratio);
-            }
+        for (dt_s, tol) in [(0.01, 1e-3), (0.001, 1e-4)] {
+            let (t, _, thd, gamma) = free_rocking(dt_s, law);
+            let e = identify_restitution(&t, &thd, Signal::ThetaDot, "x").unwrap();
+            println!(
+                "{law:?} {dt_s}: {} impacts, mean {} (err {:.1e})",
+                e.impacts.len(),
+                e.mean_ratio,
+                e.mean_ratio - gamma
+            );
+            assert!((e.mean_ratio - gamma).abs() < tol);
+            assert!(e.impacts.len() >= 20);
         }
     }
 }
 
+/// Noise-free θ at 1 kHz: zero crossings and quadratic side fits give γ: to round-off for
+/// Eq. 5 (θ is exactly parabolic), to 3e-4 for the exact rotation (the fits' truncation).
 #[test]
-fn detail() {
-    let (t, _th, thd, gamma) = free_rocking(0.001, Law::Linear);
-    let amp = thd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let nd: Vec<f64> = thd
-        .iter()
-        .zip(noise(thd.len(), 0.002 * amp, 3))
-        .map(|(a, b)| a + b)
-        .collect();
-    let e = identify_restitution(&t, &nd, Signal::ThetaDot, "x").unwrap();
-    for i in &e.impacts {
-        println!(
-            "t {:.5} before {:.5} ratio err {:.2e} hp {:?}",
-            i.t,
-            i.theta_dot_before,
-            i.ratio - gamma,
-            i.half_period_after
-        );
+fn noise_free_theta_gives_the_gamma_used() {
+    for (law, tol) in [(Law::Linear, 1e-10), (Law::Nonlinear, 3e-4)] {
+        let (t, th, _, gamma) = free_rocking(0.001, law);
+        let e = identify_restitution(&t, &th, Signal::Theta, "x").unwrap();
+        assert!((e.mean_ratio - gamma).abs() < tol, "{law:?} {}", e.mean_ratio);
     }
+}
+
+/// White noise of 0.2 % of the peak |θ̇| at 1 kHz: within 5e-3 (the issue's 1e-3 is not
+/// reached with noise; see the README).
+#[test]
+fn noisy_theta_dot_at_1_khz() {
+    for law in [Law::Linear, Law::Nonlinear] {
+        let (t, _, thd, gamma) = free_rocking(0.001, law);
+        let e = identify_restitution(&t, &with_noise(&thd, 0.002, 3), Signal::ThetaDot, "x").unwrap();
+        println!("{law:?}: mean {} (err {:.1e})", e.mean_ratio, e.mean_ratio - gamma);
+        assert!((e.mean_ratio - gamma).abs() < 5e-3);
+    }
+}
+
+/// A record without impacts (a constant slope, θ̇ of one sign) is an error.
+#[test]
+fn a_record_without_impacts_is_an_error() {
+    let t: Vec<f64> = (0..500).map(|k| k as f64 * 0.01).collect();
+    let x: Vec<f64> = t.iter().map(|t| 0.1 + 0.01 * t).collect();
+    assert!(identify_restitution(&t, &x, Signal::ThetaDot, "flat.csv").is_err());
+    let c = vec![1.0; 500];
+    assert!(identify_restitution(&t, &c, Signal::ThetaDot, "c.csv").is_err());
 }

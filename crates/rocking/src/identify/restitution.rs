@@ -294,6 +294,10 @@ fn from_theta_dot(t: &[f64], x: &[f64], noise: f64) -> Vec<Impact> {
     let amp = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let band = (0.02 * amp).max(4.0 * noise);
     let zs = zeros(t, x, band);
+    if zs.is_empty() {
+        // No rotation extremum: no rocking back and forth, no impact to find.
+        return Vec::new();
+    }
     let mut bounds = vec![t[0]];
     bounds.extend(zs.iter().map(|z| z.t));
     bounds.push(t[t.len() - 1]);
