@@ -386,7 +386,6 @@ fn restitution(a: &RestitutionIdArgs) -> Result<()> {
             "std_ratio": est.std_ratio,
             "model_gamma": gamma,
             "skipped_slow": est.skipped,
-            "outliers": est.outliers,
             "noise": est.noise,
             "source": shown,
         });
@@ -406,10 +405,7 @@ fn restitution(a: &RestitutionIdArgs) -> Result<()> {
         "mean ratio {:.6}, standard deviation {:.6}",
         est.mean_ratio, est.std_ratio
     );
-    println!(
-        "left out: {} slower than a tenth of the fastest, {} outliers",
-        est.skipped, est.outliers
-    );
+    println!("left out: {} slower than a tenth of the fastest", est.skipped);
     if let Some(g) = gamma {
         println!("model γ {g:.6}");
     }

@@ -5,17 +5,22 @@
 //! **From θ̇** (an angular-velocity record): θ̇ is nearly linear between impacts (the
 //! paper's observation) and jumps towards zero at each impact. The record is cut at the
 //! zeros of θ̇ (the rotation's extrema, located by a local cubic fit); between two zeros
-//! lies one impact, at the sample interval where the two sides' local fits (a line, or a
-//! quadratic when there are 8 samples or more) fit best. Free rocking is conservative and
+//! lies one impact, at the split near the largest |θ̇| where a curve fitted to all the
+//! samples of each side (a cubic from 10 samples, a quadratic from 6, else a line) fits
+//! best. Free rocking is conservative and
 //! time-reversible between impacts, so each stretch is symmetric about its θ̇ zero m:
 //! t*_{j+1} = 2m_j − t*_j. Each impact is known to lie in its sample interval; the
-//! neighbours' intervals, mirrored through the zeros between (and widened by three times
+//! neighbours' intervals, mirrored through the zeros between (and widened by six times
 //! the zeros' standard errors at each step), narrow it down to a fraction of a sample.
-//! θ̇⁻ and θ̇⁺ are the two sides' fits at the impact time t*.
+//! θ̇⁻ and θ̇⁺ are local fits at the impact time t*: each over the half of its side nearest
+//! the impact (a quadratic from 8 samples, else a line).
 //!
-//! Impacts slower than a tenth of the fastest are left out of the statistics, and so are
-//! ratios more than five scaled median absolute deviations from the median (both
-//! counted). The half-periods between successive impacts shorten with the amplitude.
+//! An impact whose jump |θ̇⁻| − |θ̇⁺| does not stand out of the record's noise (ten times
+//! its robust deviation) is not taken; impacts slower than a tenth of the fastest are
+//! left out of the statistics (and counted). When the neighbours cannot pin the impact
+//! time inside its sample interval, its error alternates in sign from impact to impact
+//! (the mirror images move the other way), so that it cancels in the mean ratio of a run
+//! of successive impacts but shows in their scatter. The half-periods between successive impacts shorten with the amplitude.
 //!
 //! **From θ** (a rotation record): each impact is a zero of θ; quadratic fits on each side
 //! give the crossing time (their mean) and θ̇⁻, θ̇⁺ as their slopes there.
@@ -61,13 +66,13 @@ pub struct RestitutionEstimate {
     pub noise: f64,
     /// Impacts found but left out: slower than [`MIN_SPEED_FRACTION`] of the fastest.
     pub skipped: usize,
-    /// Impacts left out as outliers (ratio beyond [`OUTLIER_MADS`] deviations of the median).
-    pub outliers: usize,
 }
 
-/// Ratios farther from the median than this many scaled median absolute deviations are
-/// outliers.
-pub const OUTLIER_MADS: f64 = 5.0;
+/// The impact is looked for this many samples either side of the largest |θ̇|.
+pub const SPLIT_REACH: usize = 5;
+
+/// An impact's jump |θ̇⁻| − |θ̇⁺| must exceed this many times the record's noise.
+pub const JUMP_NOISES: f64 = 10.0;
 
 /// Fewest samples on each side of an impact.
 pub const MIN_SIDE: usize = 3;
@@ -94,7 +99,7 @@ pub fn identify_restitution(
     let (fast, slow): (Vec<Impact>, Vec<Impact>) = found
         .into_iter()
         .partition(|i| i.theta_dot_before.abs() >= MIN_SPEED_FRACTION * fastest);
-    let (impacts, outliers) = reject_outliers(fast);
+    let impacts = fast;
     if impacts.is_empty() {
         return Err(IdentifyError::NoImpacts {
             signal: name.to_string(),
@@ -115,33 +120,7 @@ pub fn identify_restitution(
         std_ratio: var.sqrt(),
         noise,
         skipped: slow.len(),
-        outliers: outliers.len(),
     })
-}
-
-/// Splits off the ratios farther than [`OUTLIER_MADS`] scaled median absolute deviations
-/// from the median (a wrongly placed impact in a noisy record).
-fn reject_outliers(impacts: Vec<Impact>) -> (Vec<Impact>, Vec<Impact>) {
-    let median = |mut v: Vec<f64>| -> f64 {
-        if v.is_empty() {
-            return 0.0;
-        }
-        v.sort_by(f64::total_cmp);
-        let n = v.len();
-        if n % 2 == 1 {
-            v[n / 2]
-        } else {
-            0.5 * (v[n / 2 - 1] + v[n / 2])
-        }
-    };
-    let m = median(impacts.iter().map(|i| i.ratio).collect());
-    let mad = 1.4826 * median(impacts.iter().map(|i| (i.ratio - m).abs()).collect());
-    if mad == 0.0 {
-        return (impacts, Vec::new());
-    }
-    impacts
-        .into_iter()
-        .partition(|i| (i.ratio - m).abs() <= OUTLIER_MADS * mad)
 }
 
 fn check_record(t: &[f64], x: &[f64], name: &str) -> Result<(), IdentifyError> {
@@ -256,22 +235,27 @@ fn bracket(t: &[f64], x: &[f64], r: std::ops::Range<usize>, noise: f64) -> Optio
         return None;
     }
     let peak = r.clone().max_by(|&a, &b| x[a].abs().total_cmp(&x[b].abs()))?;
-    // The split (between k and k+1) whose two lines, over a quarter of the stretch each,
-    // fit best, among the samples near the largest |θ̇|.
-    let w = (r.len() / 4).max(MIN_SIDE);
-    let reach = (r.len() / 10).max(3);
+    // The split (between k and k+1) near the largest |θ̇| that fits best. Each side's curve over all its samples: a wrong split puts a sample of the other side
+    // into one of them.
     let split_sse = |k: usize| -> Option<f64> {
-        let l = (k + 1).saturating_sub(w).max(r.start)..k + 1;
-        let rr = k + 1..(k + 1 + w).min(r.end);
+        let (l, rr) = (r.start..k + 1, k + 1..r.end);
         if l.len() < MIN_SIDE || rr.len() < MIN_SIDE {
             return None;
         }
-        let (a, b) = (
-            polyfit(&t[l.clone()], &x[l.clone()], 1)?,
-            polyfit(&t[rr.clone()], &x[rr.clone()], 1)?,
-        );
+        let deg = |n: usize| {
+            if n >= 10 {
+                3
+            } else if n >= 6 {
+                2
+            } else {
+                1
+            }
+        };
+        let a = polyfit(&t[l.clone()], &x[l.clone()], deg(l.len()))?;
+        let b = polyfit(&t[rr.clone()], &x[rr.clone()], deg(rr.len()))?;
         Some(a.residual_rms.powi(2) * l.len() as f64 + b.residual_rms.powi(2) * rr.len() as f64)
     };
+    let reach = SPLIT_REACH;
     let k = (peak.saturating_sub(reach)..=peak + reach)
         .filter(|&k| k >= r.start && k + 1 < r.end)
         .filter_map(|k| split_sse(k).map(|s| (k, s)))
@@ -281,8 +265,10 @@ fn bracket(t: &[f64], x: &[f64], r: std::ops::Range<usize>, noise: f64) -> Optio
     let left = side_fit(t, x, k + 1 - (n_left / 2).max(MIN_SIDE).min(n_left)..k + 1)?;
     let right = side_fit(t, x, k + 1..k + 1 + (n_right / 2).max(MIN_SIDE).min(n_right))?;
     let (before, after) = (left.value(t[k]), right.value(t[k + 1]));
-    let clear = 5.0 * noise;
-    (before.signum() == after.signum() && before.abs() > clear && after.abs() > clear).then_some(Bracket {
+    // The jump must stand out of the noise, or the split is a guess.
+    let clear = JUMP_NOISES * noise;
+    let jump = before.abs() - after.abs();
+    (before.signum() == after.signum() && after.abs() > clear && jump.abs() > clear).then_some(Bracket {
         lo: t[k],
         hi: t[k + 1],
         left,
