@@ -125,3 +125,26 @@ fn a_record_without_impacts_is_an_error() {
     let c = vec![1.0; 500];
     assert!(identify_restitution(&t, &c, Signal::ThetaDot, "c.csv").is_err());
 }
+
+/// The figures of the README (`-- --ignored --nocapture`): every case and noise level.
+#[test]
+#[ignore]
+fn table_of_errors() {
+    for law in [Law::Linear, Law::Nonlinear] {
+        for dt_s in [0.01, 0.001] {
+            let (t, _, thd, gamma) = free_rocking(dt_s, law);
+            for level in [0.0, 0.0005, 0.002] {
+                for seed in [3, 5, 7] {
+                    let e = identify_restitution(&t, &with_noise(&thd, level, seed), Signal::ThetaDot, "x").unwrap();
+                    println!(
+                        "{law:?} {dt_s} {level} {seed}: n {} skipped {} err {:.1e} std {:.1e}",
+                        e.impacts.len(),
+                        e.skipped,
+                        e.mean_ratio - gamma,
+                        e.std_ratio
+                    );
+                }
+            }
+        }
+    }
+}

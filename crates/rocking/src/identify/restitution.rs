@@ -7,7 +7,8 @@
 //! zeros of θ̇ (the rotation's extrema, located by a local cubic fit); between two zeros
 //! lies one impact, at the split near the largest |θ̇| where a curve fitted to all the
 //! samples of each side (a cubic from 10 samples, a quadratic from 6, else a line) fits
-//! best. Free rocking is conservative and
+//! best (when several fit as well within the noise, the impact lies in the union of their
+//! sample intervals). Free rocking is conservative and
 //! time-reversible between impacts, so each stretch is symmetric about its θ̇ zero m:
 //! t*_{j+1} = 2m_j − t*_j. Each impact is known to lie in its sample interval; the
 //! neighbours' intervals, mirrored through the zeros between (and widened by six times
@@ -229,14 +230,12 @@ fn side_fit(t: &[f64], x: &[f64], r: std::ops::Range<usize>) -> Option<Poly> {
     polyfit(&t[r.clone()], &x[r], degree)
 }
 
-/// The impact between two θ̇ zeros (or the record's ends): samples `r`.
-fn bracket(t: &[f64], x: &[f64], r: std::ops::Range<usize>, noise: f64) -> Option<Bracket> {
-    if r.len() < 2 * MIN_SIDE {
-        return None;
-    }
+/// The samples k_lo ..= k_hi after which the impact may lie (split between k and k+1):
+/// those near the largest |θ̇| whose split fits best, within the noise. Each side's curve
+/// is fitted to all its samples, so a wrong split puts a sample of the other side into one
+/// of them; a sample near where the two curves cross may belong to either side.
+fn split(t: &[f64], x: &[f64], r: std::ops::Range<usize>, noise: f64) -> Option<(usize, usize)> {
     let peak = r.clone().max_by(|&a, &b| x[a].abs().total_cmp(&x[b].abs()))?;
-    // The split (between k and k+1) near the largest |θ̇| that fits best. Each side's curve over all its samples: a wrong split puts a sample of the other side
-    // into one of them.
     let split_sse = |k: usize| -> Option<f64> {
         let (l, rr) = (r.start..k + 1, k + 1..r.end);
         if l.len() < MIN_SIDE || rr.len() < MIN_SIDE {
@@ -256,21 +255,36 @@ fn bracket(t: &[f64], x: &[f64], r: std::ops::Range<usize>, noise: f64) -> Optio
         Some(a.residual_rms.powi(2) * l.len() as f64 + b.residual_rms.powi(2) * rr.len() as f64)
     };
     let reach = SPLIT_REACH;
-    let k = (peak.saturating_sub(reach)..=peak + reach)
+    let sse: Vec<(usize, f64)> = (peak.saturating_sub(reach)..=peak + reach)
         .filter(|&k| k >= r.start && k + 1 < r.end)
         .filter_map(|k| split_sse(k).map(|s| (k, s)))
-        .min_by(|a, b| a.1.total_cmp(&b.1))?
-        .0;
-    let (n_left, n_right) = (k + 1 - r.start, r.end - k - 1);
-    let left = side_fit(t, x, k + 1 - (n_left / 2).max(MIN_SIDE).min(n_left)..k + 1)?;
-    let right = side_fit(t, x, k + 1..k + 1 + (n_right / 2).max(MIN_SIDE).min(n_right))?;
-    let (before, after) = (left.value(t[k]), right.value(t[k + 1]));
+        .collect();
+    let best = sse.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let tie = best + 2.0 * (3.0 * noise).powi(2);
+    let near = sse.iter().filter(|p| p.1 <= tie).map(|p| p.0);
+    let (k_lo, k_hi) = near.fold((usize::MAX, 0), |(a, b), k| (a.min(k), b.max(k)));
+    (k_lo != usize::MAX).then_some((k_lo, k_hi))
+}
+
+/// The impact between two θ̇ zeros (or the record's ends): samples `r`.
+fn bracket(t: &[f64], x: &[f64], r: std::ops::Range<usize>, noise: f64) -> Option<Bracket> {
+    if r.len() < 2 * MIN_SIDE {
+        return None;
+    }
+    let (k_lo, k_hi) = split(t, x, r.clone(), noise)?;
+    let (n_left, n_right) = (k_lo + 1 - r.start, r.end - k_hi - 1);
+    if n_left < MIN_SIDE || n_right < MIN_SIDE {
+        return None;
+    }
+    let left = side_fit(t, x, k_lo + 1 - (n_left / 2).max(MIN_SIDE).min(n_left)..k_lo + 1)?;
+    let right = side_fit(t, x, k_hi + 1..k_hi + 1 + (n_right / 2).max(MIN_SIDE).min(n_right))?;
+    let (before, after) = (left.value(t[k_lo]), right.value(t[k_hi + 1]));
     // The jump must stand out of the noise, or the split is a guess.
     let clear = JUMP_NOISES * noise;
     let jump = before.abs() - after.abs();
     (before.signum() == after.signum() && after.abs() > clear && jump.abs() > clear).then_some(Bracket {
-        lo: t[k],
-        hi: t[k + 1],
+        lo: t[k_lo],
+        hi: t[k_hi + 1],
         left,
         right,
     })
