@@ -137,10 +137,12 @@ fn five_percent_noise_on_both_signals() {
 #[test]
 fn a_two_mode_system_gives_both_modes() {
     let dt = 0.01;
-    let modes = [(5.0, 0.02), (17.0, 0.04)];
+    // (frequency, damping, weight): resonances of comparable height (a mode whose peak is
+    // below 5 % of the strongest is marked weak).
+    let modes = [(5.0, 0.02, 1.0), (17.0, 0.04, 4.0)];
     let u = noise(20_000, 1.0, 9);
     let mut y = vec![0.0; u.len()];
-    for (f, zeta) in modes {
+    for (f, zeta, weight) in modes {
         let w = 2.0 * PI * f;
         let (re, im) = (-zeta * w * dt, w * (1.0 - zeta * zeta).sqrt() * dt);
         let (a1, a2) = (-2.0 * re.exp() * im.cos(), (2.0 * re).exp());
@@ -149,7 +151,7 @@ fn a_two_mode_system_gives_both_modes() {
             let prev = if k > 0 { u[k - 1] } else { 0.0 };
             let v = u[k] + 0.3 * prev - a1 * out[0] - a2 * out[1];
             out = [v, out[0]];
-            y[k] += v;
+            y[k] += weight * v;
         }
     }
     let fit = fit_arx(&u, &y, dt, ArxOrder { na: 4, nb: 4, nk: 0 }).unwrap();
@@ -159,7 +161,7 @@ fn a_two_mode_system_gives_both_modes() {
         .collect();
     found.sort_by(|a, b| a.0.total_cmp(&b.0));
     assert_eq!(found.len(), 2, "{found:?}");
-    for ((f, z), (ef, ez)) in found.iter().zip(modes) {
+    for ((f, z), (ef, ez, _)) in found.iter().zip(modes) {
         assert!(rel(*f, ef) < 1e-9 && rel(*z, ez) < 1e-9, "{f} {z}");
     }
 }

@@ -364,7 +364,8 @@ fn restitution(a: &RestitutionIdArgs) -> Result<()> {
     };
     let f = File::open(&a.input).map_err(|e| bad(format!("{shown}: cannot open: {e}")))?;
     let cols = read_columns(BufReader::new(f), &shown, &names).map_err(|e| bad(e.to_string()))?;
-    let est = identify_restitution(&cols[0], &cols[1], signal, &shown).map_err(|e| bad(e.to_string()))?;
+    let (t, x, repeated) = drop_repeated_times(&cols[0], &cols[1]);
+    let est = identify_restitution(&t, &x, signal, &shown).map_err(|e| bad(e.to_string()))?;
     let gamma = model_gamma(a)?;
     if a.json {
         let impacts: Vec<Value> = est
@@ -387,12 +388,16 @@ fn restitution(a: &RestitutionIdArgs) -> Result<()> {
             "model_gamma": gamma,
             "skipped_slow": est.skipped,
             "noise": est.noise,
+            "rows_at_repeated_times_dropped": repeated,
             "source": shown,
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
     println!("{shown}: {} impacts", est.impacts.len());
+    if repeated > 0 {
+        println!("  {repeated} rows at a repeated time dropped (the after-event rows of history.csv)");
+    }
     println!("       t (s)   θ̇⁻ (rad/s)   θ̇⁺ (rad/s)      ratio   half-period after (s)");
     for i in &est.impacts {
         let hp = i.half_period_after.map(|h| format!("{h:.5}")).unwrap_or_default();
@@ -410,6 +415,20 @@ fn restitution(a: &RestitutionIdArgs) -> Result<()> {
         println!("model γ {g:.6}");
     }
     Ok(())
+}
+
+/// Drops each row whose time equals the previous row's (history.csv writes an event's
+/// state before and after at the same time): the times, the values, and how many dropped.
+fn drop_repeated_times(t: &[f64], x: &[f64]) -> (Vec<f64>, Vec<f64>, usize) {
+    let mut out = (Vec::with_capacity(t.len()), Vec::with_capacity(t.len()));
+    for (&ti, &xi) in t.iter().zip(x) {
+        if out.0.last() != Some(&ti) {
+            out.0.push(ti);
+            out.1.push(xi);
+        }
+    }
+    let dropped = t.len() - out.0.len();
+    (out.0, out.1, dropped)
 }
 
 fn model_gamma(a: &RestitutionIdArgs) -> Result<Option<f64>> {

@@ -16,6 +16,9 @@ use nalgebra::{Complex, DMatrix};
 use std::f64::consts::PI;
 
 /// Why a pole is not taken as a physical mode.
+///
+/// The marks other than [`ModeFlag::Weak`] follow from the pole alone; weak is relative
+/// to the other modes of the same fit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ModeFlag {
     /// Stable, 0 < ζ < 1, distinct, a resonance: a physical mode.
@@ -31,7 +34,14 @@ pub enum ModeFlag {
     /// A zero of B lies nearer the pole than half its distance to the unit circle, so the
     /// resonance is cancelled: a pole fitted to noise.
     Cancelled,
+    /// A resonance peak below [`WEAK_FRACTION`] of the strongest physical mode's: a pole
+    /// fitted to noise, or a mode the input hardly excites.
+    Weak,
 }
+
+/// Physical-looking modes whose peak gain is below this fraction of the strongest are
+/// marked [`ModeFlag::Weak`].
+pub const WEAK_FRACTION: f64 = 0.05;
 
 impl ModeFlag {
     /// The name used in outputs.
@@ -43,6 +53,7 @@ impl ModeFlag {
             ModeFlag::Nyquist => "nyquist",
             ModeFlag::Duplicate => "duplicate",
             ModeFlag::Cancelled => "cancelled",
+            ModeFlag::Weak => "weak",
         }
     }
 }
@@ -102,6 +113,7 @@ pub fn modes_of(a: &[f64], b: &[f64], dt: f64) -> Vec<Mode> {
         .map(|&z| classify(z, &zeros, a, b, dt))
         .collect();
     mark_duplicates(&mut modes);
+    mark_weak(&mut modes);
     modes.sort_by(|x, y| {
         y.is_physical().cmp(&x.is_physical()).then(if x.is_physical() {
             y.peak_gain.total_cmp(&x.peak_gain)
@@ -153,6 +165,21 @@ pub fn gain(a: &[f64], b: &[f64], theta: f64) -> f64 {
         num / den
     } else {
         f64::INFINITY
+    }
+}
+
+/// Marks as weak the physical modes whose peak gain is below [`WEAK_FRACTION`] of the
+/// strongest.
+fn mark_weak(modes: &mut [Mode]) {
+    let strongest = modes
+        .iter()
+        .filter(|m| m.is_physical())
+        .map(|m| m.peak_gain)
+        .fold(0.0, f64::max);
+    for m in modes.iter_mut().filter(|m| m.is_physical()) {
+        if m.peak_gain < WEAK_FRACTION * strongest {
+            m.flag = ModeFlag::Weak;
+        }
     }
 }
 
