@@ -97,21 +97,23 @@ fn noise_free_theta_gives_the_gamma_used() {
     }
 }
 
-/// White noise of 0.05 % of the peak |θ̇| at 1 kHz (two noise streams): within 1e-3
-/// (issue). At 0.2 % the error reaches 1.1e-3; at 100 Hz with noise the 1e-3 is not met
-/// (README).
+/// White noise of 0.05 % of the peak |θ̇| (three noise streams): within 1e-3 at 1 kHz
+/// (issue). At 100 Hz the issue's 1e-3 is not met with noise: within 2e-3 (measured up
+/// to 1.6e-3; README).
 #[test]
-fn noisy_theta_dot_at_1_khz() {
+fn noisy_theta_dot() {
     for law in [Law::Linear, Law::Nonlinear] {
-        for seed in [3, 5] {
-            let (t, _, thd, gamma) = free_rocking(0.001, law);
-            let e = identify_restitution(&t, &with_noise(&thd, 0.0005, seed), Signal::ThetaDot, "x").unwrap();
-            println!(
-                "{law:?} {seed}: mean {} (err {:.1e})",
-                e.mean_ratio,
-                e.mean_ratio - gamma
-            );
-            assert!((e.mean_ratio - gamma).abs() < 1e-3);
+        for (dt_s, tol) in [(0.001, 1e-3), (0.01, 2e-3)] {
+            let (t, _, thd, gamma) = free_rocking(dt_s, law);
+            for seed in [3, 5, 7] {
+                let e = identify_restitution(&t, &with_noise(&thd, 0.0005, seed), Signal::ThetaDot, "x").unwrap();
+                println!(
+                    "{law:?} {dt_s} {seed}: mean {} (err {:.1e})",
+                    e.mean_ratio,
+                    e.mean_ratio - gamma
+                );
+                assert!((e.mean_ratio - gamma).abs() < tol);
+            }
         }
     }
 }

@@ -16,8 +16,8 @@
 //! θ̇⁻ and θ̇⁺ are local fits at the impact time t*: each over the half of its side nearest
 //! the impact (a quadratic from 8 samples, else a line).
 //!
-//! An impact whose jump |θ̇⁻| − |θ̇⁺| does not stand out of the record's noise (ten times
-//! its robust deviation) is not taken; impacts slower than a tenth of the fastest are
+//! An impact whose jump |θ̇⁻| − |θ̇⁺| (at the end of its interval) does not stand out of
+//! the record's noise (ten times its robust deviation) is not taken; impacts slower than a tenth of the fastest are
 //! left out of the statistics (and counted). When the neighbours cannot pin the impact
 //! time inside its sample interval, its error alternates in sign from impact to impact
 //! (the mirror images move the other way), so that it cancels in the mean ratio of a run
@@ -278,13 +278,16 @@ fn bracket(t: &[f64], x: &[f64], r: std::ops::Range<usize>, noise: f64) -> Optio
     }
     let left = side_fit(t, x, k_lo + 1 - (n_left / 2).max(MIN_SIDE).min(n_left)..k_lo + 1)?;
     let right = side_fit(t, x, k_hi + 1..k_hi + 1 + (n_right / 2).max(MIN_SIDE).min(n_right))?;
-    let (before, after) = (left.value(t[k_lo]), right.value(t[k_hi + 1]));
+    // Both sides at the end of the impact's interval: |θ̇| has grown on the way in and
+    // fallen on the way out since the impact, so this is the largest the jump can look.
+    let hi = t[k_hi + 1];
+    let (before, after) = (left.value(hi), right.value(hi));
     // The jump must stand out of the noise, or the split is a guess.
     let clear = JUMP_NOISES * noise;
     let jump = before.abs() - after.abs();
     (before.signum() == after.signum() && after.abs() > clear && jump.abs() > clear).then_some(Bracket {
         lo: t[k_lo],
-        hi: t[k_hi + 1],
+        hi,
         left,
         right,
     })
