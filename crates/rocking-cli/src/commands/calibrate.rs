@@ -2,7 +2,7 @@
 //! are the identified ones, with a comment saying what was changed and from what.
 
 use crate::args::CalibrateArgs;
-use crate::commands::identify::gamma_of;
+use crate::commands::identify::{emit, gamma_of};
 use crate::commands::simulate::write_atomically;
 use crate::error::bad;
 use crate::model_source;
@@ -76,7 +76,7 @@ pub fn write_model(m: &ModelFile, comment: &[String], out: Option<&Path>) -> Res
             write_atomically(p, |w| w.write_all(text.as_bytes()))?;
             eprintln!("wrote {}", p.display());
         }
-        None => print!("{text}"),
+        None => emit(&text)?,
     }
     Ok(())
 }

@@ -14,6 +14,7 @@ use rocking::model::{Restitution, Structure};
 use rocking_io::records::{read_record, ReadOptions};
 use rocking_io::table::read_columns;
 use serde_json::{json, Value};
+use std::fmt::Write as _;
 use std::fs::File;
 use std::io::{BufReader, Write};
 use std::path::Path;
@@ -73,14 +74,10 @@ fn arx(a: &ArxArgs) -> Result<()> {
             .push(format!("{} windows of {w} s written to {}", est.len(), out.display()));
     }
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&arx_json(&fit, selection.as_ref(), &s))?
-        );
+        emit(&(serde_json::to_string_pretty(&arx_json(&fit, selection.as_ref(), &s))? + "\n"))
     } else {
-        print_arx(&fit, selection.as_ref(), &s);
+        emit(&arx_text(&fit, selection.as_ref(), &s))
     }
-    Ok(())
 }
 
 fn parse_order(s: &str, nk: usize) -> Result<ArxOrder> {
@@ -284,32 +281,37 @@ fn arx_json(fit: &ArxFit, sel: Option<&OrderSelection>, s: &Signals) -> Value {
     })
 }
 
-fn print_arx(fit: &ArxFit, sel: Option<&OrderSelection>, s: &Signals) {
-    println!("{}", s.source);
+fn arx_text(fit: &ArxFit, sel: Option<&OrderSelection>, s: &Signals) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "{}", s.source);
     for n in &s.notes {
-        println!("  {n}");
+        let _ = writeln!(o, "  {n}");
     }
-    let o = fit.order;
-    println!(
+    let ord = fit.order;
+    let _ = writeln!(
+        o,
         "ARX(na = {}, nb = {}, nk = {}), dt = {} s, {} rows",
-        o.na, o.nb, o.nk, s.dt, fit.rows
+        ord.na, ord.nb, ord.nk, s.dt, fit.rows
     );
     if let Some(sel) = sel {
         let aic = sel.candidates[sel.aic_choice].order;
-        println!(
+        let _ = writeln!(
+            o,
             "order chosen by {} (AIC would choose na = {}, nb = {})",
             sel.decided_by.name(),
             aic.na,
             aic.nb
         );
     }
-    println!(
+    let _ = writeln!(
+        o,
         "residual RMS {:.6e}   variance explained {:.6}   condition number {:.3e}",
         fit.residual_rms, fit.variance_explained, fit.condition_number
     );
-    println!("  mode   frequency (Hz)   damping ratio   peak gain   flag");
+    let _ = writeln!(o, "  mode   frequency (Hz)   damping ratio   peak gain   flag");
     for (i, m) in fit.modes.iter().enumerate() {
-        println!(
+        let _ = writeln!(
+            o,
             "  {:>4}   {:>14.6}   {:>13.6}   {:>9.3}   {}",
             i + 1,
             m.frequency_hz,
@@ -319,11 +321,15 @@ fn print_arx(fit: &ArxFit, sel: Option<&OrderSelection>, s: &Signals) {
         );
     }
     if let Some(sel) = sel {
-        println!("candidates:\n    na   nb          MDL          AIC   residual RMS   physical   marked");
+        let _ = writeln!(
+            o,
+            "candidates:\n    na   nb          MDL          AIC   residual RMS   physical   marked"
+        );
         for (i, c) in sel.candidates.iter().enumerate() {
             let mark = if i == sel.chosen { "*" } else { " " };
-            match &c.fit {
-                Some(f) => println!(
+            let _ = match &c.fit {
+                Some(f) => writeln!(
+                    o,
                     "  {mark}{:>3}  {:>3}  {:>11.1}  {:>11.1}   {:>12.4e}   {:>8}   {}",
                     c.order.na,
                     c.order.nb,
@@ -339,10 +345,11 @@ fn print_arx(fit: &ArxFit, sel: Option<&OrderSelection>, s: &Signals) {
                         ""
                     }
                 ),
-                None => println!("  {mark}{:>3}  {:>3}  rank deficient", c.order.na, c.order.nb),
-            }
+                None => writeln!(o, "  {mark}{:>3}  {:>3}  rank deficient", c.order.na, c.order.nb),
+            };
         }
     }
+    o
 }
 
 fn restitution(a: &RestitutionIdArgs) -> Result<()> {
@@ -391,30 +398,38 @@ fn restitution(a: &RestitutionIdArgs) -> Result<()> {
             "rows_at_repeated_times_dropped": repeated,
             "source": shown,
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
-        return Ok(());
+        return emit(&(serde_json::to_string_pretty(&v)? + "\n"));
     }
-    println!("{shown}: {} impacts", est.impacts.len());
+    let mut o = String::new();
+    let _ = writeln!(o, "{shown}: {} impacts", est.impacts.len());
     if repeated > 0 {
-        println!("  {repeated} rows at a repeated time dropped (the after-event rows of history.csv)");
+        let _ = writeln!(
+            o,
+            "  {repeated} rows at a repeated time dropped (the after-event rows of history.csv)"
+        );
     }
-    println!("       t (s)   θ̇⁻ (rad/s)   θ̇⁺ (rad/s)      ratio   half-period after (s)");
+    let _ = writeln!(
+        o,
+        "       t (s)   θ̇⁻ (rad/s)   θ̇⁺ (rad/s)      ratio   half-period after (s)"
+    );
     for i in &est.impacts {
         let hp = i.half_period_after.map(|h| format!("{h:.5}")).unwrap_or_default();
-        println!(
+        let _ = writeln!(
+            o,
             "  {:>10.5}  {:>11.6}  {:>11.6}  {:>9.6}   {hp}",
             i.t, i.theta_dot_before, i.theta_dot_after, i.ratio
         );
     }
-    println!(
+    let _ = writeln!(
+        o,
         "mean ratio {:.6}, standard deviation {:.6}",
         est.mean_ratio, est.std_ratio
     );
-    println!("left out: {} slower than a tenth of the fastest", est.skipped);
+    let _ = writeln!(o, "left out: {} slower than a tenth of the fastest", est.skipped);
     if let Some(g) = gamma {
-        println!("model γ {g:.6}");
+        let _ = writeln!(o, "model γ {g:.6}");
     }
-    Ok(())
+    emit(&o)
 }
 
 /// Drops each row whose time equals the previous row's (history.csv writes an event's
@@ -429,6 +444,17 @@ fn drop_repeated_times(t: &[f64], x: &[f64]) -> (Vec<f64>, Vec<f64>, usize) {
     }
     let dropped = t.len() - out.0.len();
     (out.0, out.1, dropped)
+}
+
+/// Writes `text` to stdout; a reader that has gone (`| head`) is not an error.
+pub fn emit(text: &str) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(anyhow::Error::new(e).context("cannot write to stdout"))
+        }
+        _ => Ok(()),
+    }
 }
 
 fn model_gamma(a: &RestitutionIdArgs) -> Result<Option<f64>> {

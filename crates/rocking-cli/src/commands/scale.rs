@@ -2,6 +2,7 @@
 
 use crate::args::ScaleArgs;
 use crate::commands::calibrate::write_model;
+use crate::commands::identify::emit;
 use crate::error::bad;
 use crate::model_source;
 use anyhow::{Context, Result};
@@ -9,6 +10,7 @@ use rocking::model::Structure;
 use rocking::similitude::{pi_groups, scale_frame, Materials, Scaled};
 use rocking_io::model_file::ModelFile;
 use serde_json::{json, Value};
+use std::fmt::Write as _;
 
 pub fn run(a: &ScaleArgs) -> Result<()> {
     let (m, name) = model_source::load(&a.model)?;
@@ -24,9 +26,9 @@ pub fn run(a: &ScaleArgs) -> Result<()> {
     scaled.structure = Structure::AFrame(s.model.clone());
     scaled.analysis.dt = m.analysis.dt * s.factors.time;
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&scale_json(&s, &scaled))?);
+        emit(&(serde_json::to_string_pretty(&scale_json(&s, &scaled))? + "\n"))?;
     } else {
-        print_scale(&s, &name);
+        emit(&scale_text(&s, &name))?;
     }
     if let Some(out) = &a.out {
         let mut comment = vec![
@@ -79,21 +81,24 @@ fn scale_json(s: &Scaled, model: &ModelFile) -> Value {
     })
 }
 
-fn print_scale(s: &Scaled, name: &str) {
+fn scale_text(s: &Scaled, name: &str) -> String {
+    let mut o = String::new();
     let f = &s.factors;
-    println!(
+    let _ = writeln!(
+        o,
         "{name} scaled: length {}, acceleration {}, stress {}",
         s.scales.length, s.scales.acceleration, s.scales.stress
     );
-    println!("Π groups (q / h^a g^b E^c; each the same in model and prototype):");
+    let _ = writeln!(o, "Π groups (q / h^a g^b E^c; each the same in model and prototype):");
     for g in pi_groups() {
         let [a, b, c] = g.exponents;
-        println!(
+        let _ = writeln!(
+            o,
             "  {:<4} {:<24} a = {a:>4}, b = {b:>4}, c = {c:>4}",
             g.variable.symbol, g.variable.name
         );
     }
-    println!("scale factors (model/prototype):");
+    let _ = writeln!(o, "scale factors (model/prototype):");
     for (q, v) in [
         ("length", f.length),
         ("time", f.time),
@@ -107,10 +112,11 @@ fn print_scale(s: &Scaled, name: &str) {
         ("area", f.area),
         ("density", f.density),
     ] {
-        println!("  {q:<13} {v:.6e}  (1/{:.4})", 1.0 / v);
+        let _ = writeln!(o, "  {q:<13} {v:.6e}  (1/{:.4})", 1.0 / v);
     }
     let m = &s.model;
-    println!(
+    let _ = writeln!(
+        o,
         "model: h = {} m, b = {} m, W = {:.6e} N, P = {:.6e} N, k = {} N/m",
         m.height,
         m.half_width,
@@ -119,13 +125,15 @@ fn print_scale(s: &Scaled, name: &str) {
         m.column_stiffness.map(|k| format!("{k:.6e}")).unwrap_or("rigid".into())
     );
     if s.distortions.is_empty() {
-        println!("no distortion: the model is exactly similar");
+        let _ = writeln!(o, "no distortion: the model is exactly similar");
     }
     for d in &s.distortions {
-        println!(
+        let _ = writeln!(
+            o,
             "distortion: {}: prototype {:.6e}, model {:.6e}, required {:.6e}",
             d.quantity, d.prototype, d.model, d.required
         );
-        println!("  effect: {}", d.effect);
+        let _ = writeln!(o, "  effect: {}", d.effect);
     }
+    o
 }
