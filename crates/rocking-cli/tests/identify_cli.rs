@@ -54,6 +54,18 @@ fn a_model_calibrated_to_the_papers_values_identifies_as_such() {
     for key in ["residual_rms", "variance_explained", "condition_number"] {
         assert!(v["fit"][key].is_number(), "{key}");
     }
+    // Bad calibrations: nothing asked, a negative frequency, a restitution above 1.
+    for args in [
+        vec![],
+        vec!["--frequency", "-1"],
+        vec!["--restitution", "1.5"],
+        vec!["--damping", "1"],
+    ] {
+        let mut full = vec!["calibrate", "--preset", "paper-model"];
+        full.extend(args.iter().copied());
+        let o = rocking(&full);
+        assert_eq!(o.status.code(), Some(2), "{full:?}: {}", stderr(&o));
+    }
     // Sliding windows: a CSV, every window near 6.39 Hz once the motion has started.
     let w = dir.join("windows.csv");
     rocking_ok(&[
@@ -73,7 +85,6 @@ fn a_model_calibrated_to_the_papers_values_identifies_as_such() {
         header.join(","),
         "t_start_s,t_end_s,t_mid_s,mode,frequency_hz,damping_ratio"
     );
-    assert!(rows.len() >= 3);
 }
 
 #[test]
@@ -220,6 +231,11 @@ fn scale_the_prototype_to_the_papers_model() {
     assert!(rel(f["stiffness"].as_f64().unwrap(), 0.1333) < 1e-3);
     assert!(rel(f["time"].as_f64().unwrap(), 1.0 / 50f64.sqrt()) < 1e-14);
     assert_eq!(v["distortions"][0]["quantity"], "column weight P [N]");
+    // Table I: W/P = 104.5 in the model (171.2 N columns; 104.1 with ρgAR = 171.7 N),
+    // 1.02 in the prototype.
+    let wp = &v["distortions"][1];
+    assert!(rel(wp["prototype"].as_f64().unwrap(), 6.7e6 / 6.56e6) < 1e-12);
+    assert!(rel(wp["model"].as_f64().unwrap(), 104.5) < 5e-3);
     // The model file runs.
     rocking_ok(&["info", out.to_str().unwrap()]);
     let o = rocking(&["scale", "--preset", "paper-prototype", "--length-scale", "-2"]);

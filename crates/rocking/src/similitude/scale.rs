@@ -213,6 +213,13 @@ fn distortions(p: &AFrame, model: &AFrame, exact: &AFrame, materials: Option<(Ma
                 effect: effect(model, exact),
             });
             out.push(Distortion {
+                quantity: "deck to column weight W/P [-]".into(),
+                prototype: p.deck_weight / p.column_weight,
+                model: model.deck_weight / model.column_weight,
+                required: exact.deck_weight / exact.column_weight,
+                effect: "the column weight's distortion (above), as a ratio".into(),
+            });
+            out.push(Distortion {
                 quantity: "column density [kg/m^3]".into(),
                 prototype: m.prototype.1,
                 model: m.model.1,
