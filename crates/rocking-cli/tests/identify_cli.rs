@@ -83,8 +83,15 @@ fn a_model_calibrated_to_the_papers_values_identifies_as_such() {
     let (header, rows) = csv(&w);
     assert_eq!(
         header.join(","),
-        "t_start_s,t_end_s,t_mid_s,mode,frequency_hz,damping_ratio"
+        "t_start_s,t_end_s,t_mid_s,mode,frequency_hz,damping_ratio,note"
     );
+    // The windows inside the 10 s motion (the same exact relation holds in each).
+    let inside: Vec<&Vec<String>> = rows.iter().filter(|r| r[1].parse::<f64>().unwrap() < 10.0).collect();
+    assert!(inside.len() >= 4);
+    for r in inside {
+        let (f, z): (f64, f64) = (r[4].parse().unwrap(), r[5].parse().unwrap());
+        assert!(rel(f, 6.39) < 1e-4 && rel(z, 0.0196) < 1e-3, "{r:?}");
+    }
 }
 
 #[test]

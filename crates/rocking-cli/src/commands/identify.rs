@@ -8,7 +8,7 @@ use anyhow::Result;
 use rocking::identify::prefilter::{decimate, low_pass};
 use rocking::identify::{
     fit_arx, identify_restitution, select_order, sliding_windows, ArxFit, ArxOrder, IdentifyError, Mode,
-    OrderSelection, Signal,
+    OrderSelection, Signal, WindowEstimate,
 };
 use rocking::model::{Restitution, Structure};
 use rocking_io::records::{read_record, ReadOptions};
@@ -48,28 +48,7 @@ fn arx(a: &ArxArgs) -> Result<()> {
     };
     if let (Some(w), Some(out)) = (a.window, &a.window_out) {
         let est = sliding_windows(&s.u, &s.y, s.dt, fit.order, w).map_err(ctx)?;
-        write_atomically(out, |f| {
-            writeln!(f, "t_start_s,t_end_s,t_mid_s,mode,frequency_hz,damping_ratio")?;
-            for e in &est {
-                let mid = 0.5 * (e.t_start + e.t_end);
-                if e.modes.is_empty() {
-                    writeln!(f, "{},{},{},,,", e.t_start, e.t_end, mid)?;
-                }
-                for (i, m) in e.modes.iter().enumerate() {
-                    writeln!(
-                        f,
-                        "{},{},{},{},{},{}",
-                        e.t_start,
-                        e.t_end,
-                        mid,
-                        i + 1,
-                        m.frequency_hz,
-                        m.damping_ratio
-                    )?;
-                }
-            }
-            Ok(())
-        })?;
+        write_windows(out, &est)?;
         s.notes
             .push(format!("{} windows of {w} s written to {}", est.len(), out.display()));
     }
@@ -78,6 +57,26 @@ fn arx(a: &ArxArgs) -> Result<()> {
     } else {
         emit(&arx_text(&fit, selection.as_ref(), &s))
     }
+}
+
+/// The sliding-window estimates as CSV, one row per window and mode; a window without a
+/// mode has empty mode fields and a note saying why.
+fn write_windows(out: &Path, est: &[WindowEstimate]) -> Result<()> {
+    write_atomically(out, |f| {
+        writeln!(f, "t_start_s,t_end_s,t_mid_s,mode,frequency_hz,damping_ratio,note")?;
+        for e in est {
+            let mid = 0.5 * (e.t_start + e.t_end);
+            if e.modes.is_empty() {
+                let why = e.failure.as_deref().unwrap_or("no physical mode").replace('"', "'");
+                writeln!(f, "{},{},{},,,,\"{why}\"", e.t_start, e.t_end, mid)?;
+            }
+            for (i, m) in e.modes.iter().enumerate() {
+                let (fr, z) = (m.frequency_hz, m.damping_ratio);
+                writeln!(f, "{},{},{},{},{fr},{z},", e.t_start, e.t_end, mid, i + 1)?;
+            }
+        }
+        Ok(())
+    })
 }
 
 fn parse_order(s: &str, nk: usize) -> Result<ArxOrder> {
