@@ -6,6 +6,7 @@
 
 pub mod history_columns;
 pub mod model_file;
+pub mod model_writer;
 pub mod output;
 pub mod plot;
 pub mod presets;
@@ -15,3 +16,4 @@ pub mod results;
 pub mod sweep_model;
 pub mod sweep_results;
 pub mod sweep_spec;
+pub mod table;

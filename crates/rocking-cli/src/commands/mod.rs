@@ -1,8 +1,10 @@
 //! The commands.
 
+mod calibrate;
 mod compare;
 mod demo;
 mod fragility;
+mod identify;
 mod info;
 mod merge;
 mod plot;
@@ -10,6 +12,7 @@ mod preset;
 mod record_info;
 mod report;
 mod restitution;
+mod scale;
 mod simulate;
 mod spectrum;
 mod sweep;
@@ -34,6 +37,9 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Merge(a) => merge::run(&a),
         Command::Spectrum(a) => spectrum::run(&a),
         Command::Fragility(a) => fragility::run(&a),
+        Command::Identify(a) => identify::run(&a),
+        Command::Calibrate(a) => calibrate::run(&a),
+        Command::Scale(a) => scale::run(&a),
     }
 }
 
