@@ -44,10 +44,10 @@ impl AlphaTracker {
         match self.first {
             None => {
                 if q1 > self.alpha {
-                    self.first = Some(self.crossing(sigma, a, (b.0, b.1.q[0], b.1.qd[0])));
+                    self.first = Some(self.crossing(sigma, (a.0, a.1.q[0], a.1.qd[0]), (b.0, b.1.q[0], b.1.qd[0])));
                 } else if let Some((te, th)) = extremum.filter(|e| e.1.abs() > self.alpha) {
                     // Out and back inside one segment: the crossing is before the extremum.
-                    self.first = Some(self.crossing(sigma, a, (te, th, 0.0)));
+                    self.first = Some(self.crossing(sigma, (a.0, a.1.q[0], a.1.qd[0]), (te, th, 0.0)));
                     self.came_back = true;
                 }
             }
@@ -75,8 +75,8 @@ impl AlphaTracker {
     /// The time in [t0, t1] at which σθ = α on the cubic Hermite interpolant of
     /// (θ0, θ̇0) at t0 and (θ1, θ̇1) at t1 (bisection; σθ0 ≤ α < σθ1).
     #[cold]
-    fn crossing(&self, sigma: f64, a: (f64, &State), b: (f64, f64, f64)) -> f64 {
-        let (t0, y0, m0) = (a.0, sigma * a.1.q[0], sigma * a.1.qd[0]);
+    fn crossing(&self, sigma: f64, a: (f64, f64, f64), b: (f64, f64, f64)) -> f64 {
+        let (t0, y0, m0) = (a.0, sigma * a.1, sigma * a.2);
         let (t1, y1, m1) = (b.0, sigma * b.1, sigma * b.2);
         let h = t1 - t0;
         let at = |s: f64| {

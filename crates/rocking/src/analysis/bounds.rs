@@ -85,21 +85,26 @@ impl Bounds {
         match st.phase {
             Phase::Rock(side) => {
                 if side.sigma() * q[0] > self.theta_max {
-                    return Err(self.error(sys, t, st, "|theta| beyond the overturning angle without the event"));
+                    return Err(self.error(
+                        sys,
+                        t,
+                        st.phase,
+                        "|theta| beyond the overturning angle without the event",
+                    ));
                 }
                 if self.r * qd[0].abs() > speed_max {
-                    return Err(self.error(sys, t, st, "energy far above the work the ground can supply"));
+                    return Err(self.error(sys, t, st.phase, "energy far above the work the ground can supply"));
                 }
                 if q[1].abs() > self.disp_max {
-                    return Err(self.error(sys, t, st, "column force beyond 1000 N0"));
+                    return Err(self.error(sys, t, st.phase, "column force beyond 1000 N0"));
                 }
             }
             Phase::Stick => {
                 if qd[0].abs().max(qd[1].abs()) > speed_max {
-                    return Err(self.error(sys, t, st, "energy far above the work the ground can supply"));
+                    return Err(self.error(sys, t, st.phase, "energy far above the work the ground can supply"));
                 }
                 if q[0].abs() * self.s + q[1].abs() * self.c > self.disp_max {
-                    return Err(self.error(sys, t, st, "column force beyond 1000 N0"));
+                    return Err(self.error(sys, t, st.phase, "column force beyond 1000 N0"));
                 }
             }
             Phase::Rest | Phase::Overturned => {}
@@ -109,9 +114,9 @@ impl Bounds {
 
     /// The error for `bound`, with the likely cause: the phase's fastest mode against dt.
     #[cold]
-    fn error(&self, sys: &System, t: f64, st: &State, bound: &str) -> SimError {
+    fn error(&self, sys: &System, t: f64, phase: Phase, bound: &str) -> SimError {
         let dt = sys.analysis().dt;
-        let (mode, omega) = match (st.phase, &sys.axial, &sys.flex) {
+        let (mode, omega) = match (phase, &sys.axial, &sys.flex) {
             (Phase::Rock(_), Some(a), _) => ("axial", (a.k / a.mv).sqrt()),
             (Phase::Rock(_), None, _) => ("rocking", sys.rotation.p2.sqrt()),
             (_, _, Some(f)) => ("sticking", f.omega1.max(f.omega2)),
@@ -125,7 +130,7 @@ impl Bounds {
         };
         SimError::OutOfBounds {
             t,
-            phase: st.phase.name(),
+            phase: phase.name(),
             bound: bound.to_string(),
             cause,
         }

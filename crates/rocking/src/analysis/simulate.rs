@@ -12,7 +12,7 @@ use crate::dynamics::transitions::EventValues;
 use crate::dynamics::{EventKind, Phase, Rhs, Side, State, Still, System, TrigCache};
 use crate::error::{ModelError, SimError};
 use crate::excitation::GroundMotion;
-use crate::integrator::{locate, rkn4_step};
+use crate::integrator::{locate, rkn4_step_stages};
 use crate::model::Kind;
 
 /// How a run starts.
@@ -80,6 +80,7 @@ struct Run<'a, O: ?Sized> {
 }
 
 impl<O: Observer + ?Sized> Run<'_, O> {
+    #[inline(always)]
     fn emit(&mut self, t: f64, ag: f64, st: &State, acc: &[f64; 2], trig: &TrigCache) {
         let s = self.sys.sample_cached(t, ag, st, acc, trig);
         self.peaks.update(&s);
@@ -172,64 +173,93 @@ struct Segment {
     extremum: Option<(f64, f64)>,
 }
 
-/// Integrates the current phase, whose equations are `rhs`, from `start` = (state, q̈, ẍg,
-/// t) to `end` = (t_end, ẍg(t_end)) with one RKN4 step, and locates the earliest event and
-/// any θ extremum inside. Compiled once for each phase's equations.
-#[allow(clippy::too_many_arguments)]
+/// The start of a segment: (state, q̈, ẍg \[m/s²\], t \[s\]), and its end: (t_end \[s\], ẍg there).
+type Span = ((State, [f64; 2], f64, f64), (f64, f64));
+
+/// Integrates the current phase, whose equations are `rhs`, over `span` with one RKN4
+/// step, and locates the earliest event and any θ extremum inside. Compiled once for each
+/// phase's equations. The common case, a step without an event or an extremum, is this
+/// function alone; a step with one goes on in [`segment_events`].
 #[inline(always)]
 fn segment<R: Rhs, G: GroundMotion + ?Sized>(
-    sys: &System,
-    rhs: &R,
-    ground: &G,
-    trig: &TrigCache,
-    start: (&State, &[f64; 2], f64, f64),
-    end_time: (f64, f64),
+    (sys, rhs, ground, trig): (&System, &R, &G, &TrigCache),
+    span: Span,
     fresh: bool,
     v0: Option<EventValues>,
     stats: &mut Stats,
 ) -> Result<Segment, SimError> {
-    let (st, acc, ag, t) = start;
-    let (t_end, ag_end) = end_time;
+    let ((st, acc, ag, t), (t_end, ag_end)) = span;
     let h = t_end - t;
-    let phase = st.phase;
-    // k2 and k3 share t + h/2, and k4 of a full step is at t_end, whose ẍg is known:
-    // evaluate the ground once per distinct time.
-    let mut memo = (f64::NAN, 0.0);
-    let mut f = |tt: f64, q: &[f64; 2], qd: &[f64; 2]| {
-        let a = if tt == t_end {
-            ag_end
-        } else {
-            if tt != memo.0 {
-                memo = (tt, ground.accel(tt));
-            }
-            memo.1
-        };
-        rhs.accel(a, q, qd, trig)
+    let ag_mid = ground.accel(t + 0.5 * h);
+    let s = rkn4_step_stages(
+        h,
+        (&st.q, &st.qd, &acc),
+        |q, qd| rhs.accel(ag_mid, q, qd, trig),
+        |q, qd| rhs.accel(ag_end, q, qd, trig),
+        rhs.velocity_free(),
+    );
+    let ns = State {
+        phase: st.phase,
+        q: s.q,
+        qd: s.qd,
     };
-    // One RKN step of τ·h from the start of the segment: the state, q̈ and ẍg there.
-    let mut partial = |tau: f64| -> Point {
-        let hh = if tau >= 1.0 { h } else { tau * h };
-        let s = rkn4_step(t, hh, &st.q, &st.qd, acc, &mut f);
-        let tt = if tau >= 1.0 { t_end } else { t + hh };
-        let a = if tau >= 1.0 { ag_end } else { ground.accel(tt) };
-        let ns = State {
-            phase,
-            q: s.q,
-            qd: s.qd,
-        };
-        let na = rhs.accel(a, &ns.q, &ns.qd, trig);
-        (ns, na, a)
-    };
-    let end = partial(1.0);
+    let end: Point = (ns, rhs.accel(ag_end, &ns.q, &ns.qd, trig), ag_end);
     stats.rhs_evaluations += 4;
-
-    // Events: the earliest of those whose function crosses zero upward.
+    // Events: a function that crosses zero upward.
     let tol0 = if fresh { START_TOLERANCE } else { 0.0 };
     let v0 = match v0 {
         Some(v) => v,
-        None => sys.event_values(st, ag),
+        None => sys.event_values(&st, ag),
     };
     let v1 = sys.event_values(&end.0, end.2);
+    let crosses = |i: usize| matches!((v0[i], v1[i]), (Some((_, g0, _)), Some((_, g1, _))) if g0 <= tol0 && g1 > 0.0);
+    let extremum = match (sys.extremum_value(&st, &acc), sys.extremum_value(&end.0, &end.1)) {
+        (Some((e0, _)), Some((e1, _))) => e0 <= 0.0 && e1 > 0.0,
+        _ => false,
+    };
+    if !(crosses(0) || crosses(1) || extremum) {
+        return Ok(Segment {
+            tau: 1.0,
+            point: end,
+            event: None,
+            end_values: Some(v1),
+            extremum: None,
+        });
+    }
+    segment_events((sys, rhs, ground, trig), span, (tol0, v0, v1), end, stats)
+}
+
+/// The rest of [`segment`] when an event function or the extremum function changed sign:
+/// locates them by re-integrating part-steps from the segment's start.
+#[inline(never)]
+fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
+    (sys, rhs, ground, trig): (&System, &R, &G, &TrigCache),
+    span: Span,
+    (tol0, v0, v1): (f64, EventValues, EventValues),
+    end: Point,
+    stats: &mut Stats,
+) -> Result<Segment, SimError> {
+    let ((st, acc, _, t), (t_end, _)) = span;
+    let h = t_end - t;
+    // One RKN step of τ·h from the start of the segment: the state, q̈ and ẍg there.
+    let partial = |tau: f64| -> Point {
+        let hh = tau * h;
+        let tt = t + hh;
+        let (a_mid, a_end) = (ground.accel(t + 0.5 * hh), ground.accel(tt));
+        let s = rkn4_step_stages(
+            hh,
+            (&st.q, &st.qd, &acc),
+            |q, qd| rhs.accel(a_mid, q, qd, trig),
+            |q, qd| rhs.accel(a_end, q, qd, trig),
+            rhs.velocity_free(),
+        );
+        let ns = State {
+            phase: st.phase,
+            q: s.q,
+            qd: s.qd,
+        };
+        (ns, rhs.accel(a_end, &ns.q, &ns.qd, trig), a_end)
+    };
     let tau_tol = TIME_TOLERANCE / h;
     let mut best: Option<(f64, EventKind, Point)> = None;
     for i in 0..2 {
@@ -257,7 +287,7 @@ fn segment<R: Rhs, G: GroundMotion + ?Sized>(
     };
     let mut extremum = None;
     // θ extremum inside the segment: located and recorded, the step is not split.
-    if let (Some((e0, r0)), Some((e1, r1))) = (sys.extremum_value(st, acc), sys.extremum_value(&seg.0, &seg.1)) {
+    if let (Some((e0, r0)), Some((e1, r1))) = (sys.extremum_value(&st, &acc), sys.extremum_value(&seg.0, &seg.1)) {
         if e0 <= 0.0 && e1 > 0.0 {
             let scale = seg_tau * h;
             let found = locate(e0, r0 * scale, (e1, r1 * scale, seg), tau_tol / seg_tau, |x| {
@@ -272,13 +302,11 @@ fn segment<R: Rhs, G: GroundMotion + ?Sized>(
             }
         }
     }
-
-    let end_values = event.is_none().then_some(v1);
     Ok(Segment {
         tau: seg_tau,
         point: seg,
         event,
-        end_values,
+        end_values: event.is_none().then_some(v1),
         extremum,
     })
 }
@@ -328,12 +356,8 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             macro_rules! integrate {
                 ($rhs:expr) => {
                     segment(
-                        sys,
-                        $rhs,
-                        ground,
-                        trig,
-                        (&c.st, &c.acc, c.ag, c.t),
-                        end,
+                        (sys, $rhs, ground, trig),
+                        ((c.st, c.acc, c.ag, c.t), end),
                         c.fresh,
                         c.cached_v0.take(),
                         &mut self.stats,
@@ -400,18 +424,26 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// At a discontinuity of the ground, reached at `c.t`: the value after it, the
     /// accelerations with it, the next discontinuity; a rigid structure at rest uplifts at
     /// once if the new ẍg exceeds a_up.
-    #[cold]
+    #[inline(always)]
     fn cross_jump<G: GroundMotion + ?Sized>(&mut self, c: &mut Cursor, ground: &G) {
-        let t = c.t;
-        // The next representable time after t ≥ 0 (f64::next_up is newer than the MSRV).
-        c.ag = ground.accel(f64::from_bits(t.to_bits() + 1));
-        c.acc = self.sys.accel(c.st.phase, c.ag, &c.st.q, &c.st.qd);
-        self.stats.rhs_evaluations += 1;
+        let (st, acc, ag, fresh) = self.after_jump(c.t, c.st, ground);
+        (c.st, c.acc, c.ag) = (st, acc, ag);
+        c.fresh = fresh;
         c.cached_v0 = None;
-        c.next_jump = ground.next_discontinuity(t);
-        let phase = c.st.phase;
-        (c.st, c.acc) = self.uplift_at_rest(t, c.ag, c.st, c.acc);
-        c.fresh = c.st.phase != phase;
+        c.next_jump = ground.next_discontinuity(c.t);
+    }
+
+    /// The state, q̈ and ẍg just after a jump of the ground at t, and whether a transition
+    /// (uplift from rest) happened there. By value: the loop's state stays in registers.
+    #[cold]
+    #[inline(never)]
+    fn after_jump<G: GroundMotion + ?Sized>(&mut self, t: f64, st: State, ground: &G) -> (State, [f64; 2], f64, bool) {
+        // The next representable time after t ≥ 0 (f64::next_up is newer than the MSRV).
+        let ag = ground.accel(f64::from_bits(t.to_bits() + 1));
+        let acc = self.sys.accel(st.phase, ag, &st.q, &st.qd);
+        self.stats.rhs_evaluations += 1;
+        let (after, acc) = self.uplift_at_rest(t, ag, st, acc);
+        (after, acc, ag, after.phase != st.phase)
     }
 
     /// At a grid time: the bounds, the `fall` criterion's energy test once the ground is at

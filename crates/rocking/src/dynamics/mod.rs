@@ -84,29 +84,78 @@ pub(crate) struct FlexConstants {
     pub capacity: Option<f64>,
 }
 
-/// The last (x, sin x, cos x): the RKN stages k2 and k3 share their positions, and a
-/// step's end state is evaluated twice (its accelerations, then its output).
+/// sin and cos of the rotation for the equations, at one libm evaluation per many steps.
+///
+/// It keeps the last (x, sin x, cos x), since the RKN stages k2 and k3 share their
+/// positions and a step's end state is evaluated twice (its accelerations, then its
+/// output), and an anchor (x0, sin x0, cos x0) evaluated by libm. An x within
+/// [`TrigCache::REACH`] of the anchor is done by angle addition, sin(x0 + δ) =
+/// sin x0 cos δ + cos x0 sin δ, with sin δ and cos δ by their Taylor series to δ⁹ and δ¹⁰
+/// (truncation below 1e-19 for |δ| ≤ 0.05): a few ulps, and no growth, since every value
+/// comes from an anchor evaluated by libm. Farther, libm is called and gives the new anchor.
 #[derive(Debug)]
-pub(crate) struct TrigCache(Cell<(f64, f64, f64)>);
+pub(crate) struct TrigCache {
+    last: Cell<(f64, f64, f64)>,
+    anchor: Cell<(f64, f64, f64)>,
+}
 
 impl Default for TrigCache {
     fn default() -> Self {
-        TrigCache(Cell::new((f64::NAN, 0.0, 1.0)))
+        TrigCache {
+            last: Cell::new((f64::NAN, 0.0, 1.0)),
+            anchor: Cell::new((f64::NAN, 0.0, 1.0)),
+        }
     }
 }
 
 impl TrigCache {
+    /// The largest |x − x0| done by angle addition \[rad\].
+    pub const REACH: f64 = 0.05;
+
     /// (sin x, cos x).
     #[inline(always)]
     pub fn sin_cos(&self, x: f64) -> (f64, f64) {
-        let (a, s, c) = self.0.get();
+        let (a, s, c) = self.last.get();
         if a == x {
-            (s, c)
+            return (s, c);
+        }
+        let (x0, s0, c0) = self.anchor.get();
+        let d = x - x0;
+        let (s, c) = if d.abs() <= Self::REACH {
+            let d2 = d * d;
+            // Horner forms of the series; the coefficients are 1/n! rounded.
+            const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
+            const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
+            let sd = d + d * d2 * (S[0] + d2 * (S[1] + d2 * (S[2] + d2 * S[3])));
+            let cd = 1.0 + d2 * (C[0] + d2 * (C[1] + d2 * (C[2] + d2 * (C[3] + d2 * C[4]))));
+            (s0 * cd + c0 * sd, c0 * cd - s0 * sd)
         } else {
             let (s, c) = libm::sincos(x);
-            self.0.set((x, s, c));
+            self.anchor.set((x, s, c));
             (s, c)
+        };
+        self.last.set((x, s, c));
+        (s, c)
+    }
+}
+
+#[cfg(test)]
+mod trig_tests {
+    use super::TrigCache;
+
+    /// Angle addition from a libm anchor agrees with libm to 4e-16 absolute across the
+    /// reach, however many values are asked in turn (no growth of the error).
+    #[test]
+    fn angle_addition_matches_libm() {
+        let t = TrigCache::default();
+        let mut worst: f64 = 0.0;
+        for i in 0..200_000 {
+            let x = 0.3 + 0.2 * (i as f64 * 0.001).sin() + 1e-7 * i as f64;
+            let (s, c) = t.sin_cos(x);
+            let (se, ce) = libm::sincos(x);
+            worst = worst.max((s - se).abs()).max((c - ce).abs());
         }
+        assert!(worst < 4e-16, "{worst:e}");
     }
 }
 
@@ -115,6 +164,8 @@ impl TrigCache {
 pub(crate) trait Rhs {
     /// q̈ for ground acceleration `ag` \[m/s²\].
     fn accel(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], trig: &TrigCache) -> [f64; 2];
+    /// Whether q̈ does not depend on q̇ (no damping in these equations): RKN4 then skips k3.
+    fn velocity_free(&self) -> bool;
 }
 
 /// Sticking (Eq. 2), or nothing for a rigid structure.
@@ -127,6 +178,10 @@ impl Rhs for StickRhs<'_> {
             Some(s) => s.accel(ag, q, qd),
             None => [0.0, 0.0],
         }
+    }
+    #[inline(always)]
+    fn velocity_free(&self) -> bool {
+        self.0.is_none_or(|s| s.c1 == 0.0 && s.c2 == 0.0)
     }
 }
 
@@ -153,6 +208,10 @@ impl Rhs for RockRhs<'_> {
         };
         [th, vdd]
     }
+    #[inline(always)]
+    fn velocity_free(&self) -> bool {
+        self.axial.is_none_or(|a| a.cv == 0.0)
+    }
 }
 
 /// At rest or overturned: nothing moves.
@@ -162,6 +221,10 @@ impl Rhs for Still {
     #[inline(always)]
     fn accel(&self, _ag: f64, _q: &[f64; 2], _qd: &[f64; 2], _trig: &TrigCache) -> [f64; 2] {
         [0.0, 0.0]
+    }
+    #[inline(always)]
+    fn velocity_free(&self) -> bool {
+        true
     }
 }
 

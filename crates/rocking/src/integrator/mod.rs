@@ -5,4 +5,4 @@ pub mod event;
 pub mod rkn;
 
 pub use event::{locate, Located};
-pub use rkn::{rkn4_step, Step};
+pub use rkn::{rkn4_step, rkn4_step_stages, Step};

@@ -58,6 +58,55 @@ where
     out
 }
 
+/// One RKN4 step of size `h` with the time dependence resolved by the caller: `mid(q, q̇)`
+/// is f at t + h/2 and `end(q, q̇)` is f at t + h. When `velocity_free` (f does not depend
+/// on q̇) k3 equals k2 and is not evaluated: the result is the same to the bit as that of
+/// [`rkn4_step`], with two evaluations of f instead of three.
+#[inline(always)]
+pub fn rkn4_step_stages<const N: usize, M, E>(
+    h: f64,
+    (q, qd, k1): (&[f64; N], &[f64; N], &[f64; N]),
+    mid: M,
+    end: E,
+    velocity_free: bool,
+) -> Step<N>
+where
+    M: Fn(&[f64; N], &[f64; N]) -> [f64; N],
+    E: FnOnce(&[f64; N], &[f64; N]) -> [f64; N],
+{
+    let mut qm = [0.0; N];
+    let mut v = [0.0; N];
+    for i in 0..N {
+        qm[i] = q[i] + 0.5 * h * qd[i] + h * h * k1[i] / 8.0;
+        v[i] = qd[i] + 0.5 * h * k1[i];
+    }
+    let k2 = mid(&qm, &v);
+    let k3 = if velocity_free {
+        k2
+    } else {
+        for i in 0..N {
+            v[i] = qd[i] + 0.5 * h * k2[i];
+        }
+        mid(&qm, &v)
+    };
+    let mut qe = [0.0; N];
+    for i in 0..N {
+        qe[i] = q[i] + h * qd[i] + 0.5 * h * h * k3[i];
+        v[i] = qd[i] + h * k3[i];
+    }
+    let k4 = end(&qe, &v);
+    let mut out = Step {
+        q: [0.0; N],
+        qd: [0.0; N],
+    };
+    let (h6, hh6) = (h / 6.0, h * h / 6.0);
+    for i in 0..N {
+        out.q[i] = q[i] + h * qd[i] + hh6 * (k1[i] + k2[i] + k3[i]);
+        out.qd[i] = qd[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -97,5 +146,18 @@ mod tests {
         let e2 = error_at_one_second(200);
         let ratio = e1 / e2;
         assert!((ratio - 16.0).abs() < 2.0, "ratio {ratio}");
+    }
+
+    #[test]
+    fn stages_form_is_the_same_step_and_skips_k3_exactly() {
+        // A velocity-free f (a pendulum): the two forms agree to the bit, k3 skipped or not.
+        let f = |_t: f64, q: &[f64; 1], _v: &[f64; 1]| [-3.0 * q[0].sin()];
+        let (q, v) = ([0.7], [-0.2]);
+        let k1 = f(0.0, &q, &v);
+        let a = rkn4_step(0.0, 0.01, &q, &v, &k1, &mut { f });
+        for skip in [false, true] {
+            let b = rkn4_step_stages(0.01, (&q, &v, &k1), |q, v| f(0.005, q, v), |q, v| f(0.01, q, v), skip);
+            assert_eq!(a, b);
+        }
     }
 }
