@@ -10,6 +10,9 @@ pub mod response;
 pub mod rocking;
 pub mod sticking;
 pub mod transitions;
+mod trig;
+
+pub(crate) use trig::TrigCache;
 
 pub use phase::{Phase, Side, State};
 pub use response::Sample;
@@ -18,7 +21,6 @@ pub use transitions::EventKind;
 use crate::error::ModelError;
 use crate::model::{Analysis, Kind, Law, OverturnAngle, Restitution, Structure};
 use rocking::{Axial, Rotation};
-use std::cell::Cell;
 use sticking::Sticking;
 
 /// A structure and its analysis options, compiled into the constants of the equations.
@@ -82,81 +84,6 @@ pub(crate) struct FlexConstants {
     pub s: f64,
     pub c: f64,
     pub capacity: Option<f64>,
-}
-
-/// sin and cos of the rotation for the equations, at one libm evaluation per many steps.
-///
-/// It keeps the last (x, sin x, cos x), since the RKN stages k2 and k3 share their
-/// positions and a step's end state is evaluated twice (its accelerations, then its
-/// output), and an anchor (x0, sin x0, cos x0) evaluated by libm. An x within
-/// [`TrigCache::REACH`] of the anchor is done by angle addition, sin(x0 + δ) =
-/// sin x0 cos δ + cos x0 sin δ, with sin δ and cos δ by their Taylor series to δ⁹ and δ¹⁰
-/// (truncation below 1e-19 for |δ| ≤ 0.05): a few ulps, and no growth, since every value
-/// comes from an anchor evaluated by libm. Farther, libm is called and gives the new anchor.
-#[derive(Debug)]
-pub(crate) struct TrigCache {
-    last: Cell<(f64, f64, f64)>,
-    anchor: Cell<(f64, f64, f64)>,
-}
-
-impl Default for TrigCache {
-    fn default() -> Self {
-        TrigCache {
-            last: Cell::new((f64::NAN, 0.0, 1.0)),
-            anchor: Cell::new((f64::NAN, 0.0, 1.0)),
-        }
-    }
-}
-
-impl TrigCache {
-    /// The largest |x − x0| done by angle addition \[rad\].
-    pub const REACH: f64 = 0.05;
-
-    /// (sin x, cos x).
-    #[inline(always)]
-    pub fn sin_cos(&self, x: f64) -> (f64, f64) {
-        let (a, s, c) = self.last.get();
-        if a == x {
-            return (s, c);
-        }
-        let (x0, s0, c0) = self.anchor.get();
-        let d = x - x0;
-        let (s, c) = if d.abs() <= Self::REACH {
-            let d2 = d * d;
-            // Horner forms of the series; the coefficients are 1/n! rounded.
-            const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
-            const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
-            let sd = d + d * d2 * (S[0] + d2 * (S[1] + d2 * (S[2] + d2 * S[3])));
-            let cd = 1.0 + d2 * (C[0] + d2 * (C[1] + d2 * (C[2] + d2 * (C[3] + d2 * C[4]))));
-            (s0 * cd + c0 * sd, c0 * cd - s0 * sd)
-        } else {
-            let (s, c) = libm::sincos(x);
-            self.anchor.set((x, s, c));
-            (s, c)
-        };
-        self.last.set((x, s, c));
-        (s, c)
-    }
-}
-
-#[cfg(test)]
-mod trig_tests {
-    use super::TrigCache;
-
-    /// Angle addition from a libm anchor agrees with libm to 4e-16 absolute across the
-    /// reach, however many values are asked in turn (no growth of the error).
-    #[test]
-    fn angle_addition_matches_libm() {
-        let t = TrigCache::default();
-        let mut worst: f64 = 0.0;
-        for i in 0..200_000 {
-            let x = 0.3 + 0.2 * (i as f64 * 0.001).sin() + 1e-7 * i as f64;
-            let (s, c) = t.sin_cos(x);
-            let (se, ce) = libm::sincos(x);
-            worst = worst.max((s - se).abs()).max((c - ce).abs());
-        }
-        assert!(worst < 4e-16, "{worst:e}");
-    }
 }
 
 /// The equations of motion of one phase, q̈ = f(ẍg, q, q̇): the simulation loop is
