@@ -8,7 +8,6 @@ use super::bounds::Bounds;
 use super::observer::{EventRecord, Observer};
 use super::summary::{PeakTracker, Stats, Summary};
 use super::Outcome;
-use crate::dynamics::transitions::EventValues;
 use crate::dynamics::{EventKind, Phase, Rhs, Side, State, Still, System, TrigCache};
 use crate::error::{ModelError, SimError};
 use crate::excitation::GroundMotion;
@@ -166,28 +165,35 @@ struct Segment {
     point: Point,
     /// The earliest event, if any.
     event: Option<EventKind>,
-    /// Without an event: the event functions at the segment's end, which are the next
+    /// Without an event: the event functions g at the segment's end, which are the next
     /// segment's start values.
-    end_values: Option<EventValues>,
+    end_values: Option<[f64; 2]>,
     /// A θ extremum located inside the integrated part: (t \[s\], θ \[rad\]).
     extremum: Option<(f64, f64)>,
+}
+
+/// A segment integrated: clean (its end point and event functions there), or with an
+/// event or extremum located inside.
+enum Stepped {
+    Clean(Point, [f64; 2]),
+    Events(Segment),
 }
 
 /// The start of a segment: (state, q̈, ẍg \[m/s²\], t \[s\]), and its end: (t_end \[s\], ẍg there).
 type Span = ((State, [f64; 2], f64, f64), (f64, f64));
 
 /// Integrates the current phase, whose equations are `rhs`, over `span` with one RKN4
-/// step, and locates the earliest event and any θ extremum inside. Compiled once for each
-/// phase's equations. The common case, a step without an event or an extremum, is this
-/// function alone; a step with one goes on in [`segment_events`].
+/// step. Returns the end point, the event functions g there, and whether the step is clean:
+/// no event function crossed zero upward and θ̇ kept its sign. Compiled once for each
+/// phase's equations; a step that is not clean goes on in [`segment_events`].
 #[inline(always)]
 fn segment<R: Rhs, G: GroundMotion + ?Sized>(
     (sys, rhs, ground, trig): (&System, &R, &G, &TrigCache),
     span: Span,
     fresh: bool,
-    v0: Option<EventValues>,
+    g0: Option<[f64; 2]>,
     stats: &mut Stats,
-) -> Result<Segment, SimError> {
+) -> (Point, [f64; 2], bool) {
     let ((st, acc, ag, t), (t_end, ag_end)) = span;
     let h = t_end - t;
     let ag_mid = ground.accel(t + 0.5 * h);
@@ -205,28 +211,19 @@ fn segment<R: Rhs, G: GroundMotion + ?Sized>(
     };
     let end: Point = (ns, rhs.accel(ag_end, &ns.q, &ns.qd, trig), ag_end);
     stats.rhs_evaluations += 4;
-    // Events: a function that crosses zero upward.
     let tol0 = if fresh { START_TOLERANCE } else { 0.0 };
-    let v0 = match v0 {
-        Some(v) => v,
-        None => sys.event_values(&st, ag),
+    let g0 = match g0 {
+        Some(g) => g,
+        None => sys.event_g(&st, ag),
     };
-    let v1 = sys.event_values(&end.0, end.2);
-    let crosses = |i: usize| matches!((v0[i], v1[i]), (Some((_, g0, _)), Some((_, g1, _))) if g0 <= tol0 && g1 > 0.0);
-    let extremum = match (sys.extremum_value(&st, &acc), sys.extremum_value(&end.0, &end.1)) {
-        (Some((e0, _)), Some((e1, _))) => e0 <= 0.0 && e1 > 0.0,
+    let g1 = sys.event_g(&ns, ag_end);
+    let crossed = (g0[0] <= tol0 && g1[0] > 0.0) || (g0[1] <= tol0 && g1[1] > 0.0);
+    // θ extremum: −σθ̇ from ≤ 0 to > 0 while rocking.
+    let extremum = match st.phase {
+        Phase::Rock(side) => -side.sigma() * st.qd[0] <= 0.0 && -side.sigma() * ns.qd[0] > 0.0,
         _ => false,
     };
-    if !(crosses(0) || crosses(1) || extremum) {
-        return Ok(Segment {
-            tau: 1.0,
-            point: end,
-            event: None,
-            end_values: Some(v1),
-            extremum: None,
-        });
-    }
-    segment_events((sys, rhs, ground, trig), span, (tol0, v0, v1), end, stats)
+    (end, g1, !(crossed || extremum))
 }
 
 /// The rest of [`segment`] when an event function or the extremum function changed sign:
@@ -235,11 +232,13 @@ fn segment<R: Rhs, G: GroundMotion + ?Sized>(
 fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
     (sys, rhs, ground, trig): (&System, &R, &G, &TrigCache),
     span: Span,
-    (tol0, v0, v1): (f64, EventValues, EventValues),
-    end: Point,
+    (fresh, end, g1): (bool, Point, [f64; 2]),
     stats: &mut Stats,
 ) -> Result<Segment, SimError> {
-    let ((st, acc, _, t), (t_end, _)) = span;
+    let ((st, acc, ag, t), (t_end, _)) = span;
+    let tol0 = if fresh { START_TOLERANCE } else { 0.0 };
+    let v0 = sys.event_values(&st, ag);
+    let v1 = sys.event_values(&end.0, end.2);
     let h = t_end - t;
     // One RKN step of τ·h from the start of the segment: the state, q̈ and ẍg there.
     let partial = |tau: f64| -> Point {
@@ -306,7 +305,7 @@ fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
         tau: seg_tau,
         point: seg,
         event,
-        end_values: event.is_none().then_some(v1),
+        end_values: event.is_none().then_some(g1),
         extremum,
     })
 }
@@ -320,8 +319,8 @@ struct Cursor {
     t: f64,
     /// Just after a transition: event functions starting within 1e-9 of 0 count as ≤ 0.
     fresh: bool,
-    /// The event functions at the start of a segment are those at the end of the last one.
-    cached_v0: Option<EventValues>,
+    /// The event functions g at the start of a segment are those at the end of the last one.
+    cached_v0: Option<[f64; 2]>,
     rock_time: f64,
     rest_since: Option<f64>,
     /// ∫|ẍg|dt \[m/s\], for the energy bound.
@@ -354,20 +353,39 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             };
             // The segment integrator, compiled for the current phase's equations.
             macro_rules! integrate {
-                ($rhs:expr) => {
-                    segment(
-                        (sys, $rhs, ground, trig),
-                        ((c.st, c.acc, c.ag, c.t), end),
-                        c.fresh,
-                        c.cached_v0.take(),
-                        &mut self.stats,
-                    )?
-                };
+                ($rhs:expr) => {{
+                    let ctx = (sys, $rhs, ground, trig);
+                    let span = ((c.st, c.acc, c.ag, c.t), end);
+                    let (point, g1, clean) = segment(ctx, span, c.fresh, c.cached_v0.take(), &mut self.stats);
+                    if clean {
+                        Stepped::Clean(point, g1)
+                    } else {
+                        Stepped::Events(segment_events(ctx, span, (c.fresh, point, g1), &mut self.stats)?)
+                    }
+                }};
             }
             let seg = match c.st.phase {
                 Phase::Stick => integrate!(&sys.stick_rhs()),
                 Phase::Rock(side) => integrate!(&sys.rock_rhs(side)),
                 Phase::Rest | Phase::Overturned => integrate!(&Still),
+            };
+            let seg = match seg {
+                Stepped::Clean(point, g1) => {
+                    // A clean full step: the common case.
+                    if let Phase::Rock(side) = c.st.phase {
+                        c.rock_time += end.0 - c.t;
+                        self.alpha.segment(side.sigma(), (c.t, &c.st), (end.0, &point.0), None);
+                    }
+                    (c.st, c.acc, c.ag) = point;
+                    c.cached_v0 = Some(g1);
+                    c.t = end.0;
+                    c.fresh = false;
+                    if end.0 < t_end {
+                        self.cross_jump(c, ground);
+                    }
+                    continue;
+                }
+                Stepped::Events(seg) => seg,
             };
             if let Some((te, th)) = seg.extremum {
                 self.peaks.theta(th);

@@ -86,6 +86,36 @@ impl System {
         }
     }
 
+    /// The values g of [`System::event_values`] alone, −∞ where a phase has no such event
+    /// (it never crosses): what the loop compares at every step.
+    #[inline(always)]
+    pub(crate) fn event_g(&self, state: &State, ag: f64) -> [f64; 2] {
+        const NONE: f64 = f64::NEG_INFINITY;
+        match state.phase {
+            Phase::Stick => match (&self.flex, self.axial.is_some()) {
+                (Some(f), true) => {
+                    let q = &state.q;
+                    let inv = self.inv_u_c;
+                    [
+                        (q[0] * f.s + q[1] * f.c - f.u_c) * inv,
+                        (-q[0] * f.s + q[1] * f.c - f.u_c) * inv,
+                    ]
+                }
+                _ => [NONE, NONE],
+            },
+            Phase::Rest => {
+                let (a, inv) = (self.a_up_rigid, self.inv_a_up);
+                [(-ag - a) * inv, (ag - a) * inv]
+            }
+            Phase::Rock(side) => {
+                let (si, s) = (side.sigma() * self.inv_theta_impact, side.sigma() * self.inv_theta_ov);
+                let th = state.q[0];
+                [-si * th, s * th - 1.0]
+            }
+            Phase::Overturned => [NONE, NONE],
+        }
+    }
+
     /// The extremum function −σθ̇ of a rocking phase and its rate −σθ̈, given θ̈ = `acc[0]`.
     #[inline]
     pub(crate) fn extremum_value(&self, state: &State, acc: &[f64; 2]) -> Option<(f64, f64)> {
