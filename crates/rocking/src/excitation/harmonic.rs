@@ -36,6 +36,23 @@ impl Harmonic {
     }
 }
 
+/// sin(2πr) for |r| ≤ 1/2 \[cycles\]: the quarter cycles are removed exactly (4r and k/4
+/// are exact, and so is r − k/4 by Sterbenz's lemma), so libm works on |2πr′| ≤ π/4 and
+/// needs no argument reduction of its own.
+#[inline(always)]
+fn sin_cycles(r: f64) -> f64 {
+    // Round to nearest by adding and subtracting 1.5·2⁵² (|4r| ≤ 2).
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let k = (4.0 * r + ROUND) - ROUND;
+    let x = std::f64::consts::TAU * (r - 0.25 * k);
+    match k as i64 {
+        0 => libm::sin(x),
+        1 => libm::cos(x),
+        -1 => -libm::cos(x),
+        _ => -libm::sin(x),
+    }
+}
+
 impl GroundMotion for Harmonic {
     #[inline]
     fn accel(&self, t: f64) -> f64 {
@@ -50,7 +67,7 @@ impl GroundMotion for Harmonic {
             } else {
                 c.round()
             };
-            self.amplitude * libm::sin(std::f64::consts::TAU * (c - whole))
+            self.amplitude * sin_cycles(c - whole)
         } else {
             0.0
         }
@@ -61,5 +78,22 @@ impl GroundMotion for Harmonic {
     /// The cut-off at `duration` (a jump of ẍg, or of its slope where the sine is 0 there).
     fn next_discontinuity(&self, t: f64) -> f64 {
         super::stop_after(t, self.duration)
+    }
+}
+
+#[cfg(test)]
+mod cycle_tests {
+    use super::sin_cycles;
+
+    /// The quarter-cycle reduction agrees with libm's sin(2πr) to 2 ulps of 1 (the two
+    /// differ only in where the argument is rounded).
+    #[test]
+    fn sin_cycles_matches_libm() {
+        let mut worst: f64 = 0.0;
+        for i in 0..=100_000 {
+            let r = -0.5 + i as f64 / 100_000.0;
+            worst = worst.max((sin_cycles(r) - libm::sin(std::f64::consts::TAU * r)).abs());
+        }
+        assert!(worst < 4.5e-16, "{worst:e}");
     }
 }
