@@ -189,14 +189,18 @@ type Span = ((State, [f64; 2], f64, f64), (f64, f64));
 #[inline(always)]
 fn segment<R: Rhs, G: GroundMotion + ?Sized>(
     (sys, rhs, ground, trig): (&System, &R, &G, &TrigCache),
-    span: Span,
+    (span, mid): (Span, Option<f64>),
     fresh: bool,
     g0: Option<[f64; 2]>,
     stats: &mut Stats,
 ) -> (Point, [f64; 2], bool) {
     let ((st, acc, ag, t), (t_end, ag_end)) = span;
     let h = t_end - t;
-    let ag_mid = ground.accel(t + 0.5 * h);
+    // ẍg at the middle: known for a whole grid step (`GroundMotion::accel_step`).
+    let ag_mid = match mid {
+        Some(a) => a,
+        None => ground.accel(t + 0.5 * h),
+    };
     let s = rkn4_step_stages(
         h,
         (&st.q, &st.qd, &acc),
@@ -341,9 +345,10 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         c: &mut Cursor,
         ground: &G,
         trig: &TrigCache,
-        (t_end, ag_end): (f64, f64),
+        (t_end, ag_end, ag_mid): (f64, f64, f64),
     ) -> Result<Option<Outcome>, SimError> {
         let sys = self.sys;
+        let t_n = c.t;
         let mut events_here = 0usize;
         while c.t < t_end {
             let end = if c.next_jump < t_end {
@@ -355,11 +360,13 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             macro_rules! integrate {
                 ($rhs:expr) => {{
                     let ctx = (sys, $rhs, ground, trig);
+                    let mid = (c.t == t_n && end.0 == t_end).then_some(ag_mid);
                     let span = ((c.st, c.acc, c.ag, c.t), end);
-                    let (point, g1, clean) = segment(ctx, span, c.fresh, c.cached_v0.take(), &mut self.stats);
+                    let (point, g1, clean) = segment(ctx, (span, mid), c.fresh, c.cached_v0.take(), &mut self.stats);
                     if clean {
                         Stepped::Clean(point, g1)
                     } else {
+                        let span = ((c.st, c.acc, c.ag, c.t), end);
                         Stepped::Events(segment_events(ctx, span, (c.fresh, point, g1), &mut self.stats)?)
                     }
                 }};
@@ -571,9 +578,9 @@ where
     let n_steps = (duration / dt - 1e-9).ceil().max(0.0) as u64;
     for n in 0..n_steps {
         let t_end = (n + 1) as f64 * dt;
-        let ag_end = ground.accel(t_end);
+        let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t);
         c.impulse += c.ag.abs().max(ag_end.abs()) * dt;
-        if let Some(o) = run.step(&mut c, ground, &trig, (t_end, ag_end))? {
+        if let Some(o) = run.step(&mut c, ground, &trig, (t_end, ag_end, ag_mid))? {
             outcome = o;
             break;
         }

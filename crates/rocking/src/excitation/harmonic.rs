@@ -53,27 +53,72 @@ fn sin_cycles(r: f64) -> f64 {
     }
 }
 
+impl Harmonic {
+    /// The phase at t in cycles, whole cycles removed: in [−1/2, 1/2]. c − round(c) is
+    /// exact, so the argument's error is that of f·t alone (ulp(f t)), no larger than in ωt.
+    #[inline(always)]
+    fn cycles(&self, t: f64) -> f64 {
+        let c = self.frequency * t + self.phase_cycles;
+        // Adding and subtracting 1.5·2⁵² rounds to the nearest integer (|c| < 2⁵¹).
+        const ROUND: f64 = 6_755_399_441_055_744.0;
+        let whole = if c.abs() < 2.0e15 {
+            (c + ROUND) - ROUND
+        } else {
+            c.round()
+        };
+        c - whole
+    }
+}
+
+/// (sin 2πr, cos 2πr) for |r| ≤ 1/2 \[cycles\], with the quarter cycles removed as in
+/// [`sin_cycles`].
+#[inline(always)]
+fn sin_cos_cycles(r: f64) -> (f64, f64) {
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let k = (4.0 * r + ROUND) - ROUND;
+    let (s, c) = libm::sincos(std::f64::consts::TAU * (r - 0.25 * k));
+    match k as i64 {
+        0 => (s, c),
+        1 => (c, -s),
+        -1 => (-c, s),
+        _ => (-s, -c),
+    }
+}
+
 impl GroundMotion for Harmonic {
     #[inline]
     fn accel(&self, t: f64) -> f64 {
         if (0.0..=self.duration).contains(&t) {
-            // Whole cycles are removed exactly before the sine: c − round(c) is exact, so the
-            // argument's error is that of f·t alone (ulp(f t)), no larger than in ω t.
-            let c = self.frequency * t + self.phase_cycles;
-            // Adding and subtracting 1.5·2⁵² rounds to the nearest integer (|c| < 2⁵¹).
-            const ROUND: f64 = 6_755_399_441_055_744.0;
-            let whole = if c.abs() < 2.0e15 {
-                (c + ROUND) - ROUND
-            } else {
-                c.round()
-            };
-            self.amplitude * sin_cycles(c - whole)
+            self.amplitude * sin_cycles(self.cycles(t))
         } else {
             0.0
         }
     }
     fn end_time(&self) -> f64 {
         self.duration
+    }
+    /// One sine and cosine at t + h/2, and the end by angle addition of πfh (its sine and
+    /// cosine by their series to the 9th and 10th power when |πfh| ≤ 0.05, by libm
+    /// otherwise): the end agrees with `accel(t + h)` to a few ulps of A.
+    #[inline]
+    fn accel_step(&self, t: f64, h: f64) -> (f64, f64) {
+        if !(t >= 0.0 && t + h <= self.duration) {
+            return (self.accel(t + 0.5 * h), self.accel(t + h));
+        }
+        let (s, c) = sin_cos_cycles(self.cycles(t + 0.5 * h));
+        let e = std::f64::consts::PI * self.frequency * h;
+        let (se, ce) = if e.abs() <= 0.05 {
+            let e2 = e * e;
+            const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
+            const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
+            (
+                e + e * e2 * (S[0] + e2 * (S[1] + e2 * (S[2] + e2 * S[3]))),
+                1.0 + e2 * (C[0] + e2 * (C[1] + e2 * (C[2] + e2 * (C[3] + e2 * C[4])))),
+            )
+        } else {
+            libm::sincos(e)
+        };
+        (self.amplitude * s, self.amplitude * (s * ce + c * se))
     }
     /// The cut-off at `duration` (a jump of ẍg, or of its slope where the sine is 0 there).
     fn next_discontinuity(&self, t: f64) -> f64 {
@@ -95,5 +140,29 @@ mod cycle_tests {
             worst = worst.max((sin_cycles(r) - libm::sin(std::f64::consts::TAU * r)).abs());
         }
         assert!(worst < 4.5e-16, "{worst:e}");
+    }
+}
+
+#[cfg(test)]
+mod step_tests {
+    use super::*;
+
+    /// The pair of one step agrees with two calls of `accel` to within the rounding of the
+    /// times themselves: A(8ε + 4εω·max(t, 1)), inside the duration and across its end, for
+    /// steps of every size.
+    #[test]
+    fn accel_step_matches_accel() {
+        let g = Harmonic::new(2.0, 3.7, 10.0, 0.3).unwrap();
+        let eps = f64::EPSILON;
+        for (i, h) in [1e-4, 2.5e-3, 0.02, 0.3].into_iter().enumerate() {
+            let mut t = 0.013 * i as f64;
+            while t < 10.5 {
+                let tol = 2.0 * (8.0 * eps + 4.0 * eps * std::f64::consts::TAU * 3.7 * t.max(1.0));
+                let (m, e) = g.accel_step(t, h);
+                assert!((m - g.accel(t + 0.5 * h)).abs() <= tol, "{t} {h}");
+                assert!((e - g.accel(t + h)).abs() <= tol, "{t} {h}");
+                t += h;
+            }
+        }
     }
 }

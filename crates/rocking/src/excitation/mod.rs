@@ -27,6 +27,13 @@ pub trait GroundMotion {
     fn next_discontinuity(&self, _t: f64) -> f64 {
         f64::INFINITY
     }
+    /// (ẍg(t + h/2), ẍg(t + h)) \[m/s²\] for t ≥ 0 \[s\] and h > 0 \[s\]: the two new times of an
+    /// RKN4 step, which a motion may evaluate together (a harmonic with one sine and
+    /// cosine). Equal to two calls of `accel` up to rounding.
+    #[inline]
+    fn accel_step(&self, t: f64, h: f64) -> (f64, f64) {
+        (self.accel(t + 0.5 * h), self.accel(t + h))
+    }
 }
 
 /// `end` if `t < end`, else `f64::INFINITY`: the discontinuity of a motion that stops at `end`.
@@ -48,6 +55,9 @@ impl<T: GroundMotion + ?Sized> GroundMotion for &T {
     fn next_discontinuity(&self, t: f64) -> f64 {
         (**self).next_discontinuity(t)
     }
+    fn accel_step(&self, t: f64, h: f64) -> (f64, f64) {
+        (**self).accel_step(t, h)
+    }
 }
 
 impl<T: GroundMotion + ?Sized> GroundMotion for Box<T> {
@@ -59,6 +69,9 @@ impl<T: GroundMotion + ?Sized> GroundMotion for Box<T> {
     }
     fn next_discontinuity(&self, t: f64) -> f64 {
         (**self).next_discontinuity(t)
+    }
+    fn accel_step(&self, t: f64, h: f64) -> (f64, f64) {
+        (**self).accel_step(t, h)
     }
 }
 
@@ -119,5 +132,9 @@ impl<G: GroundMotion> GroundMotion for Mirrored<G> {
     }
     fn next_discontinuity(&self, t: f64) -> f64 {
         self.0.next_discontinuity(t)
+    }
+    fn accel_step(&self, t: f64, h: f64) -> (f64, f64) {
+        let (m, e) = self.0.accel_step(t, h);
+        (-m, -e)
     }
 }
