@@ -333,6 +333,8 @@ struct Cursor {
     next_jump: f64,
     /// The time after which the ground is at rest for good \[s\].
     quiet_from: f64,
+    /// Grid steps checked so far.
+    checks: u64,
 }
 
 impl<O: Observer + ?Sized> Run<'_, O> {
@@ -490,7 +492,12 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                 phase: c.st.phase.name(),
             });
         }
-        bounds.check(sys, t, &c.st, c.impulse)?;
+        // A state out of bounds only grows (a blow-up, a missed event that lets |θ| run on):
+        // every 8th grid step is enough, and the run's last state is checked too.
+        if c.checks & 7 == 0 {
+            bounds.check(sys, t, &c.st, c.impulse)?;
+        }
+        c.checks += 1;
         let quiet = t >= c.quiet_from;
         if quiet && sys.fall && sys.falls_for_good(&c.st, trig) {
             let st = c.st;
@@ -573,6 +580,7 @@ where
         impulse: 0.0,
         next_jump: ground.next_discontinuity(0.0),
         quiet_from: ground.end_time(),
+        checks: 0,
     };
     let mut outcome = Outcome::EndOfExcitation;
     let n_steps = (duration / dt - 1e-9).ceil().max(0.0) as u64;
@@ -590,6 +598,7 @@ where
             break;
         }
     }
+    bounds.check(sys, c.t, &c.st, c.impulse)?;
     let simulated = c.t;
     let peaks = run.peaks.finish(sys);
     Ok(Summary {
