@@ -10,7 +10,7 @@ use super::summary::{PeakTracker, Stats, Summary};
 use super::Outcome;
 use crate::dynamics::{EventKind, Phase, Rhs, Side, State, Still, System, TrigCache};
 use crate::error::{ModelError, SimError};
-use crate::excitation::GroundMotion;
+use crate::excitation::{GroundMotion, StepMemo};
 use crate::integrator::{locate, rkn4_step_stages};
 use crate::model::Kind;
 
@@ -583,10 +583,11 @@ where
         checks: 0,
     };
     let mut outcome = Outcome::EndOfExcitation;
+    let mut memo = StepMemo::default();
     let n_steps = (duration / dt - 1e-9).ceil().max(0.0) as u64;
     for n in 0..n_steps {
         let t_end = (n + 1) as f64 * dt;
-        let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t);
+        let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t, &mut memo);
         c.impulse += c.ag.abs().max(ag_end.abs()) * dt;
         if let Some(o) = run.step(&mut c, ground, &trig, (t_end, ag_end, ag_mid))? {
             outcome = o;

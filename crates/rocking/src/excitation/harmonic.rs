@@ -1,6 +1,6 @@
 //! Harmonic ground acceleration ẍg(t) = A sin(2πft + φ) for 0 ≤ t ≤ duration, 0 after.
 
-use super::GroundMotion;
+use super::{GroundMotion, StepMemo};
 use crate::error::{non_negative, positive, ModelError};
 
 /// Harmonic ground acceleration.
@@ -97,28 +97,44 @@ impl GroundMotion for Harmonic {
     fn end_time(&self) -> f64 {
         self.duration
     }
-    /// One sine and cosine at t + h/2, and the end by angle addition of πfh (its sine and
-    /// cosine by their series to the 9th and 10th power when |πfh| ≤ 0.05, by libm
-    /// otherwise): the end agrees with `accel(t + h)` to a few ulps of A.
+    /// By rotation of the phase: (sin, cos) at t + h/2 and t + h from those at t, turned by
+    /// πfh twice (eight multiplications). Every 8th step, or when the step changes, the
+    /// phase at t + h/2 is evaluated afresh (one libm sincos, whole quarter cycles removed
+    /// exactly) and the end is one rotation from it. The rotations add a few ulps of A per
+    /// step between re-anchorings, the size of the rounding of f·t itself.
     #[inline]
-    fn accel_step(&self, t: f64, h: f64) -> (f64, f64) {
+    fn accel_step(&self, t: f64, h: f64, memo: &mut StepMemo) -> (f64, f64) {
         if !(t >= 0.0 && t + h <= self.duration) {
+            memo.left = 0;
             return (self.accel(t + 0.5 * h), self.accel(t + h));
         }
-        let (s, c) = sin_cos_cycles(self.cycles(t + 0.5 * h));
-        let e = std::f64::consts::PI * self.frequency * h;
-        let (se, ce) = if e.abs() <= 0.05 {
-            let e2 = e * e;
-            const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
-            const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
-            (
-                e + e * e2 * (S[0] + e2 * (S[1] + e2 * (S[2] + e2 * S[3]))),
-                1.0 + e2 * (C[0] + e2 * (C[1] + e2 * (C[2] + e2 * (C[3] + e2 * C[4])))),
-            )
+        let rot = |(s, c): (f64, f64), (se, ce): (f64, f64)| (s * ce + c * se, c * ce - s * se);
+        let same_step = (h - memo.h).abs() <= 8.0 * f64::EPSILON * t.max(h);
+        let (mid, end) = if memo.left > 0 && t == memo.t_next && same_step {
+            memo.left -= 1;
+            let mid = rot(memo.at, memo.half);
+            (mid, rot(mid, memo.half))
         } else {
-            libm::sincos(e)
+            let e = std::f64::consts::PI * self.frequency * h;
+            memo.half = if e.abs() <= 0.05 {
+                let e2 = e * e;
+                const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
+                const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
+                (
+                    e + e * e2 * (S[0] + e2 * (S[1] + e2 * (S[2] + e2 * S[3]))),
+                    1.0 + e2 * (C[0] + e2 * (C[1] + e2 * (C[2] + e2 * (C[3] + e2 * C[4])))),
+                )
+            } else {
+                libm::sincos(e)
+            };
+            memo.h = h;
+            memo.left = 7;
+            let mid = sin_cos_cycles(self.cycles(t + 0.5 * h));
+            (mid, rot(mid, memo.half))
         };
-        (self.amplitude * s, self.amplitude * (s * ce + c * se))
+        memo.at = end;
+        memo.t_next = t + h;
+        (self.amplitude * mid.0, self.amplitude * end.0)
     }
     /// The cut-off at `duration` (a jump of ẍg, or of its slope where the sine is 0 there).
     fn next_discontinuity(&self, t: f64) -> f64 {
@@ -147,18 +163,19 @@ mod cycle_tests {
 mod step_tests {
     use super::*;
 
-    /// The pair of one step agrees with two calls of `accel` to within the rounding of the
-    /// times themselves: A(8ε + 4εω·max(t, 1)), inside the duration and across its end, for
-    /// steps of every size.
+    /// The pair of each step, rotated from the step before, agrees with two calls of `accel`
+    /// to within the rounding of the times themselves: A(16ε + 8εω·max(t, 1)), inside the
+    /// duration and across its end, for steps of every size.
     #[test]
     fn accel_step_matches_accel() {
         let g = Harmonic::new(2.0, 3.7, 10.0, 0.3).unwrap();
         let eps = f64::EPSILON;
         for (i, h) in [1e-4, 2.5e-3, 0.02, 0.3].into_iter().enumerate() {
             let mut t = 0.013 * i as f64;
+            let mut memo = StepMemo::default();
             while t < 10.5 {
-                let tol = 2.0 * (8.0 * eps + 4.0 * eps * std::f64::consts::TAU * 3.7 * t.max(1.0));
-                let (m, e) = g.accel_step(t, h);
+                let tol = 2.0 * (16.0 * eps + 8.0 * eps * std::f64::consts::TAU * 3.7 * t.max(1.0));
+                let (m, e) = g.accel_step(t, h, &mut memo);
                 assert!((m - g.accel(t + 0.5 * h)).abs() <= tol, "{t} {h}");
                 assert!((e - g.accel(t + h)).abs() <= tol, "{t} {h}");
                 t += h;

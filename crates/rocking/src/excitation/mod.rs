@@ -28,12 +28,28 @@ pub trait GroundMotion {
         f64::INFINITY
     }
     /// (ẍg(t + h/2), ẍg(t + h)) \[m/s²\] for t ≥ 0 \[s\] and h > 0 \[s\]: the two new times of an
-    /// RKN4 step, which a motion may evaluate together (a harmonic with one sine and
-    /// cosine). Equal to two calls of `accel` up to rounding.
+    /// RKN4 grid step, which a motion may evaluate together and from the step before, kept
+    /// in `memo` (a harmonic rotates its phase). Equal to two calls of `accel` to within the
+    /// rounding of the times themselves.
     #[inline]
-    fn accel_step(&self, t: f64, h: f64) -> (f64, f64) {
+    fn accel_step(&self, t: f64, h: f64, _memo: &mut StepMemo) -> (f64, f64) {
         (self.accel(t + 0.5 * h), self.accel(t + h))
     }
+}
+
+/// What a motion carries from one grid step to the next in [`GroundMotion::accel_step`]:
+/// owned by the simulation loop, opaque to it.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StepMemo {
+    /// The time the next step is expected to start at \[s\].
+    pub(crate) t_next: f64,
+    /// The step h \[s\] and (sin, cos) of the half-step phase angle πfh.
+    pub(crate) h: f64,
+    pub(crate) half: (f64, f64),
+    /// (sin, cos) of the phase at `t_next`.
+    pub(crate) at: (f64, f64),
+    /// Steps left before the phase is evaluated afresh by libm.
+    pub(crate) left: u32,
 }
 
 /// `end` if `t < end`, else `f64::INFINITY`: the discontinuity of a motion that stops at `end`.
@@ -55,8 +71,8 @@ impl<T: GroundMotion + ?Sized> GroundMotion for &T {
     fn next_discontinuity(&self, t: f64) -> f64 {
         (**self).next_discontinuity(t)
     }
-    fn accel_step(&self, t: f64, h: f64) -> (f64, f64) {
-        (**self).accel_step(t, h)
+    fn accel_step(&self, t: f64, h: f64, memo: &mut StepMemo) -> (f64, f64) {
+        (**self).accel_step(t, h, memo)
     }
 }
 
@@ -70,8 +86,8 @@ impl<T: GroundMotion + ?Sized> GroundMotion for Box<T> {
     fn next_discontinuity(&self, t: f64) -> f64 {
         (**self).next_discontinuity(t)
     }
-    fn accel_step(&self, t: f64, h: f64) -> (f64, f64) {
-        (**self).accel_step(t, h)
+    fn accel_step(&self, t: f64, h: f64, memo: &mut StepMemo) -> (f64, f64) {
+        (**self).accel_step(t, h, memo)
     }
 }
 
@@ -133,8 +149,8 @@ impl<G: GroundMotion> GroundMotion for Mirrored<G> {
     fn next_discontinuity(&self, t: f64) -> f64 {
         self.0.next_discontinuity(t)
     }
-    fn accel_step(&self, t: f64, h: f64) -> (f64, f64) {
-        let (m, e) = self.0.accel_step(t, h);
+    fn accel_step(&self, t: f64, h: f64, memo: &mut StepMemo) -> (f64, f64) {
+        let (m, e) = self.0.accel_step(t, h, memo);
         (-m, -e)
     }
 }
