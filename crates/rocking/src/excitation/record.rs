@@ -91,13 +91,15 @@ impl GroundMotion for Record {
             return 0.0;
         }
         let x = t / self.dt();
-        let i = x.floor();
-        let n = self.values.len();
-        let iu = i as usize;
-        if iu + 1 < n {
+        // x ≥ 0: truncation is the floor (a cast, not a call); a huge x saturates and
+        // falls past the end.
+        let iu = x as usize;
+        let i = iu as f64;
+        let last = self.values.len() - 1;
+        if iu < last {
             let f = x - i;
             self.scale * (self.values[iu] + f * (self.values[iu + 1] - self.values[iu]))
-        } else if iu + 1 == n && x == i {
+        } else if iu == last && x == i {
             self.scale * self.values[iu]
         } else {
             0.0
