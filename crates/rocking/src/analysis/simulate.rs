@@ -585,8 +585,11 @@ where
     let mut outcome = Outcome::EndOfExcitation;
     let mut memo = StepMemo::default();
     let n_steps = (duration / dt - 1e-9).ceil().max(0.0) as u64;
-    for n in 0..n_steps {
-        let t_end = (n + 1) as f64 * dt;
+    // The step count as a float, exact below 2⁵³: t_n = n·dt without an integer conversion.
+    let mut steps_done = 0.0;
+    for _ in 0..n_steps {
+        steps_done += 1.0;
+        let t_end = steps_done * dt;
         let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t, &mut memo);
         c.impulse += c.ag.abs().max(ag_end.abs()) * dt;
         if let Some(o) = run.step(&mut c, ground, &trig, (t_end, ag_end, ag_mid))? {

@@ -71,6 +71,22 @@ pub struct Summary {
     pub stats: Stats,
 }
 
+/// m = max(m, x) by one comparison (a NaN x leaves m, as `f64::max` does).
+#[inline(always)]
+fn raise(m: &mut f64, x: f64) {
+    if x > *m {
+        *m = x;
+    }
+}
+
+/// m = min(m, x) by one comparison.
+#[inline(always)]
+fn lower(m: &mut f64, x: f64) {
+    if x < *m {
+        *m = x;
+    }
+}
+
 /// Running maxima, updated at every sample.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct PeakTracker {
@@ -100,14 +116,15 @@ impl PeakTracker {
 
     #[inline(always)]
     pub fn update(&mut self, s: &Sample) {
-        self.deck_accel = self.deck_accel.max(s.deck_accel.abs());
-        self.deck_disp = self.deck_disp.max(s.u1.abs());
-        self.theta = self.theta.max(s.theta.abs());
-        self.theta_dot = self.theta_dot.max(s.theta_dot.abs());
-        self.om = self.om.max(s.overturning_moment.abs());
-        for n in [s.axial_force_left, s.axial_force_right].into_iter().flatten() {
-            self.n_max = self.n_max.max(n);
-            self.n_min = self.n_min.min(n);
+        raise(&mut self.deck_accel, s.deck_accel.abs());
+        raise(&mut self.deck_disp, s.u1.abs());
+        raise(&mut self.theta, s.theta.abs());
+        raise(&mut self.theta_dot, s.theta_dot.abs());
+        raise(&mut self.om, s.overturning_moment.abs());
+        if let (Some(l), Some(r)) = (s.axial_force_left, s.axial_force_right) {
+            // Both or neither: the elastic kinds define the two column forces together.
+            raise(&mut self.n_max, l.max(r));
+            lower(&mut self.n_min, l.min(r));
         }
         if let Phase::Rock(side) = s.phase {
             let support = if side.sigma() > 0.0 {
