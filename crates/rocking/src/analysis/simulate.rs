@@ -591,7 +591,8 @@ where
         steps_done += 1.0;
         let t_end = steps_done * dt;
         let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t, &mut memo);
-        c.impulse += c.ag.abs().max(ag_end.abs()) * dt;
+        let (a0, a1) = (c.ag.abs(), ag_end.abs());
+        c.impulse += if a1 > a0 { a1 } else { a0 } * dt;
         if let Some(o) = run.step(&mut c, ground, &trig, (t_end, ag_end, ag_mid))? {
             outcome = o;
             break;
