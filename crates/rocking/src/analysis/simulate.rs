@@ -378,73 +378,96 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                 Phase::Rock(side) => integrate!(&sys.rock_rhs(side)),
                 Phase::Rest | Phase::Overturned => integrate!(&Still),
             };
-            let seg = match seg {
-                Stepped::Clean(point, g1) => {
-                    // A clean full step: the common case.
-                    if let Phase::Rock(side) = c.st.phase {
-                        c.rock_time += end.0 - c.t;
-                        self.alpha.segment(side.sigma(), (c.t, &c.st), (end.0, &point.0), None);
+            match seg {
+                Stepped::Clean(point, g1) => self.advance(c, ground, (point, Some(g1)), (end.0, t_end), None),
+                Stepped::Events(seg) => {
+                    events_here += seg.event.is_some() as usize;
+                    if let Some(o) = self.after_events(c, ground, seg, (end.0, t_end), events_here)? {
+                        return Ok(Some(o));
                     }
-                    (c.st, c.acc, c.ag) = point;
-                    c.cached_v0 = Some(g1);
-                    c.t = end.0;
-                    c.fresh = false;
-                    if end.0 < t_end {
-                        self.cross_jump(c, ground);
-                    }
-                    continue;
-                }
-                Stepped::Events(seg) => seg,
-            };
-            if let Some((te, th)) = seg.extremum {
-                self.peaks.theta(th);
-                self.obs.extremum(te, th);
-            }
-            let t_seg = if seg.tau >= 1.0 {
-                end.0
-            } else {
-                c.t + seg.tau * (end.0 - c.t)
-            };
-            if let Phase::Rock(side) = c.st.phase {
-                c.rock_time += t_seg - c.t;
-                // A segment that ends in overturning is recorded at the located event.
-                if seg.event != Some(EventKind::Overturn) {
-                    self.alpha
-                        .segment(side.sigma(), (c.t, &c.st), (t_seg, &seg.point.0), seg.extremum);
                 }
             }
-            let Some(kind) = seg.event else {
-                (c.st, c.acc, c.ag) = seg.point;
-                c.cached_v0 = seg.end_values;
-                c.t = end.0;
-                c.fresh = false;
-                if end.0 < t_end {
-                    self.cross_jump(c, ground);
-                }
-                continue;
-            };
-            let (before, acc_before, ag_ev) = seg.point;
-            events_here += 1;
-            if events_here > EVENT_LIMIT {
-                return Err(SimError::Chatter {
-                    t: t_end,
-                    phase: c.st.phase.name(),
-                    limit: EVENT_LIMIT,
-                });
-            }
-            let (after, acc_after) = self.transition(t_seg, ag_ev, kind, &before, &acc_before);
-            if after.phase == Phase::Overturned {
-                self.alpha.overturned(t_seg, sys.overturn_angle());
-                c.t = t_seg;
-                return Ok(Some(Outcome::Overturned { t: t_seg }));
-            }
-            let (after, acc_after) = self.uplift_at_rest(t_seg, ag_ev, after, acc_after);
-            if after.phase == Phase::Rest && c.st.phase != Phase::Rest {
-                c.rest_since = Some(t_seg);
-            }
-            (c.st, c.acc, c.ag, c.t) = (after, acc_after, ag_ev, t_seg);
-            c.fresh = true;
         }
+        Ok(None)
+    }
+
+    /// The segment ended at `seg_end` (the step's end `t_end` or a jump of the ground)
+    /// without an event: move there, with the event values g there and any extremum.
+    #[inline(always)]
+    fn advance<G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        ground: &G,
+        (point, g1): (Point, Option<[f64; 2]>),
+        (seg_end, t_end): (f64, f64),
+        extremum: Option<(f64, f64)>,
+    ) {
+        if let Phase::Rock(side) = c.st.phase {
+            c.rock_time += seg_end - c.t;
+            self.alpha
+                .segment(side.sigma(), (c.t, &c.st), (seg_end, &point.0), extremum);
+        }
+        (c.st, c.acc, c.ag) = point;
+        c.cached_v0 = g1;
+        c.t = seg_end;
+        c.fresh = false;
+        if seg_end < t_end {
+            self.cross_jump(c, ground);
+        }
+    }
+
+    /// A segment in which an event or an extremum was located: record the extremum, apply
+    /// the event (the `n`-th in this step) at its time. Returns the outcome if it overturned.
+    #[inline(always)]
+    fn after_events<G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        ground: &G,
+        seg: Segment,
+        (seg_end, t_end): (f64, f64),
+        n: usize,
+    ) -> Result<Option<Outcome>, SimError> {
+        if let Some((te, th)) = seg.extremum {
+            self.peaks.theta(th);
+            self.obs.extremum(te, th);
+        }
+        let Some(kind) = seg.event else {
+            self.advance(c, ground, (seg.point, seg.end_values), (seg_end, t_end), seg.extremum);
+            return Ok(None);
+        };
+        let t_seg = if seg.tau >= 1.0 {
+            seg_end
+        } else {
+            c.t + seg.tau * (seg_end - c.t)
+        };
+        if let Phase::Rock(side) = c.st.phase {
+            c.rock_time += t_seg - c.t;
+            // A segment that ends in overturning is recorded at the located event.
+            if kind != EventKind::Overturn {
+                self.alpha
+                    .segment(side.sigma(), (c.t, &c.st), (t_seg, &seg.point.0), seg.extremum);
+            }
+        }
+        if n > EVENT_LIMIT {
+            return Err(SimError::Chatter {
+                t: t_end,
+                phase: c.st.phase.name(),
+                limit: EVENT_LIMIT,
+            });
+        }
+        let (before, acc_before, ag_ev) = seg.point;
+        let (after, acc_after) = self.transition(t_seg, ag_ev, kind, &before, &acc_before);
+        if after.phase == Phase::Overturned {
+            self.alpha.overturned(t_seg, self.sys.overturn_angle());
+            c.t = t_seg;
+            return Ok(Some(Outcome::Overturned { t: t_seg }));
+        }
+        let (after, acc_after) = self.uplift_at_rest(t_seg, ag_ev, after, acc_after);
+        if after.phase == Phase::Rest && c.st.phase != Phase::Rest {
+            c.rest_since = Some(t_seg);
+        }
+        (c.st, c.acc, c.ag, c.t) = (after, acc_after, ag_ev, t_seg);
+        c.fresh = true;
         Ok(None)
     }
 
