@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The same analyses in OpenSees (an openseespy harness of the paper's A-frame: `run.py`
+# with model A, fixed base, and model B, free to uplift) and in `rocking`, one after the
+# other in one run: whole-process wall times (median of REPS runs) and their ratio.
+#
+# Usage: benchmarks/peers.sh HARNESS_DIR PYTHON [REPS]
+#   HARNESS_DIR  the folder holding the harness's run.py
+#   PYTHON       an interpreter that imports openseespy
+#   ROCKING_RECORDS_DIR must name the folder holding elCentro.AT2.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+harness="$(cd "${1:?usage: peers.sh HARNESS_DIR PYTHON [REPS]}" && pwd)"
+py="${2:?usage: peers.sh HARNESS_DIR PYTHON [REPS]}"
+reps="${3:-5}"
+records="${ROCKING_RECORDS_DIR:?set ROCKING_RECORDS_DIR to the folder holding elCentro.AT2}"
+cargo build --release -q -p rocking-cli
+bin="$PWD/target/release/rocking"
+
+# Median wall time [s] of REPS runs of a command (output discarded).
+median() {
+  local times=()
+  for _ in $(seq "$reps"); do
+    local t0 t1
+    t0=$(date +%s.%N)
+    "$@" >/dev/null 2>&1
+    t1=$(date +%s.%N)
+    times+=("$(echo "$t1 - $t0" | bc -l)")
+  done
+  printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}'
+}
+
+ec="$records/elCentro.AT2"
+printf '| analysis | OpenSees [s] | rocking [s] | ratio |\n| --- | --- | --- | --- |\n'
+row() {
+  local name="$1" ops rk
+  shift
+  local split
+  for ((split = 1; split <= $#; split++)); do [ "${!split}" = "--" ] && break; done
+  local ops_args=("${@:1:split-1}") rk_args=("${@:split+1}")
+  ops=$(cd "$harness" && median "$py" run.py "${ops_args[@]}")
+  rk=$(median "$bin" "${rk_args[@]}")
+  printf '| %s | %.3f | %.4f | %.0f |\n' "$name" "$ops" "$rk" "$(echo "$ops / $rk" | bc -l)"
+}
+h="0.2 3 53.7"
+rk_h=(simulate --preset paper-model --harmonic 0.2,3,53.7 --duration 53.7 --dt 0.0025)
+row "harmonic 0.2 g, 3 Hz, 53.7 s: fixed base (OpenSees model A)" --model A --harmonic $h --dt 0.0025 -- "${rk_h[@]}" --kind fixed
+row "harmonic: flexible rocking (model B)" --model B --harmonic $h --dt 0.0025 -- "${rk_h[@]}" --kind flexible
+row "harmonic: rigid rocking (rocking only; against model B)" --model B --harmonic $h --dt 0.0025 -- "${rk_h[@]}" --kind rigid
+ops_ec=(--record "$ec" --time-compress 8 --pga 0.34 --tail 2 --dt 0.0025)
+rk_ec=(simulate --preset paper-model --record "$ec" --time-scale 0.125 --pga 0.34 --tail 2 --dt 0.0025)
+row "El Centro ×8 at 0.34 g: fixed base (model A)" --model A "${ops_ec[@]}" -- "${rk_ec[@]}" --kind fixed
+row "El Centro: flexible rocking (model B)" --model B "${ops_ec[@]}" -- "${rk_ec[@]}" --kind flexible
+row "El Centro: rigid rocking (rocking only; against model B)" --model B "${ops_ec[@]}" -- "${rk_ec[@]}" --kind rigid
