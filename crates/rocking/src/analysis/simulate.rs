@@ -8,11 +8,10 @@ use super::bounds::Bounds;
 use super::observer::{EventRecord, Observer};
 use super::summary::{PeakTracker, Stats, Summary};
 use super::Outcome;
-use crate::dynamics::transitions::EventValues;
 use crate::dynamics::{EventKind, Phase, Rhs, Side, State, Still, System, TrigCache};
 use crate::error::{ModelError, SimError};
-use crate::excitation::GroundMotion;
-use crate::integrator::{locate, rkn4_step};
+use crate::excitation::{GroundMotion, StepMemo};
+use crate::integrator::{locate, rkn4_step_stages};
 use crate::model::Kind;
 
 /// How a run starts.
@@ -80,6 +79,7 @@ struct Run<'a, O: ?Sized> {
 }
 
 impl<O: Observer + ?Sized> Run<'_, O> {
+    #[inline(always)]
     fn emit(&mut self, t: f64, ag: f64, st: &State, acc: &[f64; 2], trig: &TrigCache) {
         let s = self.sys.sample_cached(t, ag, st, acc, trig);
         self.peaks.update(&s);
@@ -165,71 +165,104 @@ struct Segment {
     point: Point,
     /// The earliest event, if any.
     event: Option<EventKind>,
-    /// Without an event: the event functions at the segment's end, which are the next
+    /// Without an event: the event functions g at the segment's end, which are the next
     /// segment's start values.
-    end_values: Option<EventValues>,
+    end_values: Option<[f64; 2]>,
     /// A θ extremum located inside the integrated part: (t \[s\], θ \[rad\]).
     extremum: Option<(f64, f64)>,
 }
 
-/// Integrates the current phase, whose equations are `rhs`, from `start` = (state, q̈, ẍg,
-/// t) to `end` = (t_end, ẍg(t_end)) with one RKN4 step, and locates the earliest event and
-/// any θ extremum inside. Compiled once for each phase's equations.
-#[allow(clippy::too_many_arguments)]
+/// A segment integrated: clean (its end point and event functions there), or with an
+/// event or extremum located inside.
+enum Stepped {
+    Clean(Point, [f64; 2]),
+    Events(Segment),
+}
+
+/// The start of a segment: (state, q̈, ẍg \[m/s²\], t \[s\]), and its end: (t_end \[s\], ẍg there).
+type Span = ((State, [f64; 2], f64, f64), (f64, f64));
+
+/// Integrates the current phase, whose equations are `rhs`, over `span` with one RKN4
+/// step. Returns the end point, the event functions g there, and whether the step is clean:
+/// no event function crossed zero upward and θ̇ kept its sign. Compiled once for each
+/// phase's equations; a step that is not clean goes on in [`segment_events`].
 #[inline(always)]
 fn segment<R: Rhs, G: GroundMotion + ?Sized>(
-    sys: &System,
-    rhs: &R,
-    ground: &G,
-    trig: &TrigCache,
-    start: (&State, &[f64; 2], f64, f64),
-    end_time: (f64, f64),
+    (sys, rhs, ground, trig): (&System, &R, &G, &TrigCache),
+    (span, mid): (Span, Option<f64>),
     fresh: bool,
-    v0: Option<EventValues>,
+    g0: Option<[f64; 2]>,
+    stats: &mut Stats,
+) -> (Point, [f64; 2], bool) {
+    let ((st, acc, ag, t), (t_end, ag_end)) = span;
+    let h = t_end - t;
+    // ẍg at the middle: known for a whole grid step (`GroundMotion::accel_step`).
+    let ag_mid = match mid {
+        Some(a) => a,
+        None => ground.accel(t + 0.5 * h),
+    };
+    let s = rkn4_step_stages(
+        h,
+        (&st.q, &st.qd, &acc),
+        |q, qd| rhs.accel(ag_mid, q, qd, trig),
+        |q, qd| rhs.accel(ag_end, q, qd, trig),
+        rhs.velocity_free(),
+    );
+    let ns = State {
+        phase: st.phase,
+        q: s.q,
+        qd: s.qd,
+    };
+    let end: Point = (ns, rhs.accel(ag_end, &ns.q, &ns.qd, trig), ag_end);
+    stats.rhs_evaluations += 4;
+    let tol0 = if fresh { START_TOLERANCE } else { 0.0 };
+    let g0 = match g0 {
+        Some(g) => g,
+        None => sys.event_g(&st, ag),
+    };
+    let g1 = sys.event_g(&ns, ag_end);
+    let crossed = (g0[0] <= tol0 && g1[0] > 0.0) || (g0[1] <= tol0 && g1[1] > 0.0);
+    // θ extremum: −σθ̇ from ≤ 0 to > 0 while rocking.
+    let extremum = match st.phase {
+        Phase::Rock(side) => -side.sigma() * st.qd[0] <= 0.0 && -side.sigma() * ns.qd[0] > 0.0,
+        _ => false,
+    };
+    (end, g1, !(crossed || extremum))
+}
+
+/// The rest of [`segment`] when an event function or the extremum function changed sign:
+/// locates them by re-integrating part-steps from the segment's start.
+#[inline(never)]
+fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
+    (sys, rhs, ground, trig): (&System, &R, &G, &TrigCache),
+    span: Span,
+    (fresh, end, g1): (bool, Point, [f64; 2]),
     stats: &mut Stats,
 ) -> Result<Segment, SimError> {
-    let (st, acc, ag, t) = start;
-    let (t_end, ag_end) = end_time;
+    let ((st, acc, ag, t), (t_end, _)) = span;
+    let tol0 = if fresh { START_TOLERANCE } else { 0.0 };
+    let v0 = sys.event_values(&st, ag);
+    let v1 = sys.event_values(&end.0, end.2);
     let h = t_end - t;
-    let phase = st.phase;
-    // k2 and k3 share t + h/2, and k4 of a full step is at t_end, whose ẍg is known:
-    // evaluate the ground once per distinct time.
-    let mut memo = (f64::NAN, 0.0);
-    let mut f = |tt: f64, q: &[f64; 2], qd: &[f64; 2]| {
-        let a = if tt == t_end {
-            ag_end
-        } else {
-            if tt != memo.0 {
-                memo = (tt, ground.accel(tt));
-            }
-            memo.1
-        };
-        rhs.accel(a, q, qd, trig)
-    };
     // One RKN step of τ·h from the start of the segment: the state, q̈ and ẍg there.
-    let mut partial = |tau: f64| -> Point {
-        let hh = if tau >= 1.0 { h } else { tau * h };
-        let s = rkn4_step(t, hh, &st.q, &st.qd, acc, &mut f);
-        let tt = if tau >= 1.0 { t_end } else { t + hh };
-        let a = if tau >= 1.0 { ag_end } else { ground.accel(tt) };
+    let partial = |tau: f64| -> Point {
+        let hh = tau * h;
+        let tt = t + hh;
+        let (a_mid, a_end) = (ground.accel(t + 0.5 * hh), ground.accel(tt));
+        let s = rkn4_step_stages(
+            hh,
+            (&st.q, &st.qd, &acc),
+            |q, qd| rhs.accel(a_mid, q, qd, trig),
+            |q, qd| rhs.accel(a_end, q, qd, trig),
+            rhs.velocity_free(),
+        );
         let ns = State {
-            phase,
+            phase: st.phase,
             q: s.q,
             qd: s.qd,
         };
-        let na = rhs.accel(a, &ns.q, &ns.qd, trig);
-        (ns, na, a)
+        (ns, rhs.accel(a_end, &ns.q, &ns.qd, trig), a_end)
     };
-    let end = partial(1.0);
-    stats.rhs_evaluations += 4;
-
-    // Events: the earliest of those whose function crosses zero upward.
-    let tol0 = if fresh { START_TOLERANCE } else { 0.0 };
-    let v0 = match v0 {
-        Some(v) => v,
-        None => sys.event_values(st, ag),
-    };
-    let v1 = sys.event_values(&end.0, end.2);
     let tau_tol = TIME_TOLERANCE / h;
     let mut best: Option<(f64, EventKind, Point)> = None;
     for i in 0..2 {
@@ -257,7 +290,7 @@ fn segment<R: Rhs, G: GroundMotion + ?Sized>(
     };
     let mut extremum = None;
     // θ extremum inside the segment: located and recorded, the step is not split.
-    if let (Some((e0, r0)), Some((e1, r1))) = (sys.extremum_value(st, acc), sys.extremum_value(&seg.0, &seg.1)) {
+    if let (Some((e0, r0)), Some((e1, r1))) = (sys.extremum_value(&st, &acc), sys.extremum_value(&seg.0, &seg.1)) {
         if e0 <= 0.0 && e1 > 0.0 {
             let scale = seg_tau * h;
             let found = locate(e0, r0 * scale, (e1, r1 * scale, seg), tau_tol / seg_tau, |x| {
@@ -272,13 +305,11 @@ fn segment<R: Rhs, G: GroundMotion + ?Sized>(
             }
         }
     }
-
-    let end_values = event.is_none().then_some(v1);
     Ok(Segment {
         tau: seg_tau,
         point: seg,
         event,
-        end_values,
+        end_values: event.is_none().then_some(g1),
         extremum,
     })
 }
@@ -292,8 +323,8 @@ struct Cursor {
     t: f64,
     /// Just after a transition: event functions starting within 1e-9 of 0 count as ≤ 0.
     fresh: bool,
-    /// The event functions at the start of a segment are those at the end of the last one.
-    cached_v0: Option<EventValues>,
+    /// The event functions g at the start of a segment are those at the end of the last one.
+    cached_v0: Option<[f64; 2]>,
     rock_time: f64,
     rest_since: Option<f64>,
     /// ∫|ẍg|dt \[m/s\], for the energy bound.
@@ -302,6 +333,8 @@ struct Cursor {
     next_jump: f64,
     /// The time after which the ground is at rest for good \[s\].
     quiet_from: f64,
+    /// Grid steps checked so far.
+    checks: u64,
 }
 
 impl<O: Observer + ?Sized> Run<'_, O> {
@@ -314,9 +347,10 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         c: &mut Cursor,
         ground: &G,
         trig: &TrigCache,
-        (t_end, ag_end): (f64, f64),
+        (t_end, ag_end, ag_mid): (f64, f64, f64),
     ) -> Result<Option<Outcome>, SimError> {
         let sys = self.sys;
+        let t_n = c.t;
         let mut events_here = 0usize;
         while c.t < t_end {
             let end = if c.next_jump < t_end {
@@ -326,92 +360,140 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             };
             // The segment integrator, compiled for the current phase's equations.
             macro_rules! integrate {
-                ($rhs:expr) => {
-                    segment(
-                        sys,
-                        $rhs,
-                        ground,
-                        trig,
-                        (&c.st, &c.acc, c.ag, c.t),
-                        end,
-                        c.fresh,
-                        c.cached_v0.take(),
-                        &mut self.stats,
-                    )?
-                };
+                ($rhs:expr) => {{
+                    let ctx = (sys, $rhs, ground, trig);
+                    let mid = (c.t == t_n && end.0 == t_end).then_some(ag_mid);
+                    let span = ((c.st, c.acc, c.ag, c.t), end);
+                    let (point, g1, clean) = segment(ctx, (span, mid), c.fresh, c.cached_v0.take(), &mut self.stats);
+                    if clean {
+                        Stepped::Clean(point, g1)
+                    } else {
+                        let span = ((c.st, c.acc, c.ag, c.t), end);
+                        Stepped::Events(segment_events(ctx, span, (c.fresh, point, g1), &mut self.stats)?)
+                    }
+                }};
             }
             let seg = match c.st.phase {
                 Phase::Stick => integrate!(&sys.stick_rhs()),
                 Phase::Rock(side) => integrate!(&sys.rock_rhs(side)),
                 Phase::Rest | Phase::Overturned => integrate!(&Still),
             };
-            if let Some((te, th)) = seg.extremum {
-                self.peaks.theta(th);
-                self.obs.extremum(te, th);
-            }
-            let t_seg = if seg.tau >= 1.0 {
-                end.0
-            } else {
-                c.t + seg.tau * (end.0 - c.t)
-            };
-            if let Phase::Rock(side) = c.st.phase {
-                c.rock_time += t_seg - c.t;
-                // A segment that ends in overturning is recorded at the located event.
-                if seg.event != Some(EventKind::Overturn) {
-                    self.alpha
-                        .segment(side.sigma(), (c.t, &c.st), (t_seg, &seg.point.0), seg.extremum);
+            match seg {
+                Stepped::Clean(point, g1) => self.advance(c, ground, (point, Some(g1)), (end.0, t_end), None),
+                Stepped::Events(seg) => {
+                    events_here += seg.event.is_some() as usize;
+                    if let Some(o) = self.after_events(c, ground, seg, (end.0, t_end), events_here)? {
+                        return Ok(Some(o));
+                    }
                 }
             }
-            let Some(kind) = seg.event else {
-                (c.st, c.acc, c.ag) = seg.point;
-                c.cached_v0 = seg.end_values;
-                c.t = end.0;
-                c.fresh = false;
-                if end.0 < t_end {
-                    self.cross_jump(c, ground);
-                }
-                continue;
-            };
-            let (before, acc_before, ag_ev) = seg.point;
-            events_here += 1;
-            if events_here > EVENT_LIMIT {
-                return Err(SimError::Chatter {
-                    t: t_end,
-                    phase: c.st.phase.name(),
-                    limit: EVENT_LIMIT,
-                });
-            }
-            let (after, acc_after) = self.transition(t_seg, ag_ev, kind, &before, &acc_before);
-            if after.phase == Phase::Overturned {
-                self.alpha.overturned(t_seg, sys.overturn_angle());
-                c.t = t_seg;
-                return Ok(Some(Outcome::Overturned { t: t_seg }));
-            }
-            let (after, acc_after) = self.uplift_at_rest(t_seg, ag_ev, after, acc_after);
-            if after.phase == Phase::Rest && c.st.phase != Phase::Rest {
-                c.rest_since = Some(t_seg);
-            }
-            (c.st, c.acc, c.ag, c.t) = (after, acc_after, ag_ev, t_seg);
-            c.fresh = true;
         }
+        Ok(None)
+    }
+
+    /// The segment ended at `seg_end` (the step's end `t_end` or a jump of the ground)
+    /// without an event: move there, with the event values g there and any extremum.
+    #[inline(always)]
+    fn advance<G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        ground: &G,
+        (point, g1): (Point, Option<[f64; 2]>),
+        (seg_end, t_end): (f64, f64),
+        extremum: Option<(f64, f64)>,
+    ) {
+        if let Phase::Rock(side) = c.st.phase {
+            c.rock_time += seg_end - c.t;
+            self.alpha
+                .segment(side.sigma(), (c.t, &c.st), (seg_end, &point.0), extremum);
+        }
+        (c.st, c.acc, c.ag) = point;
+        c.cached_v0 = g1;
+        c.t = seg_end;
+        c.fresh = false;
+        if seg_end < t_end {
+            self.cross_jump(c, ground);
+        }
+    }
+
+    /// A segment in which an event or an extremum was located: record the extremum, apply
+    /// the event (the `n`-th in this step) at its time. Returns the outcome if it overturned.
+    #[inline(always)]
+    fn after_events<G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        ground: &G,
+        seg: Segment,
+        (seg_end, t_end): (f64, f64),
+        n: usize,
+    ) -> Result<Option<Outcome>, SimError> {
+        if let Some((te, th)) = seg.extremum {
+            self.peaks.theta(th);
+            self.obs.extremum(te, th);
+        }
+        let Some(kind) = seg.event else {
+            self.advance(c, ground, (seg.point, seg.end_values), (seg_end, t_end), seg.extremum);
+            return Ok(None);
+        };
+        let t_seg = if seg.tau >= 1.0 {
+            seg_end
+        } else {
+            c.t + seg.tau * (seg_end - c.t)
+        };
+        if let Phase::Rock(side) = c.st.phase {
+            c.rock_time += t_seg - c.t;
+            // A segment that ends in overturning is recorded at the located event.
+            if kind != EventKind::Overturn {
+                self.alpha
+                    .segment(side.sigma(), (c.t, &c.st), (t_seg, &seg.point.0), seg.extremum);
+            }
+        }
+        if n > EVENT_LIMIT {
+            return Err(SimError::Chatter {
+                t: t_end,
+                phase: c.st.phase.name(),
+                limit: EVENT_LIMIT,
+            });
+        }
+        let (before, acc_before, ag_ev) = seg.point;
+        let (after, acc_after) = self.transition(t_seg, ag_ev, kind, &before, &acc_before);
+        if after.phase == Phase::Overturned {
+            self.alpha.overturned(t_seg, self.sys.overturn_angle());
+            c.t = t_seg;
+            return Ok(Some(Outcome::Overturned { t: t_seg }));
+        }
+        let (after, acc_after) = self.uplift_at_rest(t_seg, ag_ev, after, acc_after);
+        if after.phase == Phase::Rest && c.st.phase != Phase::Rest {
+            c.rest_since = Some(t_seg);
+        }
+        (c.st, c.acc, c.ag, c.t) = (after, acc_after, ag_ev, t_seg);
+        c.fresh = true;
         Ok(None)
     }
 
     /// At a discontinuity of the ground, reached at `c.t`: the value after it, the
     /// accelerations with it, the next discontinuity; a rigid structure at rest uplifts at
     /// once if the new ẍg exceeds a_up.
-    #[cold]
+    #[inline(always)]
     fn cross_jump<G: GroundMotion + ?Sized>(&mut self, c: &mut Cursor, ground: &G) {
-        let t = c.t;
-        // The next representable time after t ≥ 0 (f64::next_up is newer than the MSRV).
-        c.ag = ground.accel(f64::from_bits(t.to_bits() + 1));
-        c.acc = self.sys.accel(c.st.phase, c.ag, &c.st.q, &c.st.qd);
-        self.stats.rhs_evaluations += 1;
+        let (st, acc, ag, fresh) = self.after_jump(c.t, c.st, ground);
+        (c.st, c.acc, c.ag) = (st, acc, ag);
+        c.fresh = fresh;
         c.cached_v0 = None;
-        c.next_jump = ground.next_discontinuity(t);
-        let phase = c.st.phase;
-        (c.st, c.acc) = self.uplift_at_rest(t, c.ag, c.st, c.acc);
-        c.fresh = c.st.phase != phase;
+        c.next_jump = ground.next_discontinuity(c.t);
+    }
+
+    /// The state, q̈ and ẍg just after a jump of the ground at t, and whether a transition
+    /// (uplift from rest) happened there. By value: the loop's state stays in registers.
+    #[cold]
+    #[inline(never)]
+    fn after_jump<G: GroundMotion + ?Sized>(&mut self, t: f64, st: State, ground: &G) -> (State, [f64; 2], f64, bool) {
+        // The next representable time after t ≥ 0 (f64::next_up is newer than the MSRV).
+        let ag = ground.accel(f64::from_bits(t.to_bits() + 1));
+        let acc = self.sys.accel(st.phase, ag, &st.q, &st.qd);
+        self.stats.rhs_evaluations += 1;
+        let (after, acc) = self.uplift_at_rest(t, ag, st, acc);
+        (after, acc, ag, after.phase != st.phase)
     }
 
     /// At a grid time: the bounds, the `fall` criterion's energy test once the ground is at
@@ -433,7 +515,12 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                 phase: c.st.phase.name(),
             });
         }
-        bounds.check(sys, t, &c.st, c.impulse)?;
+        // A state out of bounds only grows (a blow-up, a missed event that lets |θ| run on):
+        // every 8th grid step is enough, and the run's last state is checked too.
+        if c.checks & 7 == 0 {
+            bounds.check(sys, t, &c.st, c.impulse)?;
+        }
+        c.checks += 1;
         let quiet = t >= c.quiet_from;
         if quiet && sys.fall && sys.falls_for_good(&c.st, trig) {
             let st = c.st;
@@ -516,14 +603,20 @@ where
         impulse: 0.0,
         next_jump: ground.next_discontinuity(0.0),
         quiet_from: ground.end_time(),
+        checks: 0,
     };
     let mut outcome = Outcome::EndOfExcitation;
+    let mut memo = StepMemo::default();
     let n_steps = (duration / dt - 1e-9).ceil().max(0.0) as u64;
-    for n in 0..n_steps {
-        let t_end = (n + 1) as f64 * dt;
-        let ag_end = ground.accel(t_end);
-        c.impulse += c.ag.abs().max(ag_end.abs()) * dt;
-        if let Some(o) = run.step(&mut c, ground, &trig, (t_end, ag_end))? {
+    // The step count as a float, exact below 2⁵³: t_n = n·dt without an integer conversion.
+    let mut steps_done = 0.0;
+    for _ in 0..n_steps {
+        steps_done += 1.0;
+        let t_end = steps_done * dt;
+        let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t, &mut memo);
+        let (a0, a1) = (c.ag.abs(), ag_end.abs());
+        c.impulse += if a1 > a0 { a1 } else { a0 } * dt;
+        if let Some(o) = run.step(&mut c, ground, &trig, (t_end, ag_end, ag_mid))? {
             outcome = o;
             break;
         }
@@ -533,6 +626,7 @@ where
             break;
         }
     }
+    bounds.check(sys, c.t, &c.st, c.impulse)?;
     let simulated = c.t;
     let peaks = run.peaks.finish(sys);
     Ok(Summary {

@@ -10,6 +10,9 @@ pub mod response;
 pub mod rocking;
 pub mod sticking;
 pub mod transitions;
+mod trig;
+
+pub(crate) use trig::TrigCache;
 
 pub use phase::{Phase, Side, State};
 pub use response::Sample;
@@ -18,7 +21,6 @@ pub use transitions::EventKind;
 use crate::error::ModelError;
 use crate::model::{Analysis, Kind, Law, OverturnAngle, Restitution, Structure};
 use rocking::{Axial, Rotation};
-use std::cell::Cell;
 use sticking::Sticking;
 
 /// A structure and its analysis options, compiled into the constants of the equations.
@@ -84,37 +86,13 @@ pub(crate) struct FlexConstants {
     pub capacity: Option<f64>,
 }
 
-/// The last (x, sin x, cos x): the RKN stages k2 and k3 share their positions, and a
-/// step's end state is evaluated twice (its accelerations, then its output).
-#[derive(Debug)]
-pub(crate) struct TrigCache(Cell<(f64, f64, f64)>);
-
-impl Default for TrigCache {
-    fn default() -> Self {
-        TrigCache(Cell::new((f64::NAN, 0.0, 1.0)))
-    }
-}
-
-impl TrigCache {
-    /// (sin x, cos x).
-    #[inline(always)]
-    pub fn sin_cos(&self, x: f64) -> (f64, f64) {
-        let (a, s, c) = self.0.get();
-        if a == x {
-            (s, c)
-        } else {
-            let (s, c) = libm::sincos(x);
-            self.0.set((x, s, c));
-            (s, c)
-        }
-    }
-}
-
 /// The equations of motion of one phase, q̈ = f(ẍg, q, q̇): the simulation loop is
 /// compiled once for each, so that the phase is not tested inside the integrator.
 pub(crate) trait Rhs {
     /// q̈ for ground acceleration `ag` \[m/s²\].
     fn accel(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], trig: &TrigCache) -> [f64; 2];
+    /// Whether q̈ does not depend on q̇ (no damping in these equations): RKN4 then skips k3.
+    fn velocity_free(&self) -> bool;
 }
 
 /// Sticking (Eq. 2), or nothing for a rigid structure.
@@ -127,6 +105,10 @@ impl Rhs for StickRhs<'_> {
             Some(s) => s.accel(ag, q, qd),
             None => [0.0, 0.0],
         }
+    }
+    #[inline(always)]
+    fn velocity_free(&self) -> bool {
+        self.0.is_none_or(|s| s.c1 == 0.0 && s.c2 == 0.0)
     }
 }
 
@@ -153,6 +135,10 @@ impl Rhs for RockRhs<'_> {
         };
         [th, vdd]
     }
+    #[inline(always)]
+    fn velocity_free(&self) -> bool {
+        self.axial.is_none_or(|a| a.cv == 0.0)
+    }
 }
 
 /// At rest or overturned: nothing moves.
@@ -162,6 +148,10 @@ impl Rhs for Still {
     #[inline(always)]
     fn accel(&self, _ag: f64, _q: &[f64; 2], _qd: &[f64; 2], _trig: &TrigCache) -> [f64; 2] {
         [0.0, 0.0]
+    }
+    #[inline(always)]
+    fn velocity_free(&self) -> bool {
+        true
     }
 }
 

@@ -1,6 +1,6 @@
 //! Harmonic ground acceleration ẍg(t) = A sin(2πft + φ) for 0 ≤ t ≤ duration, 0 after.
 
-use super::GroundMotion;
+use super::{GroundMotion, StepMemo};
 use crate::error::{non_negative, positive, ModelError};
 
 /// Harmonic ground acceleration.
@@ -36,21 +36,60 @@ impl Harmonic {
     }
 }
 
+/// sin(2πr) for |r| ≤ 1/2 \[cycles\]: the quarter cycles are removed exactly (4r and k/4
+/// are exact, and so is r − k/4 by Sterbenz's lemma), so libm works on |2πr′| ≤ π/4 and
+/// needs no argument reduction of its own.
+#[inline(always)]
+fn sin_cycles(r: f64) -> f64 {
+    // Round to nearest by adding and subtracting 1.5·2⁵² (|4r| ≤ 2).
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let k = (4.0 * r + ROUND) - ROUND;
+    let x = std::f64::consts::TAU * (r - 0.25 * k);
+    match k as i64 {
+        0 => libm::sin(x),
+        1 => libm::cos(x),
+        -1 => -libm::cos(x),
+        _ => -libm::sin(x),
+    }
+}
+
+impl Harmonic {
+    /// The phase at t in cycles, whole cycles removed: in [−1/2, 1/2]. c − round(c) is
+    /// exact, so the argument's error is that of f·t alone (ulp(f t)), no larger than in ωt.
+    #[inline(always)]
+    fn cycles(&self, t: f64) -> f64 {
+        let c = self.frequency * t + self.phase_cycles;
+        // Adding and subtracting 1.5·2⁵² rounds to the nearest integer (|c| < 2⁵¹).
+        const ROUND: f64 = 6_755_399_441_055_744.0;
+        let whole = if c.abs() < 2.0e15 {
+            (c + ROUND) - ROUND
+        } else {
+            c.round()
+        };
+        c - whole
+    }
+}
+
+/// (sin 2πr, cos 2πr) for |r| ≤ 1/2 \[cycles\], with the quarter cycles removed as in
+/// [`sin_cycles`].
+#[inline(always)]
+fn sin_cos_cycles(r: f64) -> (f64, f64) {
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let k = (4.0 * r + ROUND) - ROUND;
+    let (s, c) = libm::sincos(std::f64::consts::TAU * (r - 0.25 * k));
+    match k as i64 {
+        0 => (s, c),
+        1 => (c, -s),
+        -1 => (-c, s),
+        _ => (-s, -c),
+    }
+}
+
 impl GroundMotion for Harmonic {
     #[inline]
     fn accel(&self, t: f64) -> f64 {
         if (0.0..=self.duration).contains(&t) {
-            // Whole cycles are removed exactly before the sine: c − round(c) is exact, so the
-            // argument's error is that of f·t alone (ulp(f t)), no larger than in ω t.
-            let c = self.frequency * t + self.phase_cycles;
-            // Adding and subtracting 1.5·2⁵² rounds to the nearest integer (|c| < 2⁵¹).
-            const ROUND: f64 = 6_755_399_441_055_744.0;
-            let whole = if c.abs() < 2.0e15 {
-                (c + ROUND) - ROUND
-            } else {
-                c.round()
-            };
-            self.amplitude * libm::sin(std::f64::consts::TAU * (c - whole))
+            self.amplitude * sin_cycles(self.cycles(t))
         } else {
             0.0
         }
@@ -58,8 +97,89 @@ impl GroundMotion for Harmonic {
     fn end_time(&self) -> f64 {
         self.duration
     }
+    /// By rotation of the phase: (sin, cos) at t + h/2 and t + h from those at t, turned by
+    /// πfh twice (eight multiplications). Every 8th step, or when the step changes, the
+    /// phase at t + h/2 is evaluated afresh (one libm sincos, whole quarter cycles removed
+    /// exactly) and the end is one rotation from it. The rotations add a few ulps of A per
+    /// step between re-anchorings, the size of the rounding of f·t itself.
+    #[inline]
+    fn accel_step(&self, t: f64, h: f64, memo: &mut StepMemo) -> (f64, f64) {
+        if !(t >= 0.0 && t + h <= self.duration) {
+            memo.left = 0;
+            return (self.accel(t + 0.5 * h), self.accel(t + h));
+        }
+        let rot = |(s, c): (f64, f64), (se, ce): (f64, f64)| (s * ce + c * se, c * ce - s * se);
+        let same_step = (h - memo.h).abs() <= 8.0 * f64::EPSILON * t.max(h);
+        let (mid, end) = if memo.left > 0 && t == memo.t_next && same_step {
+            memo.left -= 1;
+            let mid = rot(memo.at, memo.half);
+            (mid, rot(mid, memo.half))
+        } else {
+            let e = std::f64::consts::PI * self.frequency * h;
+            memo.half = if e.abs() <= 0.05 {
+                let e2 = e * e;
+                const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
+                const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
+                (
+                    e + e * e2 * (S[0] + e2 * (S[1] + e2 * (S[2] + e2 * S[3]))),
+                    1.0 + e2 * (C[0] + e2 * (C[1] + e2 * (C[2] + e2 * (C[3] + e2 * C[4])))),
+                )
+            } else {
+                libm::sincos(e)
+            };
+            memo.h = h;
+            memo.left = 7;
+            let mid = sin_cos_cycles(self.cycles(t + 0.5 * h));
+            (mid, rot(mid, memo.half))
+        };
+        memo.at = end;
+        memo.t_next = t + h;
+        (self.amplitude * mid.0, self.amplitude * end.0)
+    }
     /// The cut-off at `duration` (a jump of ẍg, or of its slope where the sine is 0 there).
     fn next_discontinuity(&self, t: f64) -> f64 {
         super::stop_after(t, self.duration)
+    }
+}
+
+#[cfg(test)]
+mod cycle_tests {
+    use super::sin_cycles;
+
+    /// The quarter-cycle reduction agrees with libm's sin(2πr) to 2 ulps of 1 (the two
+    /// differ only in where the argument is rounded).
+    #[test]
+    fn sin_cycles_matches_libm() {
+        let mut worst: f64 = 0.0;
+        for i in 0..=100_000 {
+            let r = -0.5 + i as f64 / 100_000.0;
+            worst = worst.max((sin_cycles(r) - libm::sin(std::f64::consts::TAU * r)).abs());
+        }
+        assert!(worst < 4.5e-16, "{worst:e}");
+    }
+}
+
+#[cfg(test)]
+mod step_tests {
+    use super::*;
+
+    /// The pair of each step, rotated from the step before, agrees with two calls of `accel`
+    /// to within the rounding of the times themselves: A(16ε + 8εω·max(t, 1)), inside the
+    /// duration and across its end, for steps of every size.
+    #[test]
+    fn accel_step_matches_accel() {
+        let g = Harmonic::new(2.0, 3.7, 10.0, 0.3).unwrap();
+        let eps = f64::EPSILON;
+        for (i, h) in [1e-4, 2.5e-3, 0.02, 0.3].into_iter().enumerate() {
+            let mut t = 0.013 * i as f64;
+            let mut memo = StepMemo::default();
+            while t < 10.5 {
+                let tol = 2.0 * (16.0 * eps + 8.0 * eps * std::f64::consts::TAU * 3.7 * t.max(1.0));
+                let (m, e) = g.accel_step(t, h, &mut memo);
+                assert!((m - g.accel(t + 0.5 * h)).abs() <= tol, "{t} {h}");
+                assert!((e - g.accel(t + h)).abs() <= tol, "{t} {h}");
+                t += h;
+            }
+        }
     }
 }
