@@ -74,9 +74,17 @@
 //! v = 2·(w ≫ 11)·2⁻⁵³ − 1 ∈ [−1, 1); pairs (v₁, v₂) go through Marsaglia's polar form of the
 //! Box-Muller transform (Marsaglia & Bray 1964): rejected unless 0 < s = v₁² + v₂² < 1, else
 //! z = v₁·√(−2 ln s / s) and then z = v₂·√(−2 ln s / s), in that order. The logarithm and the
-//! exponential (in the envelopes) are evaluated by this module's own polynomial code and every
+//! exponential (in the envelopes) are evaluated by this module's own polynomial code
+//! (`portable_math`, which says why not `libm`) and every
 //! other step uses only IEEE-754 +, −, ×, ÷ and √, so the same seed gives bit-identical
 //! motions on every platform and with every release of the math library.
+//!
+//! # Files
+//!
+//! `clough_penzien` (the filter and its spectrum), `envelope`, `filter_map` (the exact
+//! one-step map of a second-order filter) with `expm` (the 4×4 matrix exponential),
+//! `stream` (ChaCha20 uniforms), `normals` (polar Box-Muller), `portable_math` (ln, exp);
+//! this file holds [`Synthetic`], which strings them together.
 //!
 //! # Defaults and sources
 //!
@@ -100,11 +108,22 @@
 //! T. A. Bray, A convenient method for generating normal variables, SIAM Rev. 6 (1964)
 //! 260–264.
 
+mod clough_penzien;
+mod envelope;
+mod expm;
+mod filter_map;
+mod normals;
+mod portable_math;
+mod stream;
+
+pub use clough_penzien::CloughPenzien;
+pub use envelope::Envelope;
+
 use super::Record;
 use crate::error::{positive, ModelError};
-use rand_chacha::rand_core::{RngCore, SeedableRng};
-use rand_chacha::ChaCha20Rng;
-use std::f64::consts::{LN_2, PI, SQRT_2};
+use filter_map::Filter;
+use normals::Normals;
+use std::f64::consts::PI;
 
 /// The default time step \[s\].
 pub const DEFAULT_DT: f64 = 0.005;
@@ -114,209 +133,6 @@ pub const MAX_STEPS: usize = 200_000_000;
 
 /// Warm-up length in slowest decay times (see the module documentation, item 5).
 const WARMUP_DECAY_TIMES: f64 = 12.0;
-
-/// The Clough-Penzien filter: a Kanai-Tajimi ground filter (ω_g, ζ_g) followed by a
-/// second-order high-pass filter (ω_f, ζ_f).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CloughPenzien {
-    /// Ground (Kanai-Tajimi) circular frequency ω_g \[rad/s\], finite, > 0.
-    pub omega_g: f64,
-    /// Ground damping ratio ζ_g \[-\], 0.01 ≤ ζ_g ≤ 10.
-    pub zeta_g: f64,
-    /// High-pass corner circular frequency ω_f \[rad/s\], finite, > 0.
-    pub omega_f: f64,
-    /// High-pass damping ratio ζ_f \[-\], 0.01 ≤ ζ_f ≤ 10.
-    pub zeta_f: f64,
-}
-
-impl CloughPenzien {
-    /// Firm soil of Der Kiureghian & Neuenhofer (1992): ωg = 15 rad/s, ζg = 0.6,
-    /// ωf = 1.5 rad/s, ζf = 0.6.
-    pub const FIRM_SOIL: CloughPenzien = CloughPenzien {
-        omega_g: 15.0,
-        zeta_g: 0.6,
-        omega_f: 1.5,
-        zeta_f: 0.6,
-    };
-    /// Medium soil of Der Kiureghian & Neuenhofer (1992): ωg = 10 rad/s, ζg = 0.4,
-    /// ωf = 1.0 rad/s, ζf = 0.6.
-    pub const MEDIUM_SOIL: CloughPenzien = CloughPenzien {
-        omega_g: 10.0,
-        zeta_g: 0.4,
-        omega_f: 1.0,
-        zeta_f: 0.6,
-    };
-    /// Soft soil of Der Kiureghian & Neuenhofer (1992): ωg = 5 rad/s, ζg = 0.2,
-    /// ωf = 0.5 rad/s, ζf = 0.6.
-    pub const SOFT_SOIL: CloughPenzien = CloughPenzien {
-        omega_g: 5.0,
-        zeta_g: 0.2,
-        omega_f: 0.5,
-        zeta_f: 0.6,
-    };
-
-    /// The two-sided power spectral density S(ω) [m²/s³, i.e. (m/s²)² per rad/s] at circular
-    /// frequency `omega` \[rad/s\] (any finite value; S is even in ω) for white-noise intensity
-    /// `s0` \[m²/s³\] (≥ 0), with ∫_{−∞}^{∞} S dω the variance of the acceleration [m²/s⁴].
-    pub fn psd(&self, omega: f64, s0: f64) -> f64 {
-        let w2 = omega * omega;
-        let (g2, f2) = (self.omega_g * self.omega_g, self.omega_f * self.omega_f);
-        let dg = 4.0 * self.zeta_g * self.zeta_g * g2 * w2;
-        let df = 4.0 * self.zeta_f * self.zeta_f * f2 * w2;
-        let kanai_tajimi = (g2 * g2 + dg) / ((g2 - w2) * (g2 - w2) + dg);
-        let high_pass = w2 * w2 / ((f2 - w2) * (f2 - w2) + df);
-        s0 * kanai_tajimi * high_pass
-    }
-
-    /// Checks every parameter: ω_g, ω_f finite and > 0 \[rad/s\]; ζ_g, ζ_f in [0.01, 10].
-    pub fn validate(&self) -> Result<(), ModelError> {
-        positive("omega_g", self.omega_g, "a finite number > 0 [rad/s]")?;
-        damping("zeta_g", self.zeta_g)?;
-        positive("omega_f", self.omega_f, "a finite number > 0 [rad/s]")?;
-        damping("zeta_f", self.zeta_f)?;
-        Ok(())
-    }
-
-    /// The slowest decay rate \[1/s\] of the four filter poles.
-    fn slowest_decay_rate(&self) -> f64 {
-        decay_rate(self.omega_g, self.zeta_g).min(decay_rate(self.omega_f, self.zeta_f))
-    }
-}
-
-impl Default for CloughPenzien {
-    /// [`CloughPenzien::FIRM_SOIL`].
-    fn default() -> Self {
-        CloughPenzien::FIRM_SOIL
-    }
-}
-
-fn damping(parameter: &'static str, zeta: f64) -> Result<(), ModelError> {
-    if zeta.is_finite() && (0.01..=10.0).contains(&zeta) {
-        Ok(())
-    } else {
-        Err(ModelError::out_of_range(
-            parameter,
-            zeta,
-            "a damping ratio 0.01 <= zeta <= 10 [-]",
-        ))
-    }
-}
-
-/// The decay rate \[1/s\] of the slower pole of s² + 2ζωs + ω².
-fn decay_rate(omega: f64, zeta: f64) -> f64 {
-    if zeta < 1.0 {
-        zeta * omega
-    } else {
-        // ω(ζ − √(ζ²−1)) written without cancellation.
-        omega / (zeta + (zeta * zeta - 1.0).sqrt())
-    }
-}
-
-/// A deterministic envelope e(t) ≥ 0 with peak value 1, multiplying the stationary noise.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Envelope {
-    /// Saragoni & Hart (1974) in the parametrisation of Boore (2003):
-    /// e(t) = (t/t_p)^b · exp(b (1 − t/t_p)) for t ≥ 0, t_p = ε·t_η, with
-    /// b = ln η / (1 − 1/ε − ln ε) so that the peak e(t_p) = 1 and e(t_η) = η.
-    /// Default (Boore 2003): ε = 0.2, η = 0.05, t_η = the duration.
-    SaragoniHart {
-        /// Time of the peak as a fraction of t_η, ε \[-\], 0 < ε < 1.
-        epsilon: f64,
-        /// Envelope value at t_η, η \[-\], 0 < η < 1.
-        eta: f64,
-        /// The time at which the envelope has decayed to η, t_η \[s\], finite, > 0.
-        t_eta: f64,
-    },
-    /// The trapezoidal envelope of Jennings, Housner & Tsai (1968): e(t) = (t/t₁)² for
-    /// 0 ≤ t < t₁, 1 for t₁ ≤ t ≤ t₂, exp(−α (t − t₂)) for t > t₂.
-    /// Default ([`Envelope::jennings`]), chosen here, not taken from their tables: build-up
-    /// to 0.15 T, strong phase to 0.5 T, and α = 2 ln 20 / T so that e(T) = 0.05, as for
-    /// the Saragoni-Hart default (T the duration).
-    Jennings {
-        /// End of the quadratic build-up t₁ \[s\], finite, > 0.
-        t1: f64,
-        /// End of the strong phase t₂ \[s\], finite, ≥ t₁.
-        t2: f64,
-        /// Decay rate α \[1/s\], finite, > 0.
-        alpha: f64,
-    },
-}
-
-impl Envelope {
-    /// The default Saragoni-Hart envelope for a motion of `duration` T \[s\] (finite, > 0;
-    /// checked by [`Envelope::validate`]): ε = 0.2,
-    /// η = 0.05 (Boore 2003), t_η = T, so that the peak is at 0.2 T and e(T) = 0.05.
-    pub fn saragoni_hart(duration: f64) -> Self {
-        Envelope::SaragoniHart {
-            epsilon: 0.2,
-            eta: 0.05,
-            t_eta: duration,
-        }
-    }
-
-    /// The default Jennings envelope for a motion of `duration` T \[s\] (finite, > 0; checked
-    /// by [`Envelope::validate`]): t₁ = 0.15 T,
-    /// t₂ = 0.5 T, α = 2 ln 20 / T \[1/s\], so that e(T) = 0.05.
-    pub fn jennings(duration: f64) -> Self {
-        Envelope::Jennings {
-            t1: 0.15 * duration,
-            t2: 0.5 * duration,
-            alpha: 2.0 * ln(20.0) / duration,
-        }
-    }
-
-    /// Checks every parameter against the ranges documented on the variants.
-    pub fn validate(&self) -> Result<(), ModelError> {
-        match *self {
-            Envelope::SaragoniHart { epsilon, eta, t_eta } => {
-                open_unit("epsilon", epsilon)?;
-                open_unit("eta", eta)?;
-                positive("t_eta", t_eta, "a finite number > 0 [s]")?;
-            }
-            Envelope::Jennings { t1, t2, alpha } => {
-                positive("t1", t1, "a finite number > 0 [s]")?;
-                if !(t2.is_finite() && t2 >= t1) {
-                    return Err(ModelError::out_of_range("t2", t2, "a finite number >= t1 [s]"));
-                }
-                positive("alpha", alpha, "a finite number > 0 [1/s]")?;
-            }
-        }
-        Ok(())
-    }
-
-    /// The envelope e(t) \[-\] at time `t` \[s\]: 0 for t ≤ 0, peak value 1. Meaningful for
-    /// validated parameters ([`Envelope::validate`]).
-    pub fn value(&self, t: f64) -> f64 {
-        if t <= 0.0 {
-            return 0.0;
-        }
-        match *self {
-            Envelope::SaragoniHart { epsilon, eta, t_eta } => {
-                let b = ln(eta) / (1.0 - 1.0 / epsilon - ln(epsilon));
-                let r = t / (epsilon * t_eta);
-                // r^b e^{b(1−r)} = exp(b (ln r + 1 − r)); the exponent is ≤ 0.
-                exp(b * (ln(r) + 1.0 - r))
-            }
-            Envelope::Jennings { t1, t2, alpha } => {
-                if t < t1 {
-                    (t / t1) * (t / t1)
-                } else if t <= t2 {
-                    1.0
-                } else {
-                    exp(-alpha * (t - t2))
-                }
-            }
-        }
-    }
-}
-
-fn open_unit(parameter: &'static str, value: f64) -> Result<(), ModelError> {
-    if value.is_finite() && value > 0.0 && value < 1.0 {
-        Ok(())
-    } else {
-        Err(ModelError::out_of_range(parameter, value, "a number 0 < x < 1 [-]"))
-    }
-}
 
 /// A synthetic ground motion: Clough-Penzien filtered white noise under an envelope, sampled
 /// at `dt` and scaled to `pga` (see the module documentation).
@@ -467,185 +283,10 @@ impl Synthetic {
     }
 }
 
-/// The exact one-step map of s̈ + 2ζωṡ + ω²s = f(t) over Δt, state (s, ṡ):
-/// x_{j+1} = Φ x_j + Γ₀ f_j + Γ₁ (f_{j+1} − f_j), exact for f linear over the step
-/// (Γ₁ unused for f constant), and the output row c = (ω², 2ζω).
-struct Filter {
-    phi: [[f64; 2]; 2],
-    gamma0: [f64; 2],
-    gamma1: [f64; 2],
-    c: [f64; 2],
-}
-
-impl Filter {
-    fn new(omega: f64, zeta: f64, dt: f64) -> Self {
-        // Van Loan: with M = [[A, B, 0], [0, 0, 1/Δt], [0, 0, 0]], exp(MΔt) holds Φ = e^{AΔt},
-        // Γ₀ = ∫₀^Δt e^{A(Δt−τ)} B dτ and Γ₁ = ∫₀^Δt e^{A(Δt−τ)} B τ/Δt dτ.
-        let w2 = omega * omega;
-        let c = 2.0 * zeta * omega;
-        let m = [
-            [0.0, dt, 0.0, 0.0],
-            [-w2 * dt, -c * dt, dt, 0.0],
-            [0.0, 0.0, 0.0, 1.0],
-            [0.0, 0.0, 0.0, 0.0],
-        ];
-        let e = expm4(&m);
-        Filter {
-            phi: [[e[0][0], e[0][1]], [e[1][0], e[1][1]]],
-            gamma0: [e[0][2], e[1][2]],
-            gamma1: [e[0][3], e[1][3]],
-            c: [w2, c],
-        }
-    }
-}
-
-type M4 = [[f64; 4]; 4];
-
-fn mul4(a: &M4, b: &M4) -> M4 {
-    let mut r = [[0.0; 4]; 4];
-    for (i, row) in r.iter_mut().enumerate() {
-        for (j, rij) in row.iter_mut().enumerate() {
-            *rij = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j] + a[i][3] * b[3][j];
-        }
-    }
-    r
-}
-
-/// exp(m) by scaling by 2^−s until the 1-norm is ≤ 1/4, a Taylor polynomial of degree 14
-/// (truncation < 1e-20 relative) and s squarings.
-fn expm4(m: &M4) -> M4 {
-    let norm = (0..4)
-        .map(|j| (0..4).map(|i| m[i][j].abs()).sum::<f64>())
-        .fold(0.0, f64::max);
-    let mut s = 0;
-    let mut scale = 1.0;
-    while norm * scale > 0.25 {
-        scale *= 0.5;
-        s += 1;
-    }
-    let a = m.map(|row| row.map(|x| x * scale));
-    let id: M4 = std::array::from_fn(|i| std::array::from_fn(|j| if i == j { 1.0 } else { 0.0 }));
-    // Horner: p = I + a/1 (I + a/2 (I + … (I + a/14))).
-    let mut p = id;
-    for k in (1..=14).rev() {
-        let ap = mul4(&a, &p);
-        let kf = k as f64;
-        p = std::array::from_fn(|i| std::array::from_fn(|j| id[i][j] + ap[i][j] / kf));
-    }
-    for _ in 0..s {
-        p = mul4(&p, &p);
-    }
-    p
-}
-
-/// N(0, 1) numbers from ChaCha20 by the polar Box-Muller method (module documentation).
-struct Normals {
-    rng: ChaCha20Rng,
-    spare: Option<f64>,
-}
-
-impl Normals {
-    fn new(seed: u64) -> Self {
-        let mut key = [0u8; 32];
-        key[..8].copy_from_slice(&seed.to_le_bytes());
-        Normals {
-            rng: ChaCha20Rng::from_seed(key),
-            spare: None,
-        }
-    }
-
-    fn uniform(&mut self) -> f64 {
-        2.0 * ((self.rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)) - 1.0
-    }
-
-    fn next(&mut self) -> f64 {
-        if let Some(z) = self.spare.take() {
-            return z;
-        }
-        loop {
-            let v1 = self.uniform();
-            let v2 = self.uniform();
-            let s = v1 * v1 + v2 * v2;
-            if s > 0.0 && s < 1.0 {
-                let f = (-2.0 * ln(s) / s).sqrt();
-                self.spare = Some(v2 * f);
-                return v1 * f;
-            }
-        }
-    }
-}
-
-/// Natural logarithm of a finite, positive, normal `x`, from +, −, ×, ÷ only (so that it is
-/// the same on every platform): x = m·2^e with m in [1/√2, √2), ln m = 2 atanh(r),
-/// r = (m−1)/(m+1), |r| ≤ 0.172, by its series to r²³ (truncation < 1e-19). Within a few ulp.
-fn ln(x: f64) -> f64 {
-    debug_assert!(x.is_finite() && x >= f64::MIN_POSITIVE);
-    let bits = x.to_bits();
-    let mut e = ((bits >> 52) & 0x7ff) as i64 - 1023;
-    let mut m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
-    if m > SQRT_2 {
-        m *= 0.5;
-        e += 1;
-    }
-    let r = (m - 1.0) / (m + 1.0);
-    let r2 = r * r;
-    let mut sum = 1.0 / 23.0;
-    for k in (0..11).rev() {
-        sum = 1.0 / (2 * k + 1) as f64 + r2 * sum;
-    }
-    let e = e as f64;
-    e * LN2_HI + (e * LN2_LO + 2.0 * r * sum)
-}
-
-/// ln 2 split (as in fdlibm) so that k·LN2_HI is exact for |k| < 2²⁰.
-const LN2_HI: f64 = 6.931_471_803_691_238e-1;
-const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
-
-/// e^x for finite x ≤ 0 (the envelopes' range; 0 below −745), from +, −, ×, ÷ only:
-/// x = k ln 2 + r with |r| ≤ ln 2 / 2 (Cody-Waite reduction), e^r by its Taylor series to
-/// r¹⁸ (truncation < 1e-20), times 2^k. Within a few ulp.
-fn exp(x: f64) -> f64 {
-    if x < -745.0 {
-        return 0.0;
-    }
-    let k = (x / LN_2).round();
-    let r = (x - k * LN2_HI) - k * LN2_LO;
-    let mut sum = 1.0;
-    for n in (1..=18).rev() {
-        sum = 1.0 + r * sum / n as f64;
-    }
-    // 2^k for −1075 ≤ k ≤ 1: split so that each factor is a normal power of two.
-    let k = k as i64;
-    let (k1, k2) = (k / 2, k - k / 2);
-    sum * pow2(k1) * pow2(k2)
-}
-
-fn pow2(k: i64) -> f64 {
-    f64::from_bits(((k + 1023) as u64) << 52)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn own_ln_and_exp_agree_with_the_math_library() {
-        // Both are a few ulp from the correctly rounded value, as is std's: 1e-15 relative
-        // (absolute near ln x = 0) leaves room for both.
-        let mut x = 1e-30;
-        while x < 1e3 {
-            let (a, b) = (ln(x), x.ln());
-            assert!((a - b).abs() <= 1e-15 * b.abs().max(1e-3), "ln({x}) = {a} vs {b}");
-            x *= 1.037;
-        }
-        for i in 0..=2000 {
-            let x = -700.0 * i as f64 / 2000.0;
-            let (a, b) = (exp(x), x.exp());
-            assert!((a - b).abs() <= 2e-15 * b, "exp({x}) = {a} vs {b}");
-        }
-        assert_eq!(exp(0.0), 1.0);
-        assert_eq!(exp(-800.0), 0.0);
-    }
+    use clough_penzien::decay_rate;
 
     /// The exact discrete-time transfer function of the scheme at circular frequency ω:
     /// |G(ω) H₁(e^{iωΔt}) H₂(e^{iωΔt})|², with the one-step maps as implemented.
@@ -732,51 +373,6 @@ mod tests {
                 assert!(worst < bound, "{cp:?}, dt = {dt}: {worst}");
             }
         }
-    }
-
-    #[test]
-    fn filter_maps_match_the_closed_form() {
-        // Under-damped closed form of e^{AΔt}, Γ₀ = A⁻¹(Φ − I)B and Γ₁ = A⁻¹(Γ₀/Δt − B);
-        // the Taylor-and-squaring exponential agrees to rounding (1e-13 relative).
-        let (w, z, dt) = (15.0_f64, 0.6_f64, 0.005_f64);
-        let f = Filter::new(w, z, dt);
-        let wd = w * (1.0 - z * z).sqrt();
-        let (ex, c, s) = ((-z * w * dt).exp(), (wd * dt).cos(), (wd * dt).sin());
-        let phi = [
-            [ex * (c + z * w / wd * s), ex * s / wd],
-            [-ex * w * w * s / wd, ex * (c - z * w / wd * s)],
-        ];
-        // A⁻¹ = [[−2ζ/ω, −1/ω²], [1, 0]].
-        let ainv = |v: [f64; 2]| [-2.0 * z / w * v[0] - v[1] / (w * w), v[0]];
-        let g0 = ainv([phi[0][1], phi[1][1] - 1.0]);
-        let g1 = ainv([g0[0] / dt, g0[1] / dt - 1.0]);
-        // Γ₁'s closed form subtracts Γ₀/Δt − B, which is O(ωΔt) of B: it loses about three
-        // digits, hence 1e-11 for Γ₁ (an exact rational Taylor sum agrees with the matrix
-        // exponential's Γ₁[0] = 4.073441941012256e-6 to 1 ulp).
-        let close = |a: f64, b: f64| (a - b).abs() <= 1e-13 * b.abs().max(1e-300);
-        let close1 = |a: f64, b: f64| (a - b).abs() <= 1e-11 * b.abs().max(1e-300);
-        for (i, row) in phi.iter().enumerate() {
-            for (j, pij) in row.iter().enumerate() {
-                assert!(close(f.phi[i][j], *pij), "phi[{i}][{j}]");
-            }
-            assert!(close(f.gamma0[i], g0[i]), "gamma0[{i}]: {} vs {}", f.gamma0[i], g0[i]);
-            assert!(close1(f.gamma1[i], g1[i]), "gamma1[{i}]: {} vs {}", f.gamma1[i], g1[i]);
-        }
-    }
-
-    #[test]
-    fn envelopes_peak_at_one_and_start_at_zero() {
-        let t = 20.0;
-        let sh = Envelope::saragoni_hart(t);
-        assert_eq!(sh.value(0.0), 0.0);
-        assert!((sh.value(0.2 * t) - 1.0).abs() < 1e-15);
-        assert!((sh.value(t) - 0.05).abs() < 1e-14);
-        assert!(sh.value(0.19 * t) < 1.0 && sh.value(0.21 * t) < 1.0);
-        let j = Envelope::jennings(t);
-        assert_eq!(j.value(0.0), 0.0);
-        assert!((j.value(0.075 * t) - 0.25).abs() < 1e-15);
-        assert_eq!(j.value(0.3 * t), 1.0);
-        assert!((j.value(t) - 0.05).abs() < 1e-14);
     }
 
     #[test]
