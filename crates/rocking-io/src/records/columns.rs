@@ -36,7 +36,7 @@ pub(crate) fn read_two_column(file: &str, lines: &[&str], dt_given: bool) -> Res
         let (content, comment) = split_comment(line);
         if let Some(c) = comment {
             if title.is_none() && !c.trim().is_empty() {
-                title = Some(super::peer::collapse(c));
+                title = Some(super::text::collapse(c));
             }
             if units.is_none() {
                 units = units_in(c).map(|value| Stated { value, line: lineno });

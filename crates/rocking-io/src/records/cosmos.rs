@@ -7,10 +7,10 @@
 //! `End-of-data for …`. The time step is real-header value #62, in milliseconds (value #34
 //! is the V0 time step, not this record's). Channels may follow each other in one file.
 
-use super::csmip::{contains_ci, find_ci};
 use super::error::RecordError;
-use super::peer::collapse;
+use super::text::collapse;
 use super::text::{self, first_integer, fixed_field, shorten, units_in, FortranFormat};
+use super::text::{contains_ci, find_ci};
 use super::{Raw, Stated, Units};
 
 /// The real-header value holding dt \[ms\] (1-based).
@@ -199,7 +199,15 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
     let Some(ch) = chans.get(channel - 1) else {
         return Err(text::no_such_channel(file, channel, total));
     };
-    let (values, decl) = text::read_channel(file, lines, ch.data_line, ch.npts, ch.format, is_section)?;
+    let (values, decl) = text::FixedBlock {
+        file,
+        lines,
+        data_line: ch.data_line,
+        npts: ch.npts,
+        format: ch.format,
+        is_section,
+    }
+    .read()?;
     Ok(Raw {
         values,
         dt: ch.dt,

@@ -5,8 +5,10 @@
 //! closing `/&` line. The values are fixed-width (8F10.x by default) and can touch.
 
 use super::error::RecordError;
-use super::peer::collapse;
-use super::text::{self, first_integer, number, shorten, units_in, value_after, FortranFormat};
+use super::text::{
+    self, collapse, contains_ci, find_ci, first_integer, number, shorten, starts_with_ci, units_in, value_after,
+    FortranFormat,
+};
 use super::{Raw, Stated};
 
 /// The layout of the 1983 CDMG files, whose data line names no format.
@@ -16,26 +18,6 @@ const DEFAULT_FORMAT: FortranFormat = FortranFormat {
     width: 10,
     decimals: 3,
 };
-
-/// Whether `hay` contains `needle` (ASCII, case-insensitive), without allocating.
-pub(crate) fn contains_ci(hay: &str, needle: &str) -> bool {
-    let (h, n) = (hay.as_bytes(), needle.as_bytes());
-    h.len() >= n.len() && h.windows(n.len()).any(|w| w.eq_ignore_ascii_case(n))
-}
-
-/// Byte offset of `needle` in `hay` (ASCII, case-insensitive).
-pub(crate) fn find_ci(hay: &str, needle: &str) -> Option<usize> {
-    let (h, n) = (hay.as_bytes(), needle.as_bytes());
-    if h.len() < n.len() {
-        return None;
-    }
-    h.windows(n.len()).position(|w| w.eq_ignore_ascii_case(n))
-}
-
-fn starts_with_ci(s: &str, prefix: &str) -> bool {
-    let t = s.trim_start().as_bytes();
-    t.len() >= prefix.len() && t[..prefix.len()].eq_ignore_ascii_case(prefix.as_bytes())
-}
 
 pub(crate) fn is_channel_start(line: &str) -> bool {
     starts_with_ci(line, "corrected accelerogram")
@@ -113,7 +95,15 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
     let Some(ch) = chans.get(channel - 1) else {
         return Err(text::no_such_channel(file, channel, total));
     };
-    let (values, decl) = text::read_channel(file, lines, ch.accel_line, ch.npts, ch.format, is_section)?;
+    let (values, decl) = text::FixedBlock {
+        file,
+        lines,
+        data_line: ch.accel_line,
+        npts: ch.npts,
+        format: ch.format,
+        is_section,
+    }
+    .read()?;
     Ok(Raw {
         values,
         dt: ch.dt.map(|value| Stated { value, line: decl }),

@@ -1,6 +1,7 @@
 //! Format detection from the content (never from the file name).
 
-use super::csmip::{contains_ci, is_channel_start};
+use super::csmip::is_channel_start;
+use super::text::contains_ci;
 use super::text::{number, tokens};
 use super::Format;
 

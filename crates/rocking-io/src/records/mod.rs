@@ -320,7 +320,7 @@ pub fn read_bytes(bytes: &[u8], source: &str, opts: &ReadOptions) -> Result<Grou
         ));
     }
     let text = text::decode(bytes, source)?;
-    let lines = text::lines(&text);
+    let lines: Vec<&str> = text.lines().collect();
     if lines.iter().all(|l| l.trim().is_empty()) {
         return Err(RecordError::new(source, "the file is empty"));
     }

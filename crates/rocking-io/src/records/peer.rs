@@ -3,7 +3,7 @@
 //! Peknold `elCentro.AT2`).
 
 use super::error::RecordError;
-use super::text::{self, number, number_error, shorten, tokens, units_in, value_after};
+use super::text::{self, collapse, number, number_error, shorten, tokens, units_in, value_after};
 use super::{Raw, Stated};
 
 /// The number of header lines.
@@ -136,9 +136,4 @@ fn npts_dt(file: &str, line: &str) -> Result<NptsDt, RecordError> {
         None => None,
     };
     Ok((n, dt))
-}
-
-/// `s` trimmed, with runs of spaces made one.
-pub(crate) fn collapse(s: &str) -> String {
-    s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
