@@ -1,7 +1,10 @@
 //! The command line, parsed once into these structures.
 
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use rocking::model::{Kind, Law, OverturnAngle};
 use std::path::PathBuf;
+use std::str::FromStr;
 
 /// Nonlinear earthquake response of rocking structures: the rocking A-frame pier of
 /// Chen, Liao, Lee & Wang (2006), its fixed-base twin and the Housner block.
@@ -272,36 +275,25 @@ fn parse_pulse(s: &str) -> Result<PulseSpec, String> {
     })
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum KindArg {
-    Flexible,
-    Rigid,
-    Fixed,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum LawArg {
-    Nonlinear,
-    Linear,
-    Housner,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum OverturnArg {
-    Alpha,
-    #[value(name = "theta-cr")]
-    ThetaCr,
+/// A parser for one of the library's options by its names (`FromStr` and `name()` on the
+/// library's type); clap lists the names in the help and in its errors.
+fn named<T>(all: &'static [T], name: fn(T) -> &'static str) -> impl TypedValueParser<Value = T>
+where
+    T: FromStr + Copy + Send + Sync + 'static,
+    T::Err: std::error::Error + Send + Sync + 'static,
+{
+    PossibleValuesParser::new(all.iter().map(move |v| name(*v))).try_map(|s| s.parse::<T>())
 }
 
 /// Options of the analysis that override the model file.
 #[derive(Debug, Args)]
 pub struct AnalysisArgs {
     /// Model of the pier: flexible (default), rigid, or fixed (the conventional twin).
-    #[arg(long, value_enum)]
-    pub kind: Option<KindArg>,
+    #[arg(long, value_parser = named(&Kind::ALL, Kind::name))]
+    pub kind: Option<Kind>,
     /// Rocking law: nonlinear (default), linear (the paper's Eq. 5), housner (blocks).
-    #[arg(long, value_enum)]
-    pub law: Option<LawArg>,
+    #[arg(long, value_parser = named(&Law::ALL, Law::name))]
+    pub law: Option<Law>,
     /// Time step [s] (default: chosen from the model's fastest mode and the excitation, and printed).
     #[arg(long, value_name = "S")]
     pub dt: Option<f64>,
@@ -309,8 +301,8 @@ pub struct AnalysisArgs {
     #[arg(long, value_name = "R")]
     pub restitution: Option<String>,
     /// Overturning angle: alpha (centre of mass over the pivot; default) or theta-cr.
-    #[arg(long, value_enum, value_name = "A")]
-    pub overturn_angle: Option<OverturnArg>,
+    #[arg(long, value_name = "A", value_parser = named(&OverturnAngle::ALL, OverturnAngle::name))]
+    pub overturn_angle: Option<OverturnAngle>,
 }
 
 #[derive(Debug, Args)]

@@ -1,9 +1,9 @@
 //! Loads the model (preset or file) and applies the command-line overrides.
 
-use crate::args::{AnalysisArgs, KindArg, LawArg, ModelArgs, OverturnArg};
+use crate::args::{AnalysisArgs, ModelArgs};
 use crate::error::bad;
-use anyhow::{Context, Result};
-use rocking::model::{Kind, Law, OverturnAngle, Restitution};
+use anyhow::Result;
+use rocking::model::{ParseRestitutionError, Restitution};
 use rocking_io::model_file::{read_model, ModelFile};
 use rocking_io::presets;
 use std::fs::File;
@@ -31,40 +31,22 @@ pub fn load(args: &ModelArgs) -> Result<(ModelFile, String)> {
 pub fn apply(m: &mut ModelFile, a: &AnalysisArgs) -> Result<()> {
     let an = &mut m.analysis;
     if let Some(k) = a.kind {
-        an.kind = match k {
-            KindArg::Flexible => Kind::Flexible,
-            KindArg::Rigid => Kind::Rigid,
-            KindArg::Fixed => Kind::Fixed,
-        };
+        an.kind = k;
     }
     if let Some(l) = a.law {
-        an.law = match l {
-            LawArg::Nonlinear => Law::Nonlinear,
-            LawArg::Linear => Law::Linear,
-            LawArg::Housner => Law::Housner,
-        };
+        an.law = l;
     }
     if let Some(dt) = a.dt {
         an.dt = dt;
     }
     if let Some(o) = a.overturn_angle {
-        an.overturn_angle = match o {
-            OverturnArg::Alpha => OverturnAngle::Alpha,
-            OverturnArg::ThetaCr => OverturnAngle::ThetaCr,
-        };
+        an.overturn_angle = o;
     }
     if let Some(r) = &a.restitution {
-        an.restitution = match r.as_str() {
-            "momentum" => Restitution::Momentum,
-            "paper" => Restitution::Paper,
-            s => {
-                let v: f64 = s.parse().map_err(|_| {
-                    bad(format!(
-                        "--restitution `{s}`: expected momentum, paper or a number in (0, 1]"
-                    ))
-                })?;
-                Restitution::value(v).context("--restitution")?
-            }
+        an.restitution = match r.parse::<Restitution>() {
+            Ok(r) => r,
+            Err(ParseRestitutionError::OutOfRange(e)) => return Err(anyhow::Error::new(e).context("--restitution")),
+            Err(e) => return Err(bad(format!("--restitution {e}"))),
         };
     }
     Ok(())

@@ -78,6 +78,7 @@
 
 use std::collections::HashMap;
 use std::io::BufRead;
+use std::str::FromStr;
 
 use rocking::dynamics::System;
 use rocking::model::{AFrame, Analysis, Block, Damping, Kind, Law, OverturnAngle, Restitution, Structure};
@@ -401,6 +402,20 @@ impl<'a> Parser<'a> {
         }
     }
 
+    /// An option given by name (`kind = "rigid"`), parsed by the library's `FromStr`; the
+    /// error names the key, its line and every name that `all` has.
+    fn named<T: FromStr + Copy>(&self, e: &Entry, all: &[T], name: fn(T) -> &'static str) -> Result<T, ModelFileError> {
+        let names: Vec<&'static str> = all.iter().map(|v| name(*v)).collect();
+        let expected = choices_text(&names);
+        match e.item {
+            Item::Value(Value::String(s)) => s
+                .value()
+                .parse::<T>()
+                .map_err(|_| self.err_at(e, format!("{}: expected {expected}", self.shown(e)))),
+            _ => Err(self.wrong_type(e, &expected)),
+        }
+    }
+
     fn choice(&self, e: &Entry, choices: &[&'static str]) -> Result<&'static str, ModelFileError> {
         let expected = choices_text(choices);
         match e.item {
@@ -683,37 +698,14 @@ impl<'a> Parser<'a> {
         let mut a = RawAnalysis::default();
         for e in self.entries("analysis", table) {
             match e.name {
-                "kind" => {
-                    a.kind = Some(match self.choice(&e, &["flexible", "rigid", "fixed"])? {
-                        "flexible" => Kind::Flexible,
-                        "rigid" => Kind::Rigid,
-                        _ => Kind::Fixed,
-                    })
-                }
-                "law" => {
-                    a.law = match self.choice(&e, &["nonlinear", "linear", "housner"])? {
-                        "nonlinear" => Law::Nonlinear,
-                        "linear" => Law::Linear,
-                        _ => Law::Housner,
-                    }
-                }
-                "overturn_angle" => {
-                    a.overturn_angle = match self.choice(&e, &["alpha", "theta-cr"])? {
-                        "alpha" => OverturnAngle::Alpha,
-                        _ => OverturnAngle::ThetaCr,
-                    }
-                }
+                "kind" => a.kind = Some(self.named(&e, &Kind::ALL, Kind::name)?),
+                "law" => a.law = self.named(&e, &Law::ALL, Law::name)?,
+                "overturn_angle" => a.overturn_angle = self.named(&e, &OverturnAngle::ALL, OverturnAngle::name)?,
                 "restitution" => {
                     a.restitution = match e.item {
-                        Item::Value(Value::String(s)) => match s.value().as_str() {
-                            "momentum" => Restitution::Momentum,
-                            "paper" => Restitution::Paper,
-                            _ => {
-                                return Err(
-                                    self.err_at(&e, format!("{}: expected {RESTITUTION_EXPECTED}", self.shown(&e)))
-                                )
-                            }
-                        },
+                        Item::Value(Value::String(s)) => Restitution::named(s.value()).map_err(|_| {
+                            self.err_at(&e, format!("{}: expected {RESTITUTION_EXPECTED}", self.shown(&e)))
+                        })?,
                         _ => {
                             let v = self.number(&e, RESTITUTION_EXPECTED)?;
                             Restitution::value(v).map_err(|err| self.model_error(err))?

@@ -2,10 +2,12 @@
 
 pub mod aframe;
 pub mod block;
+pub mod names;
 pub mod restitution;
 
 pub use aframe::AFrame;
 pub use block::Block;
+pub use names::{ParseRestitutionError, UnknownName};
 pub use restitution::Restitution;
 
 use crate::error::{positive, ModelError};
