@@ -353,9 +353,10 @@ pub struct RestitutionArgs {
     /// Aspect ratios h/b: FROM:TO:STEP (inclusive), e.g. 2:12:0.5.
     #[arg(long, value_name = "FROM:TO:STEP")]
     pub aspect: String,
-    /// Weight ratios W/P (deck weight over one column's weight), comma-separated.
-    #[arg(long, value_name = "LIST")]
-    pub mass_ratio: String,
+    /// Weight ratios W/P (deck weight over one column's weight), comma-separated
+    /// (`--mass-ratio` is an older name).
+    #[arg(long, value_name = "LIST", alias = "mass-ratio")]
+    pub weight_ratio: String,
     /// Which formula.
     #[arg(long, value_enum, default_value = "momentum")]
     pub formula: FormulaArg,

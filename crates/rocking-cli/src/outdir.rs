@@ -77,12 +77,20 @@ pub fn discard(path: &Path) {
     list.retain(|q| q != &p);
 }
 
+/// Flushes and syncs a partial file written through a buffer, before its [`commit`]. The
+/// one way of writing a file: [`create_partial`], write, `close`, [`commit`] (or
+/// [`discard`] on failure); [`write_atomically`] does all four for a file written at once.
+pub fn close(w: BufWriter<File>) -> Result<()> {
+    w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
+    Ok(())
+}
+
 /// Writes `path` through `path.partial`, renamed only once complete.
 pub fn write_atomically(path: &Path, f: impl FnOnce(&mut BufWriter<File>) -> std::io::Result<()>) -> Result<()> {
     let result = (|| -> Result<()> {
         let mut w = BufWriter::new(create_partial(path)?);
         f(&mut w)?;
-        w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
+        close(w)?;
         commit(path)
     })();
     if let Err(e) = result {

@@ -166,7 +166,7 @@ fn restitution_table_matches_the_notes() {
             "restitution",
             "--aspect",
             "6.25:10:3.75",
-            "--mass-ratio",
+            "--weight-ratio",
             &list,
             "--formula",
             formula,

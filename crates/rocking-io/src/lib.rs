@@ -4,11 +4,13 @@
 //! CSV/JSON writers of results. Readers work on any `BufRead`, writers on any `Write`;
 //! only the command-line program opens paths.
 
+pub mod compare_table;
 pub mod history_columns;
 pub mod model_file;
 pub mod output;
 pub mod plot;
 pub mod presets;
+pub mod record_info;
 pub mod records;
 pub mod report;
 pub mod results;

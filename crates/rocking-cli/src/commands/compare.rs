@@ -13,80 +13,19 @@ use crate::{model_source, motion, outdir, show};
 use anyhow::{Context, Result};
 use rocking::analysis::convergence::peak_changes;
 use rocking::analysis::timestep::{at_dt, ExcitationScales};
-use rocking::analysis::{compare, fixed_twin, Level, NoHistory, Outcome, Peaks, Reductions, Twin, TwinRun};
+use rocking::analysis::{compare, fixed_twin, Level, NoHistory, Outcome, Twin, TwinRun};
 use rocking::dynamics::System;
 use rocking::excitation::{GroundMotion, Record};
 use rocking::model::Kind;
-use rocking_io::output::{peaks_json, summary_json};
+use rocking::units::from_g;
+use rocking_io::compare_table::{table_csv, table_json, ROWS};
+use rocking_io::output::summary_json;
 use serde_json::{json, Value};
+use std::collections::HashMap;
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
-
-/// A row of the table.
-struct Row {
-    label: &'static str,
-    /// The value of one run.
-    value: fn(&Peaks) -> Option<f64>,
-    /// Whether the row applies to the conventional pier (θ/θcr does not).
-    conventional: bool,
-    /// The reduction, for the rows that have one.
-    reduction: Option<fn(&Reductions) -> Option<f64>>,
-}
-
-const ROWS: [Row; 6] = [
-    Row {
-        label: "deck acceleration (g)",
-        value: |p| Some(p.deck_accel_g),
-        conventional: true,
-        reduction: Some(|r| r.deck_accel),
-    },
-    Row {
-        label: "v_p/v_cr",
-        value: |p| p.v_over_v_cr,
-        conventional: true,
-        reduction: Some(|r| r.v_over_v_cr),
-    },
-    Row {
-        label: "OM/OM_cr",
-        value: |p| Some(p.om_over_om_cr),
-        conventional: true,
-        reduction: Some(|r| r.om_over_om_cr),
-    },
-    Row {
-        label: "θ/θcr",
-        value: |p| Some(p.theta_over_theta_cr),
-        conventional: false,
-        reduction: None,
-    },
-    // The column-force rows are changes from the static force N0, not totals.
-    Row {
-        label: "(N_max−N0)/P_cr",
-        value: |p| p.p_over_p_cr,
-        conventional: true,
-        reduction: Some(|r| r.p_over_p_cr),
-    },
-    Row {
-        label: "(N0−N_min)/P_cr",
-        value: |p| p.tension_over_p_cr,
-        conventional: true,
-        reduction: None,
-    },
-];
-
-impl Row {
-    /// (conventional, rocking, reduction) at one level.
-    fn cells(&self, l: &Level<Option<Csv>>) -> [Option<f64>; 3] {
-        let c = if self.conventional {
-            (self.value)(&l.conventional.summary.peaks)
-        } else {
-            None
-        };
-        let r = (self.value)(&l.rocking.summary.peaks);
-        [c, r, self.reduction.and_then(|f| f(&l.reductions))]
-    }
-}
 
 fn level_dir(out: &Path, pga: f64, twin: Twin) -> PathBuf {
     out.join(format!("{pga}")).join(twin.name())
@@ -131,7 +70,7 @@ fn base_motion(a: &CompareArgs, g: f64) -> Result<(Record, String, Value)> {
             Ok((motion::play(rec, &a.record, None, None)?, what, d))
         }
         (None, Some(spec)) => {
-            let rec = motion::synthetic(spec, spec.pga_g * g)?;
+            let rec = motion::synthetic(spec, from_g(spec.pga_g, g))?;
             let what = format!("synthetic motion, seed {}", spec.seed);
             let d = json!({"type": "synthetic", "seed": spec.seed, "duration_s": spec.duration_s});
             Ok((motion::play(rec, &a.record, None, None)?, what, d))
@@ -207,23 +146,22 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
         history.every,
     );
     budget::check(&estimate, &a.budget, "this comparison")?;
-    let motion_at = |pga_g: f64| base.clone().scaled_to_pga(pga_g * g);
+    let motion_at = |pga_g: f64| base.clone().scaled_to_pga(from_g(pga_g, g));
     warn_if_coarse(&sys);
 
     // Observers: every run's files under DIR/<pga>/<twin>/, created before the runs start.
-    let mut observers: Vec<Mutex<Option<Csv>>> = Vec::new();
+    // Kept by the case (level index, twin) that the library passes, not by position.
+    let mut observers: HashMap<(usize, Twin), Mutex<Option<Csv>>> = HashMap::new();
     if let Some(out) = &a.out {
         outdir::prepare(out)?;
-        for &pga in levels {
+        for (i, &pga) in levels.iter().enumerate() {
             for twin in [Twin::Conventional, Twin::Rocking] {
-                observers.push(Mutex::new(Some(run_files(&level_dir(out, pga, twin), &history, g)?)));
+                let csv = run_files(&level_dir(out, pga, twin), &history, g)?;
+                observers.insert((i, twin), Mutex::new(Some(csv)));
             }
         }
     }
-    let take = |i: usize, twin: Twin| {
-        let k = 2 * i + usize::from(twin == Twin::Rocking);
-        observers.get(k).and_then(|m| m.lock().ok()?.take())
-    };
+    let take = |i: usize, twin: Twin| observers.get(&(i, twin)).and_then(|m| m.lock().ok()?.take());
     let results = match progress::bar(estimate.steps) {
         None => compare(&sys, levels, motion_at, tail, take),
         Some(b) => {
@@ -242,12 +180,9 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
             return Err(e.into());
         }
     };
-    for l in results.iter_mut() {
-        for run in [&mut l.conventional, &mut l.rocking] {
-            if let Some(o) = run.observer.take() {
-                o.finish().finish().context("cannot write a run's history")?;
-            }
-        }
+    if let Err(e) = close_runs(&mut results) {
+        discard_runs(a.out.as_deref(), levels);
+        return Err(e);
     }
     // The files first: printing may meet a closed pipe, which ends the program.
     if let Some(out) = &a.out {
@@ -279,6 +214,20 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
         println!(
             "wrote {shown}/{{table.csv, table.json}} and each run's files under {shown}/<pga>/<conventional|rocking>/"
         );
+    }
+    Ok(())
+}
+
+/// Finishes every run's history and events files (still partial until `write_outputs`).
+fn close_runs(results: &mut [Level<Option<Csv>>]) -> Result<()> {
+    for l in results.iter_mut() {
+        for run in [&mut l.conventional, &mut l.rocking] {
+            if let Some(o) = run.observer.take() {
+                let (h, e) = o.finish().finish().context("cannot write a run's history")?;
+                outdir::close(h)?;
+                outdir::close(e)?;
+            }
+        }
     }
     Ok(())
 }
@@ -322,47 +271,8 @@ fn write_outputs(
             }
         }
     }
-    let table: Vec<Value> = results
-        .iter()
-        .map(|l| {
-            let mut rocking = peaks_json(&l.rocking.summary.peaks);
-            rocking["outcome"] = json!(l.rocking.summary.outcome.name());
-            rocking["overturn_time_s"] = json!(l.rocking.summary.outcome.overturn_time());
-            json!({
-                "pga_g": l.level,
-                "conventional": peaks_json(&l.conventional.summary.peaks),
-                "rocking": rocking,
-                "reduction_percent": {
-                    "deck_accel": l.reductions.deck_accel,
-                    "v_over_v_cr": l.reductions.v_over_v_cr,
-                    "om_over_om_cr": l.reductions.om_over_om_cr,
-                    "p_over_p_cr": l.reductions.p_over_p_cr,
-                },
-            })
-        })
-        .collect();
-    let text = serde_json::to_string_pretty(&Value::Array(table))?;
-    outdir::write_atomically(&out.join("table.json"), |w| writeln!(w, "{text}"))?;
-
-    let mut csv = String::from("quantity");
-    for l in results {
-        let p = l.level;
-        csv += &format!(",conventional_{p}g,rocking_{p}g,reduction_{p}g_percent");
-    }
-    csv.push('\n');
-    for row in &ROWS {
-        csv += row.label;
-        for l in results {
-            for x in row.cells(l) {
-                csv.push(',');
-                if let Some(x) = x {
-                    csv += &x.to_string();
-                }
-            }
-        }
-        csv.push('\n');
-    }
-    outdir::write_atomically(&out.join("table.csv"), |w| w.write_all(csv.as_bytes()))?;
+    outdir::write_atomically(&out.join("table.json"), |w| w.write_all(table_json(results).as_bytes()))?;
+    outdir::write_atomically(&out.join("table.csv"), |w| w.write_all(table_csv(results).as_bytes()))?;
     Ok(())
 }
 

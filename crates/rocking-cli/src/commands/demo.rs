@@ -27,6 +27,7 @@ use rocking::analysis::{Initial, Outcome, Summary};
 use rocking::dynamics::System;
 use rocking::excitation::{Harmonic, Quiet};
 use rocking::model::{AFrame, Kind, Structure};
+use rocking::units::from_g;
 use rocking_io::model_file::ModelFile;
 use rocking_io::presets;
 use serde_json::{json, Value};
@@ -70,7 +71,7 @@ fn free(sys: &System, ratio: f64) -> Excitation {
 }
 
 fn harmonic(sys: &System, amp_g: f64, freq_hz: f64, duration_s: f64) -> Result<Excitation> {
-    let m = Harmonic::new(amp_g * sys.gravity(), freq_hz, duration_s, 0.0).context("harmonic")?;
+    let m = Harmonic::new(from_g(amp_g, sys.gravity()), freq_hz, duration_s, 0.0).context("harmonic")?;
     Ok(Excitation {
         ground: Box::new(m),
         initial: Initial::AtRest,

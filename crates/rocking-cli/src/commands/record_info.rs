@@ -4,8 +4,8 @@ use crate::args::RecordInfoArgs;
 use crate::error::bad;
 use crate::motion;
 use anyhow::Result;
-use rocking::units::DEFAULT_GRAVITY;
-use serde_json::json;
+use rocking::units::{to_g, DEFAULT_GRAVITY};
+use rocking_io::record_info::record_info_json;
 
 pub fn run(a: &RecordInfoArgs) -> Result<()> {
     for (name, given) in [
@@ -24,28 +24,7 @@ pub fn run(a: &RecordInfoArgs) -> Result<()> {
     let rec = motion::read(&a.file, &a.record, g)?;
     let im = rec.intensity();
     if a.json {
-        let v = json!({
-            "file": a.file.display().to_string(),
-            "npts": im.npts,
-            "dt_s": im.dt,
-            "duration_s": im.duration,
-            "pga_g": im.pga / g,
-            "g_m_s2": g,
-            "pga_m_s2": im.pga,
-            "pga_time_s": im.pga_time,
-            "pgv_m_s": im.pgv,
-            "pgd_m": im.pgd,
-            "arias_m_s": im.arias,
-            "d5_95_s": im.d5_95,
-            "format": rec.format.name(),
-            "units": rec.units.name(),
-            "units_stated_in_file": rec.units_stated_in_file,
-            "channel": rec.channel,
-            "channels": rec.channels,
-            "channel_labels": rec.channel_labels,
-            "title": rec.title,
-            "integration": "trapezoidal, from rest, no baseline correction",
-        });
+        let v = record_info_json(&a.file.display().to_string(), &rec, g);
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
@@ -68,7 +47,7 @@ pub fn run(a: &RecordInfoArgs) -> Result<()> {
     println!("duration          {:.4} s", im.duration);
     println!(
         "PGA               {:.6} g ({:.5} m/s²) at t = {:.4} s",
-        im.pga / g,
+        to_g(im.pga, g),
         im.pga,
         im.pga_time
     );

@@ -38,7 +38,7 @@ fn ratios(list: &str) -> Result<Vec<f64>> {
                 .filter(|x| x.is_finite() && *x > 0.0)
                 .ok_or_else(|| {
                     bad(format!(
-                        "--mass-ratio: `{}` is not a number > 0 (W/P, comma-separated)",
+                        "--weight-ratio: `{}` is not a number > 0 (W/P, comma-separated)",
                         p.trim()
                     ))
                 })
@@ -48,7 +48,7 @@ fn ratios(list: &str) -> Result<Vec<f64>> {
 
 pub fn run(a: &RestitutionArgs) -> Result<()> {
     let aspects = range(&a.aspect)?;
-    let ratios = ratios(&a.mass_ratio)?;
+    let ratios = ratios(&a.weight_ratio)?;
     // γ depends on h/b and W/P only: take b = 1 m, P = 1 N.
     let gamma = |hb: f64, wp: f64| -> Result<f64> {
         let s = Structure::AFrame(AFrame::new(hb, 1.0, wp, 1.0).context("restitution")?);

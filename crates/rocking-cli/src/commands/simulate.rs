@@ -15,6 +15,7 @@ use rocking::analysis::{simulate, Initial, NoHistory, Observer, Outcome, Peaks, 
 use rocking::dynamics::System;
 use rocking::excitation::{GroundMotion, Harmonic, Pulse, PulseShape, Quiet};
 use rocking::model::{Kind, Structure};
+use rocking::units::{from_g, to_g};
 use rocking_io::output::summary_json;
 use serde_json::{json, Value};
 use std::io::Write;
@@ -66,12 +67,12 @@ fn check_options(args: &SimulateArgs) -> Result<applies::Excitation> {
 /// A record as played: read, time-scaled, scaled.
 fn record_excitation(args: &SimulateArgs, path: &Path, g: f64) -> Result<Excitation> {
     let (gr, rec, mut details) = motion::record(path, &args.record, g)?;
-    let played = motion::play(rec, &args.record, args.scale, args.pga.map(|p| p * g))?;
+    let played = motion::play(rec, &args.record, args.scale, args.pga.map(|p| from_g(p, g)))?;
     let tail = motion::tail(&args.record)?;
     let end = played.end_time();
     details["time_scale"] = json!(args.record.time_scale.unwrap_or(1.0));
     details["played_dt_s"] = json!(played.dt());
-    details["pga_g"] = json!(played.pga() / g);
+    details["pga_g"] = json!(to_g(played.pga(), g));
     details["end_s"] = json!(end);
     details["tail_s"] = json!(tail);
     let description = format!(
@@ -90,7 +91,7 @@ fn record_excitation(args: &SimulateArgs, path: &Path, g: f64) -> Result<Excitat
             .time_scale
             .map(|f| format!(" played ×{f} in time (dt {} s)", show::num(played.dt())))
             .unwrap_or_default(),
-        played.pga() / g,
+        to_g(played.pga(), g),
         end,
         tail
     );
@@ -106,11 +107,11 @@ fn record_excitation(args: &SimulateArgs, path: &Path, g: f64) -> Result<Excitat
 
 fn synthetic_excitation(args: &SimulateArgs, spec: &SyntheticSpec, g: f64) -> Result<Excitation> {
     let pga = args.pga.unwrap_or(spec.pga_g);
-    let rec = motion::synthetic(spec, pga * g)?;
+    let rec = motion::synthetic(spec, from_g(pga, g))?;
     let played = motion::play(rec, &args.record, args.scale, None)?;
     let tail = motion::tail(&args.record)?;
     let end = played.end_time();
-    let pga_played = played.pga() / g;
+    let pga_played = to_g(played.pga(), g);
     Ok(Excitation {
         scales: ExcitationScales::sampled(played.dt()),
         ground: Box::new(played),
@@ -148,7 +149,7 @@ fn free_excitation(ratio: f64, sys: &System) -> Result<Excitation> {
 }
 
 fn harmonic_excitation(h: &HarmonicSpec, tail: f64, g: f64) -> Result<Excitation> {
-    let m = Harmonic::new(h.amp_g * g, h.freq_hz, h.duration_s, h.phase_rad).context("--harmonic")?;
+    let m = Harmonic::new(from_g(h.amp_g, g), h.freq_hz, h.duration_s, h.phase_rad).context("--harmonic")?;
     Ok(Excitation {
         ground: Box::new(m),
         initial: Initial::AtRest,
@@ -164,7 +165,7 @@ fn harmonic_excitation(h: &HarmonicSpec, tail: f64, g: f64) -> Result<Excitation
 }
 
 fn pulse_excitation(p: &PulseSpec, tail: f64, g: f64) -> Result<Excitation> {
-    let m = Pulse::new(p.shape, p.amp_g * g, p.period_s).context("--pulse")?;
+    let m = Pulse::new(p.shape, from_g(p.amp_g, g), p.period_s).context("--pulse")?;
     let name = match p.shape {
         PulseShape::Sine => "one-sine",
         PulseShape::Cosine => "one-cosine",
@@ -294,9 +295,8 @@ pub fn run_and_write(sys: &System, ex: &Excitation, duration: f64, plan: Plan) -
         );
         let (summary, obs) = simulate_with(sys, ex, duration, obs, plan.bar)?;
         let (h, e) = obs.finish().finish().context("cannot write the history")?;
-        for w in [h, e] {
-            w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
-        }
+        outdir::close(h)?;
+        outdir::close(e)?;
         let mut value = summary_json(&summary, sys);
         value["excitation"] = ex.details.clone();
         value["time_step"] = plan.step.json();

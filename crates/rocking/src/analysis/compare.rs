@@ -8,7 +8,7 @@ use crate::excitation::GroundMotion;
 use crate::model::Kind;
 
 /// Which of the two piers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Twin {
     /// The fixed-base ("conventional") pier.
     Conventional,
@@ -63,7 +63,7 @@ pub fn fixed_twin(rocking: &System) -> Result<System, ModelError> {
 /// Runs the rocking pier `rocking` and its fixed-base twin (the same structure and analysis
 /// with kind `fixed`) under `motion(level)` at every level, in parallel, from rest, each for
 /// the motion's length plus `tail` \[s\] (finite, ≥ 0). `observer(i, twin)` gives what run
-/// (level i, twin) records. Results are in the order of `levels`.
+/// (level index i, twin) records; a caller keeps its observers by that pair, not by a position. Results are in the order of `levels`.
 pub fn compare<G, M, O, F>(
     rocking: &System,
     levels: &[f64],
