@@ -7,27 +7,23 @@ use common::*;
 use std::path::Path;
 
 #[test]
-fn info_json_has_the_table_i_constants() {
+fn info_json_prints_every_derived_constant() {
+    // The values are checked against Table I once, in rocking-io's tests/output.rs
+    // (`table_i_constants_of_the_scaled_model`); here, that the program prints all of
+    // them (to 1e-15: serde_json's default parser may miss the last bit).
     let o = rocking_ok(&["info", "--preset", "paper-model", "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    // model-notes §3, quoted to 3-4 digits.
-    for (key, expect, tol) in [
-        ("f1_hz", 5.533, 1e-3),
-        ("f2_hz", 55.3, 1e-3),
-        ("fv_hz", 39.2, 1e-3),
-        ("u_c_m", 8.18e-5, 1e-3),
-        ("n0_n", 9162.0, 1e-4),
-        ("i_o_kg_m2", 7416.0, 1e-4),
-        ("a_up_g", 0.1009, 1e-3),
-        ("restitution_momentum", 0.979951, 1e-6),
-        ("restitution_paper", 0.980139, 1e-6),
-    ] {
-        let x = v[key].as_f64().unwrap_or_else(|| panic!("{key} missing"));
-        assert!(rel(x, expect) < tol, "{key} = {x}, expected {expect}");
+    let m = rocking_io::presets::preset("paper-model").unwrap();
+    let want = rocking_io::output::constants_json(&m.structure);
+    let want = want.as_object().unwrap();
+    assert!(want.len() >= 20, "{} constants", want.len());
+    for (key, x) in want {
+        match (v[key].as_f64(), x.as_f64()) {
+            (Some(a), Some(b)) => assert!(rel(a, b) <= 1e-15 || a == b, "{key} = {a}, expected {b}"),
+            _ => assert_eq!(&v[key], x, "{key}"),
+        }
     }
-    for key in ["theta_cr_rad", "alpha_rad", "u_s_m", "om_cr_n_m"] {
-        assert!(v[key].is_number(), "{key}");
-    }
+    assert_eq!(v.as_object().unwrap().len(), want.len());
 }
 
 /// model-notes §4.(i) through the files the program writes.

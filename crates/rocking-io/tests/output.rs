@@ -20,9 +20,8 @@ fn constant(name: &str, key: &str) -> f64 {
         .value
 }
 
-fn rel(a: f64, b: f64) -> f64 {
-    ((a - b) / b).abs()
-}
+// The relative error |a − b|/|b| (0 when a = b): the one helper of the test suites.
+use rocking::analysis::convergence::relative_change as rel;
 
 #[test]
 fn table_i_constants_of_the_scaled_model() {

@@ -575,13 +575,12 @@ fn error_accessors() {
     assert_eq!((e.line(), e.column()), (None, None));
 }
 
-// ---------- speed ----------
+// ---------- long records ----------
 
 #[test]
-fn reading_10000_points_is_fast() {
-    // A speed note: in release builds each of these reads takes well under a millisecond
-    // (no allocation per value: numbers are parsed from slices of the lines). The bound
-    // here is loose so that debug builds pass too.
+fn ten_thousand_points_read_in_every_format() {
+    // Every value of a long record is read, in each layout (the speed of reading is
+    // measured in benches/records.rs, not here).
     let n = 10_000;
     let mut at2 = String::from(
         "PEER NGA STRONG MOTION DATABASE RECORD\nSpeed, 1/1/2000, Test, 0\nACCELERATION TIME SERIES IN UNITS OF G\nNPTS=  10000, DT=   .0100 SEC,\n",
@@ -603,17 +602,7 @@ fn reading_10000_points_is_fast() {
         }
     }
     for (name, text) in [("speed.AT2", &at2), ("speed.csv", &csv), ("speed.V2", &csmip)] {
-        let runs: u32 = std::env::var("SPEED_RUNS")
-            .ok()
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(10);
-        let t = std::time::Instant::now();
-        for _ in 0..runs {
-            let r = read_record(text.as_bytes(), name, &ReadOptions::default()).unwrap();
-            assert_eq!(r.npts(), n);
-        }
-        let per = t.elapsed() / runs;
-        eprintln!("{name}: {n} points read in {per:?}");
-        assert!(per.as_millis() < 100, "{name}: {per:?}");
+        let r = read_record(text.as_bytes(), name, &ReadOptions::default()).unwrap();
+        assert_eq!(r.npts(), n, "{name}");
     }
 }

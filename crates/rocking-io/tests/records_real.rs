@@ -6,7 +6,6 @@
 use std::fs::File;
 use std::io::BufReader;
 use std::path::PathBuf;
-use std::time::Instant;
 
 use rocking::units::STANDARD_GRAVITY;
 use rocking_io::records::{read_record, Format, GroundRecord, ReadOptions, Units};
@@ -285,22 +284,4 @@ fn intensity_measures_are_plausible() {
         );
         assert!(m.arias > 0.0 && m.d5_95 > 0.0 && m.d5_95 < m.duration && m.pgd > 0.0);
     }
-}
-
-#[test]
-#[ignore = "needs ROCKING_RECORDS_DIR"]
-fn reading_is_fast() {
-    // A speed note, not a benchmark: a 10,000-point record must read well under a millisecond
-    // in release builds. Here (debug builds too) it only has to finish in reasonable time.
-    let dir = records_dir();
-    let bytes = std::fs::read(dir.join("RSN1084_NORTHR_SCS052.AT2")).unwrap();
-    let t = Instant::now();
-    let runs = 20;
-    for _ in 0..runs {
-        let r = read_record(&bytes[..], "SCS052", &ReadOptions::default()).unwrap();
-        assert_eq!(r.npts(), 8773);
-    }
-    let per = t.elapsed() / runs;
-    eprintln!("8773-point AT2 read in {per:?}");
-    assert!(per.as_millis() < 200);
 }

@@ -3,9 +3,8 @@
 use rocking::prelude::*;
 use rocking::samples;
 
-fn rel(a: f64, b: f64) -> f64 {
-    ((a - b) / b).abs()
-}
+// The relative error |a − b|/|b| (0 when a = b): the one helper of the test suites.
+use rocking::analysis::convergence::relative_change as rel;
 
 /// Prints the worst relative error a test reached (`cargo test -- --nocapture` shows it).
 fn report(name: &str, worst: f64) {

@@ -36,9 +36,8 @@ pub fn csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     (header, rows)
 }
 
-pub fn rel(a: f64, b: f64) -> f64 {
-    ((a - b) / b).abs()
-}
+// The relative error |a − b|/|b| (0 when a = b): the one helper of the test suites.
+pub use rocking::analysis::convergence::relative_change as rel;
 
 /// Runs the `rocking` binary and checks that it succeeded.
 pub fn rocking_ok(args: &[&str]) -> Output {

@@ -202,18 +202,12 @@ mod tests {
     }
 
     #[test]
-    fn table_i_constants_of_the_scaled_model() {
-        // model-notes §3: u_c = 8.18e-5 m, N0 = 9162 N, I_o = 7416 kg·m², a_up = 0.1009 g,
-        // quoted to 3-4 significant digits, hence 5e-4 relative.
+    fn uplift_acceleration_is_g_tan_alpha() {
+        // tan α = a_up/g (model-notes §2): the moment of the weights about the pivot equals
+        // that of the inertia forces at uplift. (Table I's values are checked once, in
+        // rocking-io's tests/output.rs.)
         let f = model();
-        let rel = |a: f64, b: f64| ((a - b) / b).abs();
-        assert!(rel(f.u_c().unwrap(), 8.18e-5) < 5e-4);
-        assert!(rel(f.n0(), 9162.0) < 5e-4);
-        assert!(rel(f.i_o(), 7416.0) < 5e-4);
-        assert!(rel(f.a_up() / 9.81, 0.1009) < 5e-4);
-        // model-notes §4.(iv): a_up = 0.990298784133945 m/s², to 1e-12.
-        assert!(rel(f.a_up(), 0.990298784133945) < 1e-12);
-        // tan α = a_up/g (model-notes §2).
+        let rel = crate::analysis::convergence::relative_change;
         assert!(rel(f.alpha().tan(), f.a_up() / f.gravity) < 1e-14);
     }
 
