@@ -37,6 +37,7 @@ pub fn csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
 }
 
 // The relative error |a − b|/|b| (0 when a = b): the one helper of the test suites.
+#[allow(unused_imports)] // not every test binary that shares this module compares numbers
 pub use rocking::analysis::convergence::relative_change as rel;
 
 /// Runs the `rocking` binary and checks that it succeeded.
