@@ -29,7 +29,7 @@ pub struct Estimate {
     pub steps: f64,
     /// Bytes written (0 without `--out`).
     pub bytes: f64,
-    /// Runs.
+    /// The number of runs the command starts (a comparison runs two a level).
     pub runs: usize,
 }
 

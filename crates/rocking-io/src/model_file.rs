@@ -114,27 +114,28 @@ pub struct GivenDt {
 
 /// What is wrong with a model file: one line, `FILE:LINE: message` or `FILE: message`.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{location}: {message}")]
+#[error("{}: {message}", self.location())]
 pub struct ModelFileError {
     file: String,
     line: Option<usize>,
     key: Option<String>,
     message: String,
-    location: String,
 }
 
 impl ModelFileError {
     fn new(file: &str, line: Option<usize>, key: Option<&str>, message: String) -> Self {
-        let location = match line {
-            Some(l) => format!("{file}:{l}"),
-            None => file.to_string(),
-        };
         ModelFileError {
             file: file.to_string(),
             line,
             key: key.map(str::to_string),
             message,
-            location,
+        }
+    }
+    /// `FILE:LINE`, or `FILE` when the problem is not at one line.
+    pub fn location(&self) -> String {
+        match self.line {
+            Some(l) => format!("{}:{l}", self.file),
+            None => self.file.clone(),
         }
     }
     /// The line (1-based) where the problem is, when it is at one place in the file.
@@ -478,7 +479,7 @@ impl<'a> Parser<'a> {
         for e in self.entries("", root) {
             match e.name {
                 "structure" => structure = Some(self.table(&e, "a table")?),
-                "analysis" => analysis = Some((self.table(&e, "a table")?, e.line)),
+                "analysis" => analysis = Some(self.table(&e, "a table")?),
                 _ if e.item.is_table_like() => {
                     return Err(self.err_at(
                         &e,
@@ -506,7 +507,7 @@ impl<'a> Parser<'a> {
         })?;
         let mut structure = self.structure(structure)?;
         let raw = match analysis {
-            Some((t, _)) => self.analysis(t)?,
+            Some(t) => self.analysis(t)?,
             None => RawAnalysis::default(),
         };
         match &mut structure {
@@ -534,7 +535,7 @@ impl<'a> Parser<'a> {
             value,
             location: self
                 .err(self.lines.get("analysis.dt").copied(), None, String::new())
-                .location,
+                .location(),
             raw: self
                 .raw
                 .get("analysis.dt")

@@ -246,9 +246,9 @@ impl<W: Write> Observer for EventsCsv<W> {
 /// Pass `std::io::sink()` for a file that is not wanted.
 #[derive(Debug)]
 pub struct CsvObserver<H: Write, E: Write> {
-    /// The history writer.
+    /// Receives every history row (`history.csv`).
     pub history: HistoryCsv<H>,
-    /// The events writer.
+    /// Receives every event (`events.csv`).
     pub events: EventsCsv<E>,
 }
 

@@ -124,7 +124,7 @@ pub struct Event {
 /// Everything one run wrote.
 #[derive(Debug, Clone)]
 pub struct Run {
-    /// Its folder.
+    /// The folder that holds its files.
     pub dir: PathBuf,
     /// `history.csv`.
     pub history: History,

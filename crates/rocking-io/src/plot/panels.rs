@@ -10,11 +10,11 @@ use crate::results::Run;
 /// One run of a stacked figure.
 #[derive(Debug, Clone, Copy)]
 pub struct Trace<'a> {
-    /// The run.
+    /// The output files of the run drawn.
     pub run: &'a Run,
     /// Its name in the legend.
     pub label: &'a str,
-    /// Its colour.
+    /// The colour of its lines.
     pub color: RGBColor,
     /// Drawn dashed (a second model over the first).
     pub dashed: bool,
