@@ -592,6 +592,8 @@ impl<'a> Parser<'a> {
         Ok(())
     }
 
+    // About 100 lines: the `[structure]` table's two types share the reading of `type` and
+    // the check of every key against the type's list; the rest is one line per key.
     fn structure(&mut self, table: &'a dyn TableLike) -> Result<Structure, ModelFileError> {
         let entries = self.entries("structure", table);
         let type_entry = entries

@@ -401,6 +401,9 @@ fn c(key: &'static str, value: f64, unit: &'static str, description: &'static st
 /// Block: `gravity_m_s2`, `r_m`, `theta_cr_rad` (= α), `alpha_rad`, `total_mass_kg`,
 /// `i_o_kg_m2`, `restitution_momentum`, `om_cr_n_m`, `a_up_m_s2` (g tan α = g b/h, the
 /// uplift acceleration of the exact law), `a_up_g`, `p_rad_s`.
+// Long (about 120 lines) because it is the list itself: one line per constant, its key,
+// value, unit and formula, in the order `rocking info` prints them; split, the list could
+// no longer be read, or checked against docs/model.md, in one place.
 pub fn constants(structure: &Structure) -> Vec<Constant> {
     let g = structure.gravity();
     let hz = |w: Option<f64>| w.map(|w| w / (2.0 * PI));

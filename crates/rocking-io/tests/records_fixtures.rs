@@ -340,6 +340,8 @@ fn to_record_gives_the_analysis_record() {
 
 // ---------- bad input, word for word ----------
 
+// Long (about 220 lines) because it is a table: one bad file and its whole message per
+// case, so that a reader sees every message the readers give in one place.
 #[test]
 fn bad_input_messages() {
     let d = ReadOptions::default;

@@ -390,6 +390,7 @@ fn param(e: ModelError) -> &'static str {
     }
 }
 
+// Long (about 150 lines) because it is a table: one bad parameter and its message per case.
 #[test]
 fn bad_parameters_are_rejected_with_their_names_and_units() {
     let ok = Synthetic::new(1, 1.0, 20.0).unwrap();

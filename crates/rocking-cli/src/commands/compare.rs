@@ -19,6 +19,7 @@ use rocking::excitation::{GroundMotion, Record};
 use rocking::model::Kind;
 use rocking::units::from_g;
 use rocking_io::compare_table::{table_csv, table_json, ROWS};
+use rocking_io::model_file::ModelFile;
 use rocking_io::output::summary_json;
 use serde_json::{json, Value};
 use std::collections::HashMap;
@@ -93,13 +94,8 @@ fn unticked(l: Level<Ticked<Option<Csv>>>) -> Level<Option<Csv>> {
     }
 }
 
-pub fn run(a: &CompareArgs) -> Result<()> {
-    execute(a, true)
-}
-
-/// Runs the comparison and writes its files; `show` prints the table and what was written.
-pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
-    check_options(a)?;
+/// The model, its name and the rocking pier's system; refuses a pier without a twin.
+fn rocking_system(a: &CompareArgs) -> Result<(ModelFile, String, System)> {
     let (mut m, name) = model_source::load(&a.model)?;
     model_source::apply(&mut m, &a.analysis)?;
     if m.analysis.kind == Kind::Fixed {
@@ -113,6 +109,52 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
             "model {name}: the fixed-base twin needs an elastic A-frame with a column stiffness ({e})"
         ))
     })?;
+    Ok((m, name, sys))
+}
+
+/// Every run's files under DIR/<pga>/<twin>/, created before the runs start (none without
+/// `--out`), kept by the case (level index, twin) that the library passes, not by position.
+fn open_runs(out: Option<&Path>, levels: &[f64], history: &HistoryPlan, g: f64) -> Result<Observers> {
+    let mut observers = Observers::new();
+    if let Some(out) = out {
+        outdir::prepare(out)?;
+        for (i, &pga) in levels.iter().enumerate() {
+            for twin in [Twin::Conventional, Twin::Rocking] {
+                let csv = run_files(&level_dir(out, pga, twin), history, g)?;
+                observers.insert((i, twin), Mutex::new(Some(csv)));
+            }
+        }
+    }
+    Ok(observers)
+}
+
+/// The observers of the runs, by case.
+type Observers = HashMap<(usize, Twin), Mutex<Option<Csv>>>;
+
+/// Warns of every run whose column forces exceed the capacity.
+fn warn_capacities(sys: &System, conventional: &System, results: &[Level<Option<Csv>>]) {
+    for l in results {
+        warn_capacity(
+            conventional,
+            &l.conventional.summary.peaks,
+            &format!("at {} g, the conventional pier", l.level),
+        );
+        warn_capacity(
+            sys,
+            &l.rocking.summary.peaks,
+            &format!("at {} g, the rocking pier", l.level),
+        );
+    }
+}
+
+pub fn run(a: &CompareArgs) -> Result<()> {
+    execute(a, true)
+}
+
+/// Runs the comparison and writes its files; `show` prints the table and what was written.
+pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
+    check_options(a)?;
+    let (m, name, sys) = rocking_system(a)?;
     let g = sys.gravity();
     let levels = &a.pga.0;
     let tail = motion::tail(&a.record)?;
@@ -149,18 +191,7 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
     let motion_at = |pga_g: f64| base.clone().scaled_to_pga(from_g(pga_g, g));
     warn_if_coarse(&sys);
 
-    // Observers: every run's files under DIR/<pga>/<twin>/, created before the runs start.
-    // Kept by the case (level index, twin) that the library passes, not by position.
-    let mut observers: HashMap<(usize, Twin), Mutex<Option<Csv>>> = HashMap::new();
-    if let Some(out) = &a.out {
-        outdir::prepare(out)?;
-        for (i, &pga) in levels.iter().enumerate() {
-            for twin in [Twin::Conventional, Twin::Rocking] {
-                let csv = run_files(&level_dir(out, pga, twin), &history, g)?;
-                observers.insert((i, twin), Mutex::new(Some(csv)));
-            }
-        }
-    }
+    let observers = open_runs(a.out.as_deref(), levels, &history, g)?;
     let take = |i: usize, twin: Twin| observers.get(&(i, twin)).and_then(|m| m.lock().ok()?.take());
     let results = match progress::bar(estimate.steps) {
         None => compare(&sys, levels, motion_at, tail, take),
@@ -197,18 +228,7 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
     if a.check_convergence {
         check_convergence(&sys, &results, levels, motion_at, tail)?;
     }
-    for l in results.iter() {
-        warn_capacity(
-            &conventional,
-            &l.conventional.summary.peaks,
-            &format!("at {} g, the conventional pier", l.level),
-        );
-        warn_capacity(
-            &sys,
-            &l.rocking.summary.peaks,
-            &format!("at {} g, the rocking pier", l.level),
-        );
-    }
+    warn_capacities(&sys, &conventional, &results);
     if let (Some(out), true) = (&a.out, show) {
         let shown = outdir::shown(out);
         println!(

@@ -18,6 +18,83 @@ fn split_comment(line: &str) -> (&str, Option<&str>) {
     }
 }
 
+/// The acceleration token of a data row whose time is already taken from `toks`: an error
+/// unless exactly one more token follows.
+fn second_column<'a>(
+    file: &str,
+    lineno: usize,
+    line: &str,
+    content: &str,
+    mut toks: impl Iterator<Item = (usize, &'a str)>,
+) -> Result<(usize, &'a str), RecordError> {
+    let Some((off_a, tok_a)) = toks.next() else {
+        return Err(RecordError::at(
+            file,
+            lineno,
+            super::text::column(line, content.trim_end().len()),
+            "expected 2 columns (time, acceleration), found 1",
+        ));
+    };
+    if let Some((off_x, _)) = toks.next() {
+        let n = 3 + toks.count();
+        return Err(RecordError::at(
+            file,
+            lineno,
+            super::text::column(line, off_x),
+            format!("expected 2 columns (time, acceleration), found {n}"),
+        ));
+    }
+    Ok((off_a, tok_a))
+}
+
+/// The time column of a two-column file as it is read: it must increase with a uniform step.
+#[derive(Default)]
+struct TimeColumn {
+    /// (line, time) of the first row.
+    first: Option<(usize, f64)>,
+    /// The step between the first two rows \[s\].
+    step: Option<f64>,
+    /// (line, time) of the previous row.
+    prev: (usize, f64),
+}
+
+impl TimeColumn {
+    /// Takes the time `t` of data row `row` at line `lineno`, column `col`; an error if it
+    /// does not increase or departs from the first step by more than 1e-6 relative.
+    fn push(&mut self, file: &str, lineno: usize, col: usize, row: usize, t: f64) -> Result<(), RecordError> {
+        if self.first.is_none() {
+            self.first = Some((lineno, t));
+        } else {
+            let (prev_line, prev_t) = self.prev;
+            let h = t - prev_t;
+            if h <= 0.0 {
+                let message = format!(
+                    "row {row}: time {} s does not increase (the row before, line {prev_line}, is at {} s)",
+                    short_num(t),
+                    short_num(prev_t)
+                );
+                return Err(RecordError::at(file, lineno, col, message));
+            }
+            match self.step {
+                None => self.step = Some(h),
+                Some(dt) => {
+                    let slack = UNIFORM_TIME_TOL * dt + 8.0 * f64::EPSILON * t.abs().max(prev_t.abs());
+                    if (h - dt).abs() > slack {
+                        let message = format!(
+                            "row {row}: time step {} s differs from the first, {} s, by more than 1e-6 relative: expected a uniform time column",
+                            short_num(h),
+                            short_num(dt)
+                        );
+                        return Err(RecordError::at(file, lineno, col, message));
+                    }
+                }
+            }
+        }
+        self.prev = (lineno, t);
+        Ok(())
+    }
+}
+
 /// Two columns: time \[s\] and acceleration. One header line (text in the first field) is
 /// allowed before the data. `dt_given` says whether the caller gives the time step, which
 /// lets a single row through.
@@ -26,11 +103,7 @@ pub(crate) fn read_two_column(file: &str, lines: &[&str], dt_given: bool) -> Res
     let mut units: Option<Stated<_>> = None;
     let mut title: Option<String> = None;
     let mut header: Option<usize> = None;
-    // (line, time) of the first two rows and of the previous row.
-    let mut first: Option<(usize, f64)> = None;
-    let mut step: Option<f64> = None;
-    let mut prev: (usize, f64) = (0, 0.0);
-    let mut last_time = 0.0;
+    let mut time = TimeColumn::default();
     for (i, line) in lines.iter().enumerate() {
         let lineno = i + 1;
         let (content, comment) = split_comment(line);
@@ -48,7 +121,7 @@ pub(crate) fn read_two_column(file: &str, lines: &[&str], dt_given: bool) -> Res
         };
         let t = match number(tok_t) {
             Ok(t) => t,
-            Err(NumError::NotANumber) if first.is_none() && header.is_none() => {
+            Err(NumError::NotANumber) if time.first.is_none() && header.is_none() => {
                 header = Some(lineno);
                 if units.is_none() {
                     units = units_in(content).map(|value| Stated { value, line: lineno });
@@ -57,69 +130,15 @@ pub(crate) fn read_two_column(file: &str, lines: &[&str], dt_given: bool) -> Res
             }
             Err(e) => return Err(number_error(file, lineno, line, off_t, tok_t, e)),
         };
-        let Some((off_a, tok_a)) = toks.next() else {
-            return Err(RecordError::at(
-                file,
-                lineno,
-                super::text::column(line, content.trim_end().len()),
-                "expected 2 columns (time, acceleration), found 1",
-            ));
-        };
-        if let Some((off_x, _)) = toks.next() {
-            let n = 3 + toks.count();
-            return Err(RecordError::at(
-                file,
-                lineno,
-                super::text::column(line, off_x),
-                format!("expected 2 columns (time, acceleration), found {n}"),
-            ));
-        }
+        let (off_a, tok_a) = second_column(file, lineno, line, content, toks)?;
         let a = number(tok_a).map_err(|e| number_error(file, lineno, line, off_a, tok_a, e))?;
         let row = values.len() + 1;
         let col_t = super::text::column(line, off_t);
-        match (first, step) {
-            (None, _) => first = Some((lineno, t)),
-            (Some(_), s) => {
-                let h = t - prev.1;
-                if h <= 0.0 {
-                    return Err(RecordError::at(
-                        file,
-                        lineno,
-                        col_t,
-                        format!(
-                            "row {row}: time {} s does not increase (the row before, line {}, is at {} s)",
-                            short_num(t),
-                            prev.0,
-                            short_num(prev.1)
-                        ),
-                    ));
-                }
-                match s {
-                    None => step = Some(h),
-                    Some(dt) => {
-                        let slack = UNIFORM_TIME_TOL * dt + 8.0 * f64::EPSILON * t.abs().max(prev.1.abs());
-                        if (h - dt).abs() > slack {
-                            return Err(RecordError::at(
-                                file,
-                                lineno,
-                                col_t,
-                                format!(
-                                    "row {row}: time step {} s differs from the first, {} s, by more than 1e-6 relative: expected a uniform time column",
-                                    short_num(h),
-                                    short_num(dt)
-                                ),
-                            ));
-                        }
-                    }
-                }
-            }
-        }
-        prev = (lineno, t);
-        last_time = t;
+        time.push(file, lineno, col_t, row, t)?;
         values.push(a);
     }
     let last = lines.len();
-    let Some((first_line, t0)) = first else {
+    let Some((first_line, t0)) = time.first else {
         return Err(match header {
             Some(h) => RecordError::at_line(file, h, "no data rows after the header line"),
             None => RecordError::at_line(file, last, "no data rows (time, acceleration)"),
@@ -129,7 +148,7 @@ pub(crate) fn read_two_column(file: &str, lines: &[&str], dt_given: bool) -> Res
         Some(Stated {
             // The mean step, rounded to 12 significant digits so that 0.005 reads as 0.005
             // and not one unit in the last place below it.
-            value: round_sig12((last_time - t0) / (values.len() - 1) as f64),
+            value: round_sig12((time.prev.1 - t0) / (values.len() - 1) as f64),
             line: first_line,
         })
     } else if dt_given {

@@ -104,78 +104,28 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
         }
         let start = i;
         let first = lines[start];
-        let ntext = find_ci(first, "with")
-            .filter(|_| is_block_start(first))
-            .and_then(|p| first_integer(&first[p..]))
-            .map(|(_, v)| v)
-            .filter(|&v| v >= 1)
-            .ok_or_else(|| {
-                RecordError::at_line(
-                    file,
-                    start + 1,
-                    format!(
-                        "expected a COSMOS V2 header line `… (Format v01.20 with N text lines)`, found `{}`",
-                        shorten(first.trim())
-                    ),
-                )
-            })?;
-        let mut j = start.saturating_add(ntext);
-        let l = expect(
-            file,
-            lines,
-            j,
-            "integer-header values follow",
-            "`Integer-header values follow`",
-        )?;
-        j = j.saturating_add(1).saturating_add(line_count(file, l, j + 1)?);
-        let l = expect(
-            file,
-            lines,
-            j,
-            "real-header values follow",
-            "`Real-header values follow`",
-        )?;
-        let n_real = leading_count(file, l, j + 1)?;
-        let real_lines = line_count(file, l, j + 1)?;
-        let real_format = format_of(file, l, j + 1)?;
-        let dt = real_dt(file, lines, j + 1, n_real, real_lines, real_format)?;
-        j = j.saturating_add(1).saturating_add(real_lines);
-        let l = expect(file, lines, j, "comment line", "`Comment line(s) follow`")?;
-        j = j.saturating_add(1).saturating_add(leading_count(file, l, j + 1)?);
-        let data = expect(file, lines, j, " pts", "data (`… acceleration pts, … Format=(…)`)")?;
-        let npts = leading_count(file, data, j + 1)?;
-        if npts == 0 {
-            return Err(RecordError::at_line(file, j + 1, "NPTS = 0: no values"));
-        }
-        let format = format_of(file, data, j + 1)?;
-        let data_line = j;
+        let ntext = text_lines(file, first, start)?;
+        let DataHeader {
+            line: data_line,
+            text: data,
+            npts,
+            format,
+            dt,
+        } = data_header(file, lines, start.saturating_add(ntext))?;
+        let j = data_line;
         let mut e = j + 1;
         while e < n && !is_section(lines[e]) {
             e += 1;
         }
-        let label = match lines.get(e) {
-            Some(l) if is_end(l) => {
-                let rest = l.trim_start()[11..].trim();
-                let rest = rest.strip_prefix("for").unwrap_or(rest).trim();
-                let end = find_ci(rest, " acceleration").unwrap_or(rest.len());
-                collapse(&rest[..end])
-            }
-            _ => String::new(),
-        };
+        let label = lines
+            .get(e)
+            .filter(|l| is_end(l))
+            .map_or_else(String::new, |l| end_label(l));
         if e < n && is_end(lines[e]) {
             e += 1;
         }
         if contains_ci(data, "accel") && !contains_ci(first, "velocity") && !contains_ci(first, "displacement") {
-            let mut parts: Vec<String> = [start + 1, start + 4]
-                .iter()
-                .filter(|&&k| k < start.saturating_add(ntext))
-                .filter_map(|&k| lines.get(k))
-                .map(|l| collapse(l))
-                .filter(|s| !s.is_empty())
-                .collect();
-            if !label.is_empty() {
-                parts.push(label.clone());
-            }
+            let title = block_title(lines, start, ntext, &label);
             chans.push(Channel {
                 data_line,
                 npts,
@@ -187,7 +137,7 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
                 } else {
                     label
                 },
-                title: parts.join("; "),
+                title,
             });
         }
         i = e;
@@ -218,6 +168,105 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
         channels: total,
         channel_labels: chans.iter().map(|c| c.label.clone()).collect(),
     })
+}
+
+/// The number of text lines N of the header line `… (Format v01.20 with N text lines)` at
+/// index `start`.
+fn text_lines(file: &str, first: &str, start: usize) -> Result<usize, RecordError> {
+    find_ci(first, "with")
+        .filter(|_| is_block_start(first))
+        .and_then(|p| first_integer(&first[p..]))
+        .map(|(_, v)| v)
+        .filter(|&v| v >= 1)
+        .ok_or_else(|| {
+            RecordError::at_line(
+                file,
+                start + 1,
+                format!(
+                    "expected a COSMOS V2 header line `… (Format v01.20 with N text lines)`, found `{}`",
+                    shorten(first.trim())
+                ),
+            )
+        })
+}
+
+/// From the integer header at index `j` on: the integer, real and comment headers are
+/// skipped (the real header's time step kept), then the data line `… acceleration pts, …
+/// Format=(…)`. Its index, text, NPTS, format and the time step.
+fn data_header<'a>(file: &str, lines: &[&'a str], mut j: usize) -> Result<DataHeader<'a>, RecordError> {
+    let l = expect(
+        file,
+        lines,
+        j,
+        "integer-header values follow",
+        "`Integer-header values follow`",
+    )?;
+    j = j.saturating_add(1).saturating_add(line_count(file, l, j + 1)?);
+    let l = expect(
+        file,
+        lines,
+        j,
+        "real-header values follow",
+        "`Real-header values follow`",
+    )?;
+    let n_real = leading_count(file, l, j + 1)?;
+    let real_lines = line_count(file, l, j + 1)?;
+    let real_format = format_of(file, l, j + 1)?;
+    let dt = real_dt(file, lines, j + 1, n_real, real_lines, real_format)?;
+    j = j.saturating_add(1).saturating_add(real_lines);
+    let l = expect(file, lines, j, "comment line", "`Comment line(s) follow`")?;
+    j = j.saturating_add(1).saturating_add(leading_count(file, l, j + 1)?);
+    let data = expect(file, lines, j, " pts", "data (`… acceleration pts, … Format=(…)`)")?;
+    let npts = leading_count(file, data, j + 1)?;
+    if npts == 0 {
+        return Err(RecordError::at_line(file, j + 1, "NPTS = 0: no values"));
+    }
+    let format = format_of(file, data, j + 1)?;
+    Ok(DataHeader {
+        line: j,
+        text: data,
+        npts,
+        format,
+        dt,
+    })
+}
+
+/// The data line of a block and what it and the real header declare.
+struct DataHeader<'a> {
+    /// 0-based index of the data line.
+    line: usize,
+    /// Its text.
+    text: &'a str,
+    /// NPTS.
+    npts: usize,
+    /// The layout of the values.
+    format: FortranFormat,
+    /// The time step of the real header, if it gives one.
+    dt: Option<Stated<f64>>,
+}
+
+/// A channel's title: the text lines 2 and 5 of its block (within its `ntext` text lines)
+/// and its label, joined by `; `.
+fn block_title(lines: &[&str], start: usize, ntext: usize, label: &str) -> String {
+    let mut parts: Vec<String> = [start + 1, start + 4]
+        .iter()
+        .filter(|&&k| k < start.saturating_add(ntext))
+        .filter_map(|&k| lines.get(k))
+        .map(|l| collapse(l))
+        .filter(|s| !s.is_empty())
+        .collect();
+    if !label.is_empty() {
+        parts.push(label.to_string());
+    }
+    parts.join("; ")
+}
+
+/// The channel label of an `End of data for …` line: the text up to ` acceleration`.
+fn end_label(line: &str) -> String {
+    let rest = line.trim_start()[11..].trim();
+    let rest = rest.strip_prefix("for").unwrap_or(rest).trim();
+    let end = find_ci(rest, " acceleration").unwrap_or(rest.len());
+    collapse(&rest[..end])
 }
 
 /// dt \[s\] from real-header value #62 \[ms\]; the header's first line is `lines[first]`.

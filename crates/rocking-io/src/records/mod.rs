@@ -350,6 +350,8 @@ pub fn read_bytes(bytes: &[u8], source: &str, opts: &ReadOptions) -> Result<Grou
 }
 
 /// Resolves units, time step and channel against the caller's options and converts to SI.
+// About 80 lines: each of the caller's options (units, dt, channel) meets what the file
+// states in one match with its own message, in the order a reader checks them.
 fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<GroundRecord, RecordError> {
     let Raw {
         mut values,
