@@ -75,6 +75,11 @@
 //! ```text
 //! pier.toml:3: structure.height = -2 is out of range: expected a finite number > 0 [m]
 //! ```
+//!
+//! This file is long (about 740 lines, 80 of them this reference): the reader and every
+//! message it gives are kept together. About 90 lines of it restate library rules
+//! (`Parser::model_error`, `Parser::combinations`) and go once the library's errors carry
+//! a kind with the parameter; split it then.
 
 use std::collections::HashMap;
 use std::io::BufRead;
