@@ -1,7 +1,10 @@
 //! The command line, parsed once into these structures.
 
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use rocking::model::{Kind, Law, OverturnAngle};
 use std::path::PathBuf;
+use std::str::FromStr;
 
 /// Nonlinear earthquake response of rocking structures: the rocking A-frame pier of
 /// Chen, Liao, Lee & Wang (2006), its fixed-base twin and the Housner block.
@@ -287,37 +290,25 @@ fn parse_pulse(s: &str) -> Result<PulseSpec, String> {
     })
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum KindArg {
-    Flexible,
-    Rigid,
-    Fixed,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum LawArg {
-    Nonlinear,
-    Linear,
-    Housner,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum OverturnArg {
-    Fall,
-    Alpha,
-    #[value(name = "theta-cr")]
-    ThetaCr,
+/// A parser for one of the library's options by its names (`FromStr` and `name()` on the
+/// library's type); clap lists the names in the help and in its errors.
+fn named<T>(all: &'static [T], name: fn(T) -> &'static str) -> impl TypedValueParser<Value = T>
+where
+    T: FromStr + Copy + Send + Sync + 'static,
+    T::Err: std::error::Error + Send + Sync + 'static,
+{
+    PossibleValuesParser::new(all.iter().map(move |v| name(*v))).try_map(|s| s.parse::<T>())
 }
 
 /// Options of the analysis that override the model file.
 #[derive(Debug, Args)]
 pub struct AnalysisArgs {
     /// Model of the pier: flexible (default), rigid, or fixed (the conventional twin).
-    #[arg(long, value_enum)]
-    pub kind: Option<KindArg>,
+    #[arg(long, value_parser = named(&Kind::ALL, Kind::name))]
+    pub kind: Option<Kind>,
     /// Rocking law: nonlinear (default), linear (the paper's Eq. 5), housner (blocks).
-    #[arg(long, value_enum)]
-    pub law: Option<LawArg>,
+    #[arg(long, value_parser = named(&Law::ALL, Law::name))]
+    pub law: Option<Law>,
     /// Time step [s] (default: chosen from the model's fastest mode and the excitation, and printed).
     #[arg(long, value_name = "S")]
     pub dt: Option<f64>,
@@ -326,8 +317,8 @@ pub struct AnalysisArgs {
     pub restitution: Option<String>,
     /// Overturning criterion: fall (default: past α the motion goes on; overturned at π/2 or
     /// by the energy test once the ground is at rest), alpha (at α, conservative) or theta-cr.
-    #[arg(long, value_enum, value_name = "A")]
-    pub overturn_angle: Option<OverturnArg>,
+    #[arg(long, value_name = "A", value_parser = named(&OverturnAngle::ALL, OverturnAngle::name))]
+    pub overturn_angle: Option<OverturnAngle>,
 }
 
 #[derive(Debug, Args)]
@@ -378,9 +369,10 @@ pub struct RestitutionArgs {
     /// Aspect ratios h/b: FROM:TO:STEP (inclusive), e.g. 2:12:0.5.
     #[arg(long, value_name = "FROM:TO:STEP")]
     pub aspect: String,
-    /// Weight ratios W/P (deck weight over one column's weight), comma-separated.
-    #[arg(long, value_name = "LIST")]
-    pub mass_ratio: String,
+    /// Weight ratios W/P (deck weight over one column's weight), comma-separated
+    /// (`--mass-ratio` is an older name).
+    #[arg(long, value_name = "LIST", alias = "mass-ratio")]
+    pub weight_ratio: String,
     /// Which formula.
     #[arg(long, value_enum, default_value = "momentum")]
     pub formula: FormulaArg,
@@ -539,9 +531,9 @@ pub struct BlockArgs {
     /// Coefficient of restitution: momentum (γ = 1 − 1.5 sin²α; default) or a number in (0, 1].
     #[arg(long, value_name = "R")]
     pub restitution: Option<String>,
-    /// When the block counts as overturned (default: the model's default).
-    #[arg(long, value_enum, value_name = "A")]
-    pub overturn_angle: Option<OverturnArg>,
+    /// When the block counts as overturned: fall (default), alpha or theta-cr.
+    #[arg(long, value_name = "A", value_parser = named(&OverturnAngle::ALL, OverturnAngle::name))]
+    pub overturn_angle: Option<OverturnAngle>,
     /// Write the spectrum's CSV files into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,

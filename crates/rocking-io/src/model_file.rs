@@ -75,9 +75,15 @@
 //! ```text
 //! pier.toml:3: structure.height = -2 is out of range: expected a finite number > 0 [m]
 //! ```
+//!
+//! This file is long (about 740 lines, 80 of them this reference): the reader and every
+//! message it gives are kept together. About 90 lines of it restate library rules
+//! (`Parser::model_error`, `Parser::combinations`) and go once the library's errors carry
+//! a kind with the parameter; split it then.
 
 use std::collections::HashMap;
 use std::io::BufRead;
+use std::str::FromStr;
 
 use rocking::dynamics::System;
 use rocking::model::{AFrame, Analysis, Block, Damping, Kind, Law, OverturnAngle, Restitution, Structure};
@@ -113,27 +119,28 @@ pub struct GivenDt {
 
 /// What is wrong with a model file: one line, `FILE:LINE: message` or `FILE: message`.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{location}: {message}")]
+#[error("{}: {message}", self.location())]
 pub struct ModelFileError {
     file: String,
     line: Option<usize>,
     key: Option<String>,
     message: String,
-    location: String,
 }
 
 impl ModelFileError {
     fn new(file: &str, line: Option<usize>, key: Option<&str>, message: String) -> Self {
-        let location = match line {
-            Some(l) => format!("{file}:{l}"),
-            None => file.to_string(),
-        };
         ModelFileError {
             file: file.to_string(),
             line,
             key: key.map(str::to_string),
             message,
-            location,
+        }
+    }
+    /// `FILE:LINE`, or `FILE` when the problem is not at one line.
+    pub fn location(&self) -> String {
+        match self.line {
+            Some(l) => format!("{}:{l}", self.file),
+            None => self.file.clone(),
         }
     }
     /// The line (1-based) where the problem is, when it is at one place in the file.
@@ -401,6 +408,20 @@ impl<'a> Parser<'a> {
         }
     }
 
+    /// An option given by name (`kind = "rigid"`), parsed by the library's `FromStr`; the
+    /// error names the key, its line and every name that `all` has.
+    fn named<T: FromStr + Copy>(&self, e: &Entry, all: &[T], name: fn(T) -> &'static str) -> Result<T, ModelFileError> {
+        let names: Vec<&'static str> = all.iter().map(|v| name(*v)).collect();
+        let expected = choices_text(&names);
+        match e.item {
+            Item::Value(Value::String(s)) => s
+                .value()
+                .parse::<T>()
+                .map_err(|_| self.err_at(e, format!("{}: expected {expected}", self.shown(e)))),
+            _ => Err(self.wrong_type(e, &expected)),
+        }
+    }
+
     fn choice(&self, e: &Entry, choices: &[&'static str]) -> Result<&'static str, ModelFileError> {
         let expected = choices_text(choices);
         match e.item {
@@ -463,7 +484,7 @@ impl<'a> Parser<'a> {
         for e in self.entries("", root) {
             match e.name {
                 "structure" => structure = Some(self.table(&e, "a table")?),
-                "analysis" => analysis = Some((self.table(&e, "a table")?, e.line)),
+                "analysis" => analysis = Some(self.table(&e, "a table")?),
                 _ if e.item.is_table_like() => {
                     return Err(self.err_at(
                         &e,
@@ -491,7 +512,7 @@ impl<'a> Parser<'a> {
         })?;
         let mut structure = self.structure(structure)?;
         let raw = match analysis {
-            Some((t, _)) => self.analysis(t)?,
+            Some(t) => self.analysis(t)?,
             None => RawAnalysis::default(),
         };
         match &mut structure {
@@ -519,7 +540,7 @@ impl<'a> Parser<'a> {
             value,
             location: self
                 .err(self.lines.get("analysis.dt").copied(), None, String::new())
-                .location,
+                .location(),
             raw: self
                 .raw
                 .get("analysis.dt")
@@ -576,6 +597,8 @@ impl<'a> Parser<'a> {
         Ok(())
     }
 
+    // About 100 lines: the `[structure]` table's two types share the reading of `type` and
+    // the check of every key against the type's list; the rest is one line per key.
     fn structure(&mut self, table: &'a dyn TableLike) -> Result<Structure, ModelFileError> {
         let entries = self.entries("structure", table);
         let type_entry = entries
@@ -683,38 +706,14 @@ impl<'a> Parser<'a> {
         let mut a = RawAnalysis::default();
         for e in self.entries("analysis", table) {
             match e.name {
-                "kind" => {
-                    a.kind = Some(match self.choice(&e, &["flexible", "rigid", "fixed"])? {
-                        "flexible" => Kind::Flexible,
-                        "rigid" => Kind::Rigid,
-                        _ => Kind::Fixed,
-                    })
-                }
-                "law" => {
-                    a.law = match self.choice(&e, &["nonlinear", "linear", "housner"])? {
-                        "nonlinear" => Law::Nonlinear,
-                        "linear" => Law::Linear,
-                        _ => Law::Housner,
-                    }
-                }
-                "overturn_angle" => {
-                    a.overturn_angle = match self.choice(&e, &["fall", "alpha", "theta-cr"])? {
-                        "fall" => OverturnAngle::Fall,
-                        "alpha" => OverturnAngle::Alpha,
-                        _ => OverturnAngle::ThetaCr,
-                    }
-                }
+                "kind" => a.kind = Some(self.named(&e, &Kind::ALL, Kind::name)?),
+                "law" => a.law = self.named(&e, &Law::ALL, Law::name)?,
+                "overturn_angle" => a.overturn_angle = self.named(&e, &OverturnAngle::ALL, OverturnAngle::name)?,
                 "restitution" => {
                     a.restitution = match e.item {
-                        Item::Value(Value::String(s)) => match s.value().as_str() {
-                            "momentum" => Restitution::Momentum,
-                            "paper" => Restitution::Paper,
-                            _ => {
-                                return Err(
-                                    self.err_at(&e, format!("{}: expected {RESTITUTION_EXPECTED}", self.shown(&e)))
-                                )
-                            }
-                        },
+                        Item::Value(Value::String(s)) => Restitution::named(s.value()).map_err(|_| {
+                            self.err_at(&e, format!("{}: expected {RESTITUTION_EXPECTED}", self.shown(&e)))
+                        })?,
                         _ => {
                             let v = self.number(&e, RESTITUTION_EXPECTED)?;
                             Restitution::value(v).map_err(|err| self.model_error(err))?

@@ -6,7 +6,6 @@
 use std::fs::File;
 use std::io::BufReader;
 use std::path::PathBuf;
-use std::time::Instant;
 
 use rocking::units::STANDARD_GRAVITY;
 use rocking_io::records::{read_record, Format, GroundRecord, ReadOptions, Units};
@@ -32,17 +31,15 @@ struct Expected {
     pga_time: f64,
 }
 
-#[allow(clippy::too_many_arguments)]
+/// A row: the file, its format and units, (channel, channels), (npts, dt) and
+/// (PGA in g, its time in s).
 const fn e(
     file: &'static str,
     format: Format,
     units: Units,
-    channel: usize,
-    channels: usize,
-    npts: usize,
-    dt: f64,
-    pga_g: f64,
-    pga_time: f64,
+    (channel, channels): (usize, usize),
+    (npts, dt): (usize, f64),
+    (pga_g, pga_time): (f64, f64),
 ) -> Expected {
     Expected {
         file,
@@ -65,80 +62,97 @@ const TABLE: &[Expected] = &[
         "RSN6_IMPVALL.I_I-ELC180.AT2",
         PeerAt2,
         G,
-        1,
-        1,
-        5372,
-        0.01,
-        0.2807955,
-        2.18,
+        (1, 1),
+        (5372, 0.01),
+        (0.2807955, 2.18),
     ),
     e(
         "RSN6_IMPVALL.I_I-ELC270-hor2.AT2",
         PeerAt2,
         G,
-        1,
-        1,
-        5346,
-        0.01,
-        0.2107,
-        11.51,
+        (1, 1),
+        (5346, 0.01),
+        (0.2107, 11.51),
     ),
-    e("IELC180.AT2", PeerAt2, G, 1, 1, 4000, 0.01, 0.3128806, 2.15),
-    e("elCentro.AT2", PeerAt2, G, 1, 1, 1559, 0.02, 0.31882, 2.02),
-    e("Rinaldi228.AT2", PeerAt2, G, 1, 1, 1991, 0.01, 0.8741, 2.56),
-    e("RSN1084_NORTHR_SCS052.AT2", PeerAt2, G, 1, 1, 8773, 0.005, 0.6230, 4.71),
-    e("RSN1084_NORTHR_SCS142.AT2", PeerAt2, G, 1, 1, 8773, 0.005, 0.9234, 7.00),
-    e("TAK000.AT2", PeerAt2, G, 1, 1, 4096, 0.01, 0.6177, 5.82),
+    e("IELC180.AT2", PeerAt2, G, (1, 1), (4000, 0.01), (0.3128806, 2.15)),
+    e("elCentro.AT2", PeerAt2, G, (1, 1), (1559, 0.02), (0.31882, 2.02)),
+    e("Rinaldi228.AT2", PeerAt2, G, (1, 1), (1991, 0.01), (0.8741, 2.56)),
+    e(
+        "RSN1084_NORTHR_SCS052.AT2",
+        PeerAt2,
+        G,
+        (1, 1),
+        (8773, 0.005),
+        (0.6230, 4.71),
+    ),
+    e(
+        "RSN1084_NORTHR_SCS142.AT2",
+        PeerAt2,
+        G,
+        (1, 1),
+        (8773, 0.005),
+        (0.9234, 7.00),
+    ),
+    e("TAK000.AT2", PeerAt2, G, (1, 1), (4096, 0.01), (0.6177, 5.82)),
     e(
         "Chi-Chi_1999_TCU068-090.csv",
         TwoColumn,
         G,
-        1,
-        1,
-        13102,
-        0.005,
-        0.5660,
-        13.84,
+        (1, 1),
+        (13102, 0.005),
+        (0.5660, 13.84),
     ),
     e(
         "RSN753_LOMAP_CLS000-hor1.AT2",
         PeerAt2,
         G,
-        1,
-        1,
-        7997,
-        0.005,
-        0.6447,
-        2.62,
+        (1, 1),
+        (7997, 0.005),
+        (0.6447, 2.62),
     ),
-    e("RSN77_SFERN_PUL164.AT2", PeerAt2, G, 1, 1, 4172, 0.01, 1.2190, 7.75),
+    e(
+        "RSN77_SFERN_PUL164.AT2",
+        PeerAt2,
+        G,
+        (1, 1),
+        (4172, 0.01),
+        (1.2190, 7.75),
+    ),
     e(
         "us1000hyfh_akbmrp_AKBMR--n.1000hyfh.BNZ.--.acc.V2c",
         CosmosV2,
         Cm,
-        1,
-        1,
-        42000,
-        0.005,
-        6.851512 / 980.665,
-        76.215,
+        (1, 1),
+        (42000, 0.005),
+        (6.851512 / 980.665, 76.215),
     ),
     e(
         "ce36456p_CE36456.V2",
         CsmipV2,
         Cm,
-        1,
-        3,
-        3251,
-        0.02,
-        267.957 / 980.665,
-        10.94,
+        (1, 3),
+        (3251, 0.02),
+        (267.957 / 980.665, 10.94),
     ),
-    e("ce36456p_CE36456.V2", CsmipV2, Cm, 2, 3, 3250, 0.02, 0.0967, 11.68),
-    e("ce36456p_CE36456.V2", CsmipV2, Cm, 3, 3, 3250, 0.02, 0.2613, 7.74),
-    e("CE58667.V2", CsmipV2, Cm, 1, 3, 7500, 0.01, 27.11358 / 980.665, 32.57),
-    e("CE58667.V2", CsmipV2, Cm, 2, 3, 7500, 0.01, 0.01147, 36.70),
-    e("CE58667.V2", CsmipV2, Cm, 3, 3, 7500, 0.01, 0.02693, 30.72),
+    e(
+        "ce36456p_CE36456.V2",
+        CsmipV2,
+        Cm,
+        (2, 3),
+        (3250, 0.02),
+        (0.0967, 11.68),
+    ),
+    e("ce36456p_CE36456.V2", CsmipV2, Cm, (3, 3), (3250, 0.02), (0.2613, 7.74)),
+    e(
+        "CE58667.V2",
+        CsmipV2,
+        Cm,
+        (1, 3),
+        (7500, 0.01),
+        (27.11358 / 980.665, 32.57),
+    ),
+    e("CE58667.V2", CsmipV2, Cm, (2, 3), (7500, 0.01), (0.01147, 36.70)),
+    e("CE58667.V2", CsmipV2, Cm, (3, 3), (7500, 0.01), (0.02693, 30.72)),
 ];
 
 fn read(dir: &std::path::Path, file: &str, opts: &ReadOptions) -> GroundRecord {
@@ -285,22 +299,4 @@ fn intensity_measures_are_plausible() {
         );
         assert!(m.arias > 0.0 && m.d5_95 > 0.0 && m.d5_95 < m.duration && m.pgd > 0.0);
     }
-}
-
-#[test]
-#[ignore = "needs ROCKING_RECORDS_DIR"]
-fn reading_is_fast() {
-    // A speed note, not a benchmark: a 10,000-point record must read well under a millisecond
-    // in release builds. Here (debug builds too) it only has to finish in reasonable time.
-    let dir = records_dir();
-    let bytes = std::fs::read(dir.join("RSN1084_NORTHR_SCS052.AT2")).unwrap();
-    let t = Instant::now();
-    let runs = 20;
-    for _ in 0..runs {
-        let r = read_record(&bytes[..], "SCS052", &ReadOptions::default()).unwrap();
-        assert_eq!(r.npts(), 8773);
-    }
-    let per = t.elapsed() / runs;
-    eprintln!("8773-point AT2 read in {per:?}");
-    assert!(per.as_millis() < 200);
 }

@@ -3,8 +3,7 @@
 //! the outcome flips, against ωp/p). The numerics are in `rocking::analysis::spectrum`.
 
 use crate::args::{
-    BlockArgs, ModelArgs, OverturnArg, OverturningSpectrumArgs, PulseShapeArg, RockingSpectrumArgs, SpectrumArgs,
-    SpectrumKind,
+    BlockArgs, ModelArgs, OverturningSpectrumArgs, PulseShapeArg, RockingSpectrumArgs, SpectrumArgs, SpectrumKind,
 };
 use crate::error::bad;
 use crate::model_source;
@@ -16,7 +15,7 @@ use rocking::analysis::spectrum::{
     PulseCase, RockingPoint,
 };
 use rocking::excitation::{GroundMotion, Pulse, PulseShape};
-use rocking::model::{OverturnAngle, Restitution};
+use rocking::model::Restitution;
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
@@ -52,11 +51,7 @@ fn options(b: &BlockArgs) -> Result<BlockOptions> {
         o.restitution = restitution(r)?;
     }
     if let Some(c) = b.overturn_angle {
-        o.overturn_angle = match c {
-            OverturnArg::Fall => OverturnAngle::Fall,
-            OverturnArg::Alpha => OverturnAngle::Alpha,
-            OverturnArg::ThetaCr => OverturnAngle::ThetaCr,
-        };
+        o.overturn_angle = c;
     }
     if let Some(a) = b.alpha {
         block(a, 1.0, o.gravity).map_err(|e| bad(format!("--alpha {a}: {e}")))?;

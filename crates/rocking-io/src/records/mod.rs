@@ -320,7 +320,7 @@ pub fn read_bytes(bytes: &[u8], source: &str, opts: &ReadOptions) -> Result<Grou
         ));
     }
     let text = text::decode(bytes, source)?;
-    let lines = text::lines(&text);
+    let lines: Vec<&str> = text.lines().collect();
     if lines.iter().all(|l| l.trim().is_empty()) {
         return Err(RecordError::new(source, "the file is empty"));
     }
@@ -350,6 +350,8 @@ pub fn read_bytes(bytes: &[u8], source: &str, opts: &ReadOptions) -> Result<Grou
 }
 
 /// Resolves units, time step and channel against the caller's options and converts to SI.
+// About 80 lines: each of the caller's options (units, dt, channel) meets what the file
+// states in one match with its own message, in the order a reader checks them.
 fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<GroundRecord, RecordError> {
     let Raw {
         mut values,
