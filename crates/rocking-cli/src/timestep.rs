@@ -64,36 +64,55 @@ pub fn short(x: f64) -> String {
     }
 }
 
-/// The system at its time step: `--dt` (`cli_dt`, already in `sys`), else the file's
-/// (`file`, already in `sys`), else automatic for `scales`. A given step that is unstable
-/// or cannot resolve the excitation is bad input naming `--dt` or the file's line.
-pub fn resolve(
-    sys: &System,
-    scales: &ExcitationScales,
-    cli_dt: Option<f64>,
-    file: Option<&GivenDt>,
-) -> Result<(System, Step)> {
-    let given = match (cli_dt, file) {
-        (Some(dt), _) => Some((dt, Source::CommandLine, format!("--dt {dt}"))),
-        (None, Some(g)) => Some((
+/// A time step given on the command line or in a model file, and how to name it.
+#[derive(Debug, Clone)]
+pub struct Given {
+    /// The step and where it comes from.
+    pub step: Step,
+    /// `--dt 0.001` or `FILE:LINE: analysis.dt = 0.001`, for messages about it.
+    pub what: String,
+}
+
+/// `--dt` (`cli_dt`), else the file's (`file`), if either is given.
+pub fn given(cli_dt: Option<f64>, file: Option<&GivenDt>) -> Option<Given> {
+    let (dt, source, what) = match (cli_dt, file) {
+        (Some(dt), _) => (dt, Source::CommandLine, format!("--dt {dt}")),
+        (None, Some(g)) => (
             g.value,
             Source::File(g.location.clone()),
             format!("{}: analysis.dt = {}", g.location, g.raw),
-        )),
-        (None, None) => None,
+        ),
+        (None, None) => return None,
     };
-    if let Some((dt, source, what)) = given {
-        if let Err(refusal) = check(sys, scales, dt) {
-            return Err(bad(format!("{what}: {refusal} (leave dt out for an automatic step)")));
-        }
-        if let Some(d) = scales.sample_interval.filter(|d| dt > *d * (1.0 + 1e-9)) {
-            eprintln!(
-                "warning: {what} is coarser than the motion's sample interval {} s: samples between grid points are skipped",
+    Some(Given {
+        step: Step { dt, source },
+        what,
+    })
+}
+
+/// Refuses a given step that is unstable for `sys` or cannot resolve the excitation: bad
+/// input naming where it is given.
+pub fn check_given(sys: &System, scales: &ExcitationScales, g: &Given) -> Result<()> {
+    check(sys, scales, g.step.dt)
+        .map_err(|refusal| bad(format!("{}: {refusal} (leave dt out for an automatic step)", g.what)))
+}
+
+/// The warning for a given step coarser than the motion's sample interval, if it is.
+pub fn skips_samples(scales: &ExcitationScales, g: &Given) -> Option<String> {
+    scales
+        .sample_interval
+        .filter(|d| g.step.dt > *d * (1.0 + 1e-9))
+        .map(|d| {
+            format!(
+                "warning: {} is coarser than the motion's sample interval {} s: samples between grid points are skipped",
+                g.what,
                 short(d)
-            );
-        }
-        return Ok((sys.clone(), Step { dt, source }));
-    }
+            )
+        })
+}
+
+/// `sys` at the automatic step for `scales`.
+pub fn automatic(sys: &System, scales: &ExcitationScales) -> Result<(System, Step)> {
     let auto = auto_dt(sys, scales);
     let sys = at_dt(sys, auto.dt)?;
     Ok((
@@ -103,6 +122,25 @@ pub fn resolve(
             source: Source::Auto(auto),
         },
     ))
+}
+
+/// The system at its time step: `--dt` (`cli_dt`, already in `sys`), else the file's
+/// (`file`, already in `sys`), else automatic for `scales`. A given step that is unstable
+/// or cannot resolve the excitation is bad input naming `--dt` or the file's line.
+pub fn resolve(
+    sys: &System,
+    scales: &ExcitationScales,
+    cli_dt: Option<f64>,
+    file: Option<&GivenDt>,
+) -> Result<(System, Step)> {
+    let Some(g) = given(cli_dt, file) else {
+        return automatic(sys, scales);
+    };
+    check_given(sys, scales, &g)?;
+    if let Some(w) = skips_samples(scales, &g) {
+        eprintln!("{w}");
+    }
+    Ok((sys.clone(), g.step))
 }
 
 /// [`resolve`] for the rocking pier `sys` of a comparison and its fixed-base twin: the step

@@ -163,7 +163,12 @@ fn rows_carry_the_summary() {
         if kind == "rigid" && &r[col("half_width")] == "0.2" && &r[col("amplitude_g")] == "0.1" {
             assert_eq!(&r[col("uplifts")], "0", "{r:?}");
         }
-        assert_eq!(&r[col("dt_s")], "0.0025");
+        // The automatic step of a pulse of period T is at most T/80
+        // (rocking::analysis::timestep).
+        let dt: f64 = r[col("dt_s")].parse().unwrap();
+        if let Ok(t) = r[col("period_s")].parse::<f64>() {
+            assert!(dt <= t / 80.0 * (1.0 + 1e-12), "{r:?}");
+        }
     }
 }
 
@@ -317,6 +322,21 @@ fn bad_specs_name_the_line() {
             "duration = 1e9 }",
             "spec.toml:14: [[motion]]: its longest case lasts 1000000005 s",
         ),
+        // The guard at the step the cases take: the fixed-base pier under 5.5 Hz runs at
+        // 1/(5.5·80) → 0.01/2^3 = 1.25e-3 s, 1.6e8 steps for 2e5 s (2e7 s at the
+        // library's default 0.0025 s would pass).
+        (
+            "duration = 4 }",
+            "duration = 2e5 }",
+            "steps at dt = 0.00125 s: more than 1e8",
+        ),
+        // A given step is checked as `rocking simulate` checks it: 0.2 s is half the
+        // 0.2 s pulse's period and more than the RKN4 limit 2.59/ω of the fixed pier.
+        (
+            "half_width = [0.16, 0.2]",
+            "half_width = [0.16, 0.2]\ndt = [0.001, 0.2]",
+            "spec.toml:8: [vary] dt = 0.2: ",
+        ),
     ] {
         let sp = spec(&dir, 2, "");
         fs::write(&sp, fs::read_to_string(&sp).unwrap().replace(from, to)).unwrap();
@@ -392,4 +412,96 @@ fn presets_with(b: &str, h: &str) -> String {
         })
         .collect::<Vec<_>>()
         .join("\n")
+}
+
+/// A sweep case runs at the step `rocking simulate` takes for the same model and motion
+/// (no dt in the preset: the automatic one), so its `dt_s` and every peak are the very
+/// numbers of the single run: bit for bit, read from both files' text. A harmonic (its
+/// period sets the step) and a synthetic motion (its 0.005 s samples do) on the flexible
+/// pier (its 55 Hz mode sets the step of both, below the library's default 0.0025 s).
+#[test]
+fn a_case_runs_at_the_automatic_step_of_simulate() {
+    let dir = out_dir("sweep-auto-dt");
+    fs::create_dir_all(&dir).unwrap();
+    let spec = "[model]\npreset = \"paper-model\"\nkinds = [\"flexible\", \"rigid\"]\n\
+        [[motion]]\nharmonic = { amplitude = [0.25], frequency = [3.0], duration = 3 }\ntail = 1\n\
+        [[motion]]\nsynthetic = { seeds = [7], pga = [0.3], duration = 4 }\ntail = 1\n";
+    let sp = dir.join("spec.toml");
+    fs::write(&sp, spec).unwrap();
+    let out = dir.join("o");
+    rocking_ok(&["sweep", s(&sp), "--out", s(&out)]);
+    let (h, rows) = csv(&out.join("results.csv"));
+    let col = |name: &str| h.iter().position(|c| c == name).unwrap();
+    let runs: [(&str, &str, &str, &str); 4] = [
+        ("flexible", "--harmonic", "0.25,3,3", "4"),
+        ("rigid", "--harmonic", "0.25,3,3", "4"),
+        ("flexible", "--synthetic", "7,0.3,4", "5"),
+        ("rigid", "--synthetic", "7,0.3,4", "5"),
+    ];
+    let mut steps = Vec::new();
+    for (r, (kind, flag, motion, duration)) in rows.iter().zip(runs) {
+        assert_eq!(r[col("kind")], kind);
+        let run = dir.join(format!("{kind}{flag}"));
+        rocking_ok(&[
+            "simulate",
+            "--preset",
+            "paper-model",
+            "--kind",
+            kind,
+            flag,
+            motion,
+            "--duration",
+            duration,
+            "--out",
+            s(&run),
+        ]);
+        let text = fs::read_to_string(run.join("summary.json")).unwrap();
+        let sweep_dt: f64 = r[col("dt_s")].parse().unwrap();
+        assert_eq!(sweep_dt.to_bits(), written(&text, "dt_s").to_bits(), "{kind} {flag}");
+        for peak in ["theta_rad", "deck_accel_g", "deck_disp_m", "v_over_v_cr", "p_over_p_cr"] {
+            let (a, b) = (&r[col(peak)], text.split("\"peaks\"").nth(1).unwrap());
+            match a.parse::<f64>() {
+                Ok(x) => assert_eq!(x.to_bits(), written(b, peak).to_bits(), "{kind} {flag} {peak}"),
+                // A rigid pier has no column forces: null in summary.json.
+                Err(_) => assert!(b.contains(&format!("\"{peak}\": null")), "{kind} {flag} {peak}"),
+            }
+        }
+        assert_eq!(
+            r[col("impacts")],
+            json(&run.join("summary.json"))["impacts"].to_string()
+        );
+        steps.push(sweep_dt);
+    }
+    // The flexible pier's 55.3 Hz mode: ω·dt ≤ 0.15 gives 0.01/2^5 = 3.125e-4 s
+    // (rocking::analysis::timestep); the rigid pier under 3 Hz: T/80 = 4.2e-3 → 2.5e-3 s,
+    // under the 0.005 s samples: Δ/4 = 1.25e-3 s.
+    assert_eq!(steps, [3.125e-4, 2.5e-3, 3.125e-4, 1.25e-3]);
+}
+
+/// The number written for `"key": ` in `text` (the first one), parsed exactly.
+fn written(text: &str, key: &str) -> f64 {
+    let pat = format!("\"{key}\": ");
+    let v = text.split(pat.as_str()).nth(1).unwrap_or_else(|| panic!("no {key}"));
+    v.split([',', '\n', '}']).next().unwrap().trim().parse().unwrap()
+}
+
+/// A step given by `[vary] dt` or the model file is the one the cases take (`dt_s`).
+#[test]
+fn a_given_dt_is_the_step_taken() {
+    let dir = out_dir("sweep-given-dt");
+    let sp = spec(&dir, 2, "");
+    let text = fs::read_to_string(&sp).unwrap();
+    fs::write(
+        &sp,
+        text.replace("half_width = [0.16, 0.2]", "half_width = [0.2]\ndt = [0.001, 0.0005]"),
+    )
+    .unwrap();
+    let o = rocking_ok(&["sweep", s(&sp), "--list"]);
+    let list = String::from_utf8(o.stdout).unwrap();
+    let mut lines = list.lines();
+    let dt = lines.next().unwrap().split(',').position(|c| c == "dt_s").unwrap();
+    let steps: Vec<&str> = lines.map(|l| l.split(',').nth(dt).unwrap()).collect();
+    assert!(!steps.is_empty());
+    assert!(steps.iter().all(|d| *d == "0.001" || *d == "0.0005"), "{steps:?}");
+    assert!(steps.contains(&"0.0005"));
 }

@@ -6,6 +6,7 @@
 //! Needs `elCentro.AT2` from `ROCKING_RECORDS_DIR`; says that it was skipped otherwise.
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use rocking::analysis::timestep::{at_dt, auto_dt, ExcitationScales};
 use rocking::analysis::{simulate, Initial, NoHistory};
 use rocking::dynamics::System;
 use rocking::excitation::{GroundMotion, Record};
@@ -46,6 +47,8 @@ fn cases(c: &mut Criterion) {
                 .unwrap()
                 .scaled_to_pga(pga * sys.gravity())
                 .unwrap();
+            // At the step the sweep takes: the automatic one (the preset gives none).
+            let sys = at_dt(&sys, auto_dt(&sys, &ExcitationScales::sampled(rec.dt())).dt).unwrap();
             (sys, rec)
         })
         .collect();
@@ -65,9 +68,14 @@ fn cases(c: &mut Criterion) {
     let case = spec.case(5010);
     let played = Played {
         pga_g: Some(0.3),
-        dt_s: Some(0.0025),
+        dt_s: Some(sys.analysis().dt),
     };
     g.sample_size(50);
+    // What a sweep adds to each case: its variant set to the case's automatic step.
+    let scales = ExcitationScales::sampled(rec.dt());
+    g.bench_function("automatic_step", |b| {
+        b.iter(|| criterion::black_box(at_dt(sys, auto_dt(sys, &scales).dt).unwrap()))
+    });
     g.bench_function("results_row", |b| {
         b.iter(|| criterion::black_box(row(&spec, &case, played, Ok(&summary))))
     });

@@ -84,15 +84,24 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     finish(&results, shard.len(total), start.errors)
 }
 
-/// One warning for the model variants whose dt is coarse for their fastest mode.
+/// One warning for the model variants whose given dt is coarse for their fastest mode,
+/// one for those whose given dt skips samples of a record.
 fn warn_if_coarse(plan: &Plan) {
     let v = &plan.variants;
     if let (n, Some((kind, dt, hz))) = v.coarse {
         eprintln!(
-            "warning: dt is coarse (ω·dt > 0.5) for the fastest mode of {n} of {} model variants, e.g. the {} one (dt = {dt} s, {hz:.1} Hz); vary dt or set it in the model to resolve it",
+            "warning: the given dt is coarse (ω·dt > 0.5) for the fastest mode of {n} of {} model variants, e.g. the {} one (dt = {dt} s, {hz:.1} Hz); leave dt out for an automatic step",
             v.count,
             kind.name(),
         );
+    }
+    if let (n, Some(w)) = &v.skips {
+        let more = if *n > 1 {
+            format!(" (and {} more variant and motion pairs)", n - 1)
+        } else {
+            String::new()
+        };
+        eprintln!("{w}{more}");
     }
 }
 
@@ -237,7 +246,7 @@ fn list(plan: &Plan, shard: Shard) -> Result<()> {
     }
     for n in shard.cases(total) {
         let case = plan.spec.case(n);
-        let sys = plan.variants.system(&plan.spec, case.variant);
+        let sys = plan.system(&case).map_err(anyhow::Error::msg)?;
         let row = rocking_io::sweep_results::row(&plan.spec, &case, plan.played(&case, &sys), Err(""));
         let fields: Vec<&str> = split_fields(&row, upto);
         if !emit(format!("{}\n", fields.join(","))) {

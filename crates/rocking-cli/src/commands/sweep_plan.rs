@@ -1,12 +1,20 @@
 //! Everything a sweep needs before its first case: the spec, the model of every variant
 //! compiled, every record read and played in time, a hash of every input. Bad input is
 //! found here, before any case runs.
+//!
+//! Each case runs at the time step `rocking simulate` takes for it: the model file's
+//! `analysis.dt` or a `[vary] dt` when given (checked, as simulate checks it, against every
+//! motion of the sweep before the first case), else the automatic step of its variant
+//! under its motion (`rocking::analysis::timestep`), the variant compiled once and set to
+//! that step for each case.
 
 use crate::error::bad;
+use crate::timestep::{self, Given, Source, Step};
 use anyhow::{Context, Result};
+use rocking::analysis::timestep::{auto_dt, ExcitationScales};
 use rocking::analysis::{simulate, Initial, NoHistory, Summary};
 use rocking::dynamics::System;
-use rocking::excitation::synthetic::Synthetic;
+use rocking::excitation::synthetic::{Synthetic, DEFAULT_DT as SYNTHETIC_DT};
 use rocking::excitation::{GroundMotion, Harmonic, Pulse, Record};
 use rocking::model::Kind;
 use rocking_io::model_file::parse_model;
@@ -52,10 +60,18 @@ impl Plan {
             spec.kinds.push(m.analysis.kind);
         }
         // Records in g are read with the model's g, as `simulate` reads them.
-        let gravity = parse_model(&model_text, &model_name)?.structure.gravity();
-        let variants = Variants::check(&spec, model_text, model_name)?;
+        let base = parse_model(&model_text, &model_name)?;
+        let gravity = base.structure.gravity();
         let records = load_records(&mut spec, &mut inputs, gravity)?;
-        check_length(&spec, variants.min_dt, &records)?;
+        let scales: Vec<Vec<ExcitationScales>> = spec
+            .motions
+            .iter()
+            .zip(&records)
+            .map(|(b, r)| block_scales(&b.motions, r))
+            .collect();
+        let base_given = timestep::given(None, base.dt.as_ref());
+        let variants = Variants::check(&spec, model_text, model_name, base_given, &scales)?;
+        check_length(&spec, &variants.min_dt, &records)?;
         Ok(Plan {
             spec,
             variants,
@@ -73,6 +89,27 @@ impl Plan {
             CaseMotion::Pulse { amplitude_g, .. } | CaseMotion::Harmonic { amplitude_g, .. } => amplitude_g,
             CaseMotion::Synthetic { pga_g, .. } => pga_g,
         }
+    }
+
+    /// The time scales of case `case`'s motion, as `rocking simulate` takes them.
+    fn scales(&self, case: &Case) -> ExcitationScales {
+        match case.motion {
+            CaseMotion::Record { file, .. } => ExcitationScales::sampled(self.records[case.block][file].dt()),
+            CaseMotion::Pulse { period_s, .. } => ExcitationScales::periodic(period_s),
+            CaseMotion::Harmonic { frequency_hz, .. } => ExcitationScales::periodic(1.0 / frequency_hz),
+            CaseMotion::Synthetic { .. } => ExcitationScales::sampled(SYNTHETIC_DT),
+        }
+    }
+
+    /// Case `case`'s model at the step it runs at: its variant's given step, else the
+    /// automatic one for its motion.
+    pub fn system(&self, case: &Case) -> Result<Cow<'_, System>, String> {
+        let sys = self.variants.system(&self.spec, case.variant);
+        if self.variants.given(&self.spec, case.variant).is_some() {
+            return Ok(sys);
+        }
+        let (sys, _) = timestep::automatic(&sys, &self.scales(case)).map_err(|e| e.to_string())?;
+        Ok(Cow::Owned(sys))
     }
 
     /// What case `case` plays on `sys`, for its row.
@@ -125,8 +162,13 @@ impl Plan {
     /// Runs case `n` and returns its row and whether it failed.
     pub fn row(&self, n: usize) -> (String, bool) {
         let case = self.spec.case(n);
-        let sys = self.variants.system(&self.spec, case.variant);
-        let result = self.run(&case, &sys);
+        let (sys, result) = match self.system(&case) {
+            Ok(sys) => {
+                let result = self.run(&case, &sys);
+                (sys, result)
+            }
+            Err(e) => (self.variants.system(&self.spec, case.variant), Err(e)),
+        };
         let r = row(
             &self.spec,
             &case,
@@ -146,42 +188,103 @@ pub struct Variants {
     kept: Vec<System>,
     model_text: String,
     model_name: String,
+    /// The model file's `analysis.dt`, if given.
+    base_given: Option<Given>,
     /// How many.
     pub count: usize,
-    /// The finest dt among them \[s\].
-    pub min_dt: f64,
-    /// How many have a dt coarse for their fastest mode (ω·dt > 0.5), and the first.
+    /// Per motion block, the finest step of any variant under any of its motions \[s\].
+    pub min_dt: Vec<f64>,
+    /// How many have a given dt coarse for their fastest mode (ω·dt > 0.5), and the first.
     pub coarse: (usize, Option<(Kind, f64, f64)>),
+    /// How many (variant, motion) pairs have a given dt coarser than the motion's sample
+    /// interval, and the first one's warning.
+    pub skips: (usize, Option<String>),
 }
 
 impl Variants {
-    /// Compiles every variant (bad input names the spec's line), keeping them if they are
-    /// few.
-    fn check(spec: &SweepSpec, model_text: String, model_name: String) -> Result<Variants> {
+    /// Compiles every variant (bad input names the spec's line) and checks a given step
+    /// against every motion (`scales`, per block), keeping the variants if they are few.
+    fn check(
+        spec: &SweepSpec,
+        model_text: String,
+        model_name: String,
+        base_given: Option<Given>,
+        scales: &[Vec<ExcitationScales>],
+    ) -> Result<Variants> {
         let count = spec.variant_count();
         let mut v = Variants {
             kept: Vec::new(),
             model_text,
             model_name,
+            base_given,
             count,
-            min_dt: f64::INFINITY,
+            min_dt: vec![f64::INFINITY; scales.len()],
             coarse: (0, None),
+            skips: (0, None),
         };
         for i in 0..count {
             let sys = v.compile(spec, i)?;
-            let (dt, w) = (sys.analysis().dt, sys.fastest_omega());
-            v.min_dt = v.min_dt.min(dt);
-            if w * dt > 0.5 {
-                v.coarse.0 += 1;
-                v.coarse
-                    .1
-                    .get_or_insert((sys.analysis().kind, dt, w / std::f64::consts::TAU));
+            match v.given(spec, i) {
+                Some(g) => v.check_given(&sys, &g, scales)?,
+                None => v.note_auto(&sys, scales),
             }
             if count <= KEEP_VARIANTS {
                 v.kept.push(sys);
             }
         }
         Ok(v)
+    }
+
+    /// Refuses the given step `g` of `sys` if it is refused for one of the motions, notes
+    /// it for the warnings and the blocks' finest steps.
+    fn check_given(&mut self, sys: &System, g: &Given, scales: &[Vec<ExcitationScales>]) -> Result<()> {
+        let (dt, w) = (g.step.dt, sys.fastest_omega());
+        if w * dt > 0.5 {
+            self.coarse.0 += 1;
+            self.coarse
+                .1
+                .get_or_insert((sys.analysis().kind, dt, w / std::f64::consts::TAU));
+        }
+        for (b, block) in scales.iter().enumerate() {
+            for s in block {
+                timestep::check_given(sys, s, g)?;
+                if let Some(w) = timestep::skips_samples(s, g) {
+                    self.skips.0 += 1;
+                    self.skips.1.get_or_insert(w);
+                }
+            }
+            if !block.is_empty() {
+                self.min_dt[b] = self.min_dt[b].min(dt);
+            }
+        }
+        Ok(())
+    }
+
+    /// Notes the automatic steps of `sys` under every motion for the blocks' finest steps.
+    fn note_auto(&mut self, sys: &System, scales: &[Vec<ExcitationScales>]) {
+        for (b, block) in scales.iter().enumerate() {
+            for s in block {
+                self.min_dt[b] = self.min_dt[b].min(auto_dt(sys, s).dt);
+            }
+        }
+    }
+
+    /// Variant `i`'s given step: a `[vary] dt`, else the model file's, if either is given.
+    fn given(&self, spec: &SweepSpec, i: usize) -> Option<Given> {
+        let at = spec.vary.iter().position(|v| v.key == "dt" || v.key == "analysis.dt");
+        let Some(at) = at else {
+            return self.base_given.clone();
+        };
+        let (values, _) = spec.variant(i);
+        let vary = &spec.vary[at];
+        let location = format!("{}:{}", spec.source, vary.line);
+        Some(Given {
+            what: format!("{location}: [vary] {} = {}", vary.key, values[at]),
+            step: Step {
+                dt: values[at],
+                source: Source::File(location),
+            },
+        })
     }
 
     fn compile(&self, spec: &SweepSpec, i: usize) -> Result<System> {
@@ -212,10 +315,23 @@ impl Variants {
 /// The most grid steps one case may take: about half a minute of computing.
 const STEP_LIMIT: f64 = 1e8;
 
+/// The time scales of every motion of a block (`records`: its records as played).
+fn block_scales(motions: &Motions, records: &[Record]) -> Vec<ExcitationScales> {
+    match motions {
+        Motions::Records { .. } => records.iter().map(|r| ExcitationScales::sampled(r.dt())).collect(),
+        Motions::Pulse { period_s, .. } => period_s.iter().map(|&t| ExcitationScales::periodic(t)).collect(),
+        Motions::Harmonic { frequency_hz, .. } => frequency_hz
+            .iter()
+            .map(|&f| ExcitationScales::periodic(1.0 / f))
+            .collect(),
+        Motions::Synthetic { .. } => vec![ExcitationScales::sampled(SYNTHETIC_DT)],
+    }
+}
+
 /// Refuses a block whose longest case would take more than [`STEP_LIMIT`] steps at the
-/// finest dt of the variants (a typo such as `duration = 1e9`).
-fn check_length(spec: &SweepSpec, dt: f64, records: &[Vec<Record>]) -> Result<()> {
-    for (b, recs) in spec.motions.iter().zip(records) {
+/// finest step of its cases (`min_dt`, per block; a typo such as `duration = 1e9`).
+fn check_length(spec: &SweepSpec, min_dt: &[f64], records: &[Vec<Record>]) -> Result<()> {
+    for ((b, recs), &dt) in spec.motions.iter().zip(records).zip(min_dt) {
         let motion = match &b.motions {
             Motions::Records { .. } => recs.iter().map(|r| r.end_time()).fold(0.0, f64::max),
             Motions::Pulse { shapes, period_s, .. } => {
