@@ -248,3 +248,31 @@ fn scale_the_prototype_to_the_papers_model() {
     let o = rocking(&["scale", "--preset", "paper-prototype", "--length-scale", "-2"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+/// `rocking identify arx` on a rocking run's history.csv, as the README shows it: the rows
+/// that history.csv adds at each event's time (between grid rows, and again after the
+/// event) are dropped, and the rest is the uniform grid of the run's step.
+#[test]
+fn arx_reads_a_history_with_event_rows() {
+    let dir = out_dir("identify-history-events");
+    let run = dir.join("run");
+    let run_s = run.to_str().unwrap();
+    rocking_ok(&[
+        "simulate",
+        "--preset",
+        "paper-model",
+        "--pulse",
+        "sine,0.3,0.5",
+        "--duration",
+        "3",
+        "--out",
+        run_s,
+    ]);
+    let events = std::fs::read_to_string(run.join("events.csv")).unwrap();
+    assert!(events.lines().count() > 2, "the run must rock: {events}");
+    let columns = format!("{}:t_s,ground_accel_g,deck_accel_g", run.join("history.csv").display());
+    let o = rocking_ok(&["identify", "arx", "--columns", &columns, "--order", "2,3", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let dt = json(&run.join("summary.json"))["dt_s"].as_f64().unwrap();
+    assert!(rel(v["dt_s"].as_f64().unwrap(), dt) < 1e-9, "{v}");
+}

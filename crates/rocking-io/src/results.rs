@@ -331,12 +331,19 @@ pub struct Found {
     pub studies: Vec<PathBuf>,
     /// `restitution*.csv` files, sorted.
     pub restitution: Vec<PathBuf>,
+    /// The tables of `rocking spectrum` and `rocking fragility` (`rocking-spectrum.csv`,
+    /// `overturning-spectrum.csv`, `fragility.csv`), sorted.
+    pub curves: Vec<PathBuf>,
 }
 
 impl Found {
     /// Whether nothing was found.
     pub fn is_empty(&self) -> bool {
-        self.runs.is_empty() && self.compares.is_empty() && self.studies.is_empty() && self.restitution.is_empty()
+        self.runs.is_empty()
+            && self.compares.is_empty()
+            && self.studies.is_empty()
+            && self.restitution.is_empty()
+            && self.curves.is_empty()
     }
 }
 
@@ -360,6 +367,7 @@ pub fn find_runs(dir: &Path) -> Result<Found, ResultsError> {
         &mut found.compares,
         &mut found.studies,
         &mut found.restitution,
+        &mut found.curves,
     ] {
         v.sort();
     }
@@ -385,6 +393,7 @@ fn walk(dir: &Path, found: &mut Found, depth: usize) -> Result<(), ResultsError>
             Some("table.json") => found.compares.push(dir.to_path_buf()),
             Some("study.json") => found.studies.push(dir.to_path_buf()),
             Some(n) if n.starts_with("restitution") && n.ends_with(".csv") => found.restitution.push(path),
+            Some("rocking-spectrum.csv" | "overturning-spectrum.csv" | "fragility.csv") => found.curves.push(path),
             _ => {}
         }
     }

@@ -157,8 +157,12 @@ pub fn run(a: &FragilityArgs) -> Result<()> {
     std::fs::create_dir_all(&out).map_err(|e| anyhow::anyhow!("cannot create {}: {e}", out.display()))?;
     write_atomically(&out.join("fragility.csv"), |w| w.write_all(table.as_bytes()))?;
     write_atomically(&out.join("fragility-fit.csv"), |w| w.write_all(fits.as_bytes()))?;
-    println!("wrote {}/{{fragility.csv, fragility-fit.csv}}", out.display());
-    Ok(())
+    println!(
+        "wrote {}, {}",
+        out.join("fragility.csv").display(),
+        out.join("fragility-fit.csv").display()
+    );
+    crate::commands::plot::plot_after_run(&out)
 }
 
 fn write_levels(table: &mut String, limit: Limit, lv: &[Level], f: Option<&Fragility>) -> Result<()> {

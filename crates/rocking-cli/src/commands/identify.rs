@@ -51,6 +51,7 @@ fn arx(a: &ArxArgs) -> Result<()> {
         write_windows(out, &est)?;
         s.notes
             .push(format!("{} windows of {w} s written to {}", est.len(), out.display()));
+        s.notes.push(draw_windows(out)?);
     }
     if a.json {
         emit(&(serde_json::to_string_pretty(&arx_json(&fit, selection.as_ref(), &s))? + "\n"))
@@ -77,6 +78,26 @@ fn write_windows(out: &Path, est: &[WindowEstimate]) -> Result<()> {
         }
         Ok(())
     })
+}
+
+/// Draws the windows' modes against time beside their CSV `out` (`FILE.svg`); what was
+/// drawn, or why nothing was (no window gave a mode).
+fn draw_windows(out: &Path) -> Result<String> {
+    let w = rocking_io::plot::modes::read(out).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let svg_path = out.with_extension("svg");
+    let name = svg_path
+        .file_name()
+        .map_or(String::new(), |n| n.to_string_lossy().into_owned());
+    match rocking_io::plot::modes::figure(&name, &w) {
+        Ok((_, svg)) => {
+            write_atomically(&svg_path, |f| f.write_all(svg.as_bytes()))?;
+            Ok(format!(
+                "their frequencies and damping ratios drawn in {}",
+                svg_path.display()
+            ))
+        }
+        Err(e) => Ok(format!("no figure of the windows: {e}")),
+    }
 }
 
 fn parse_order(s: &str, nk: usize) -> Result<ArxOrder> {
@@ -183,14 +204,52 @@ fn from_columns(spec: &str) -> Result<Signals> {
     }
     let f = File::open(file).map_err(|e| bad(format!("{file}: cannot open: {e}")))?;
     let cols = read_columns(BufReader::new(f), file, &names).map_err(|e| bad(e.to_string()))?;
+    let (cols, dropped) = on_grid(cols);
     let dt = uniform_dt(&cols[0], file, names[0])?;
+    let mut notes = Vec::new();
+    if dropped > 0 {
+        notes.push(format!(
+            "{dropped} rows off the {dt} s sample grid dropped (the event rows of history.csv)"
+        ));
+    }
     Ok(Signals {
         u: cols[1].clone(),
         y: cols[2].clone(),
         dt,
         source: file.to_string(),
-        notes: Vec::new(),
+        notes,
     })
+}
+
+/// The rows of `cols` (time first) whose time lies on the grid t0 + k·Δ of the median
+/// step Δ, once each: a history.csv adds a row at each event's time between two grid
+/// rows, and repeats it for the state after the event. How many rows were dropped.
+fn on_grid(cols: Vec<Vec<f64>>) -> (Vec<Vec<f64>>, usize) {
+    let t = &cols[0];
+    let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+    if steps.is_empty() {
+        return (cols, 0);
+    }
+    steps.sort_by(f64::total_cmp);
+    let (dt, t0) = (steps[steps.len() / 2], t[0]);
+    let mut last = None;
+    let keep: Vec<bool> = t
+        .iter()
+        .map(|&ti| {
+            let k = ((ti - t0) / dt).round();
+            let on = dt > 0.0 && ((ti - t0) / dt - k).abs() < 1e-6 && last != Some(k);
+            if on {
+                last = Some(k);
+            }
+            on
+        })
+        .collect();
+    let dropped = keep.iter().filter(|k| !**k).count();
+    let cols = cols
+        .into_iter()
+        .map(|c| c.into_iter().zip(&keep).filter(|(_, k)| **k).map(|(x, _)| x).collect())
+        .collect();
+    (cols, dropped)
 }
 
 /// The time step of a uniform time column (within 1e-6 relative).

@@ -50,7 +50,11 @@ pub fn failures(drawn: &Drawn) -> Result<()> {
 /// `--plot` of simulate and compare: draws the figures of the folder just written.
 pub fn plot_after_run(dir: &Path) -> Result<()> {
     let drawn = draw_and_write(dir)?;
-    println!("drew {} figure(s) into {}/figures/", drawn.figures.len(), dir.display());
+    println!(
+        "drew {} figure(s) into {}",
+        drawn.figures.len(),
+        dir.join("figures").display()
+    );
     failures(&drawn)
 }
 

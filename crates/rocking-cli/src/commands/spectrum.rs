@@ -257,5 +257,5 @@ fn write_out(out: Option<&Path>, files: &[(&str, String)]) -> Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    Ok(())
+    crate::commands::plot::plot_after_run(dir)
 }

@@ -6,10 +6,14 @@
 //! module. A figure that cannot be drawn is reported as a [`Failure`] and the others are
 //! still drawn. The caller writes the SVG texts and [`index_json`] into `DIR/figures/`.
 
+pub mod csv_table;
+pub mod fragility;
 pub mod history;
+pub mod modes;
 pub mod panels;
 pub mod quantity;
 pub mod restitution;
+pub mod spectrum;
 pub mod study;
 pub mod style;
 pub mod table;
@@ -131,6 +135,9 @@ pub fn plot_folder(dir: &Path) -> Result<Drawn, ResultsError> {
         }
     }
     restitution_figures(dir, &found.restitution, &mut d);
+    for c in &found.curves {
+        curve_figure(dir, c, &mut d);
+    }
     for s in &found.studies {
         let file = prefix(dir, s) + "study.svg";
         match study::read(s) {
@@ -212,6 +219,36 @@ fn restitution_figures(root: &Path, files: &[PathBuf], d: &mut Drawn) {
         match tables {
             Ok(t) => d.add(file.clone(), restitution::figure(&file, &t)),
             Err(e) => d.input_failure(file, &e),
+        }
+    }
+}
+
+/// The figure of a table of `rocking spectrum` or `rocking fragility` (`table`, by name).
+fn curve_figure(root: &Path, table: &Path, d: &mut Drawn) {
+    let folder = table.parent().unwrap_or(root);
+    let p = prefix(root, folder);
+    let name = table.file_name().map(|n| n.to_string_lossy().into_owned());
+    match name.as_deref() {
+        Some("rocking-spectrum.csv") => {
+            let file = p + "rocking-spectrum.svg";
+            match spectrum::read_rocking(table) {
+                Ok(s) => d.add(file.clone(), spectrum::rocking_figure(&file, &s)),
+                Err(e) => d.input_failure(file, &e),
+            }
+        }
+        Some("overturning-spectrum.csv") => {
+            let file = p + "overturning-spectrum.svg";
+            match spectrum::read_overturning(folder) {
+                Ok(s) => d.add(file.clone(), spectrum::overturning_figure(&file, &s)),
+                Err(e) => d.input_failure(file, &e),
+            }
+        }
+        _ => {
+            let file = p + "fragility.svg";
+            match fragility::read(folder) {
+                Ok(c) => d.add(file.clone(), fragility::figure(&file, &c)),
+                Err(e) => d.input_failure(file, &e),
+            }
         }
     }
 }
