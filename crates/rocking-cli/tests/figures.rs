@@ -239,3 +239,37 @@ fn demo_draws_the_papers_figures_and_a_report() {
     // Both piers of the comparison are animated.
     assert!(html.contains("rocking pier, PGA 0.34 g") && html.contains("conventional, PGA 0.34 g"));
 }
+
+/// The column-force rows of the report and of the Table II figure are the changes from the
+/// static force N0 (`p_over_p_cr` = (N_max − N0)/P_cr, `tension_over_p_cr` =
+/// (N0 − N_min)/P_cr in summary.json), labelled so, as the console table labels them: the
+/// report's (N0−N_min)/P_cr row carries table.json's tension of each pier.
+#[test]
+fn force_rows_are_changes_from_the_static_force() {
+    let dir = compare_folder("report-force-rows");
+    let d = dir.to_str().unwrap();
+    rocking_ok(&["report", d]);
+    let html = fs::read_to_string(dir.join("index.html")).unwrap();
+    let svg = fs::read_to_string(dir.join("figures/table.svg")).unwrap();
+    assert!(svg.contains("(N_max−N0)/P_cr") && !svg.contains(">P/P_cr"));
+    assert!(!html.contains(">P/P_cr<") && !html.contains(">Tension<"));
+    let row = html
+        .split("<tr><td>(N0−N_min)/P_cr</td>")
+        .nth(1)
+        .expect("a (N0−N_min)/P_cr row")
+        .split("</tr>")
+        .next()
+        .unwrap()
+        .to_string();
+    assert!(html.contains("<tr><td>(N_max−N0)/P_cr</td>"));
+    let table = json(&dir.join("table.json"));
+    for level in table.as_array().unwrap() {
+        for pier in ["conventional", "rocking"] {
+            let t = level[pier]["tension_over_p_cr"].as_f64().unwrap();
+            // As the report writes a number: 4 significant digits.
+            let digits = (3 - t.abs().log10().floor() as i32).max(0) as usize;
+            let shown = format!("<td>{t:.digits$}</td>");
+            assert!(row.contains(&shown), "{shown} not in {row}");
+        }
+    }
+}

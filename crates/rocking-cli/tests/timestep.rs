@@ -257,7 +257,7 @@ fn check_convergence_prints_both_runs_and_warns_above_one_percent() {
     ]);
     assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
     let out = String::from_utf8_lossy(&o.stdout).into_owned();
-    assert!(row(&out, "Tension").2 < 1.0, "{out}");
+    assert!(row(&out, "(N0−N_min)/P_cr").2 < 1.0, "{out}");
 }
 
 #[test]

@@ -14,7 +14,7 @@ const PANELS: [(&str, &str, &str); 4] = [
     ("deck_accel_g", "deck_accel", "deck accel. [g]"),
     ("v_over_v_cr", "v_over_v_cr", "v_p/v_cr [-]"),
     ("om_over_om_cr", "om_over_om_cr", "OM/OM_cr [-]"),
-    ("p_over_p_cr", "p_over_p_cr", "P/P_cr [-]"),
+    ("p_over_p_cr", "p_over_p_cr", "(N_max−N0)/P_cr [-]"),
 ];
 
 /// One level of the table: PGA \[g\], then (conventional, rocking, reduction %) per panel.

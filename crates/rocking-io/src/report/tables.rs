@@ -51,7 +51,7 @@ type Field = fn(&Value) -> &Value;
 
 /// One row per run: kind, outcome, events, peaks.
 pub fn summaries(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
-    let cols: [(&str, Field); 11] = [
+    let cols: [(&str, Field); 12] = [
         ("kind", |s| &s["kind"]),
         ("outcome", |s| &s["outcome"]),
         ("t end [s]", |s| &s["simulated_time_s"]),
@@ -62,7 +62,9 @@ pub fn summaries(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
         ("θ/θcr", |s| &s["peaks"]["theta_over_theta_cr"]),
         ("OM/OM_cr", |s| &s["peaks"]["om_over_om_cr"]),
         ("v_p/v_cr", |s| &s["peaks"]["v_over_v_cr"]),
-        ("P/P_cr", |s| &s["peaks"]["p_over_p_cr"]),
+        // The column forces as changes from the static force N0, as the console shows them.
+        ("(N_max−N0)/P_cr", |s| &s["peaks"]["p_over_p_cr"]),
+        ("(N0−N_min)/P_cr", |s| &s["peaks"]["tension_over_p_cr"]),
     ];
     let mut h = String::from("<table><tr><th>run</th>");
     for (name, _) in &cols {
@@ -81,12 +83,15 @@ pub fn summaries(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
 
 /// A comparison's `table.json` in the layout of the paper's Table II.
 pub fn comparison(table: &Value) -> String {
-    let rows: [(&str, &str, Option<&str>); 5] = [
-        ("deck acceleration (g)", "deck_accel_g", Some("deck_accel")),
-        ("v_p/v_cr", "v_over_v_cr", Some("v_over_v_cr")),
-        ("OM/OM_cr", "om_over_om_cr", Some("om_over_om_cr")),
-        ("θ/θcr", "theta_over_theta_cr", None),
-        ("P/P_cr", "p_over_p_cr", Some("p_over_p_cr")),
+    // (label, key, whether the conventional pier has it, key of its reduction); the column
+    // forces as changes from the static force N0, as the console table shows them.
+    let rows: [(&str, &str, bool, Option<&str>); 6] = [
+        ("deck acceleration (g)", "deck_accel_g", true, Some("deck_accel")),
+        ("v_p/v_cr", "v_over_v_cr", true, Some("v_over_v_cr")),
+        ("OM/OM_cr", "om_over_om_cr", true, Some("om_over_om_cr")),
+        ("θ/θcr", "theta_over_theta_cr", false, None),
+        ("(N_max−N0)/P_cr", "p_over_p_cr", true, Some("p_over_p_cr")),
+        ("(N0−N_min)/P_cr", "tension_over_p_cr", true, None),
     ];
     let levels = table.as_array().cloned().unwrap_or_default();
     let mut h = String::from("<table><tr><th></th>");
@@ -98,10 +103,10 @@ pub fn comparison(table: &Value) -> String {
         h += "<th>Conv.</th><th>RPS</th><th>Red. %</th>";
     }
     h += "</tr>\n";
-    for (label, key, red) in rows {
+    for (label, key, has_conv, red) in rows {
         let _ = write!(h, "<tr><td>{}</td>", esc(label));
         for l in &levels {
-            let conv = if red.is_some() {
+            let conv = if has_conv {
                 cell(&l["conventional"][key])
             } else {
                 "—".into()

@@ -43,8 +43,8 @@ const COMPARED: [(&str, &str, Getter); 8] = [
     ("dθ/dt (rad/s)", "theta_dot_rad_s", |p| Some(p.theta_dot_rad_s)),
     ("v_p/v_cr", "v_over_v_cr", |p| p.v_over_v_cr),
     ("OM/OM_cr", "om_over_om_cr", |p| Some(p.om_over_om_cr)),
-    ("P/P_cr", "p_over_p_cr", |p| p.p_over_p_cr),
-    ("Tension", "tension_over_p_cr", |p| p.tension_over_p_cr),
+    ("(N_max−N0)/P_cr", "p_over_p_cr", |p| p.p_over_p_cr),
+    ("(N0−N_min)/P_cr", "tension_over_p_cr", |p| p.tension_over_p_cr),
 ];
 
 /// Every peak defined in both runs, at dt (`coarse`) and at dt/2 (`fine`), in a fixed order.
