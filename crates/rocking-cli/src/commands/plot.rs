@@ -61,9 +61,9 @@ pub fn plot_after_run(dir: &Path) -> Result<()> {
 pub fn run(a: &PlotArgs) -> Result<()> {
     let drawn = draw_and_write(&a.dir)?;
     println!(
-        "drew {} figure(s) into {}/figures/ (listed in index.json)",
+        "drew {} figure(s) into {} (listed in index.json)",
         drawn.figures.len(),
-        a.dir.display()
+        a.dir.join("figures").display()
     );
     failures(&drawn)
 }
