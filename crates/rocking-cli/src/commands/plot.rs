@@ -50,16 +50,20 @@ pub fn failures(drawn: &Drawn) -> Result<()> {
 /// `--plot` of simulate and compare: draws the figures of the folder just written.
 pub fn plot_after_run(dir: &Path) -> Result<()> {
     let drawn = draw_and_write(dir)?;
-    println!("drew {} figure(s) into {}/figures/", drawn.figures.len(), dir.display());
+    println!(
+        "drew {} figure(s) into {}",
+        drawn.figures.len(),
+        dir.join("figures").display()
+    );
     failures(&drawn)
 }
 
 pub fn run(a: &PlotArgs) -> Result<()> {
     let drawn = draw_and_write(&a.dir)?;
     println!(
-        "drew {} figure(s) into {}/figures/ (listed in index.json)",
+        "drew {} figure(s) into {} (listed in index.json)",
         drawn.figures.len(),
-        a.dir.display()
+        a.dir.join("figures").display()
     );
     failures(&drawn)
 }
