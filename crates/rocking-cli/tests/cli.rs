@@ -26,7 +26,7 @@ fn info_json_prints_every_derived_constant() {
     assert_eq!(v.as_object().unwrap().len(), want.len());
 }
 
-/// model-notes §4.(i) through the files the program writes.
+/// docs/model.md#cf-linear-rocking through the files the program writes.
 #[test]
 fn simulate_free_rocking_writes_the_closed_form_impacts() {
     let dir = out_dir("free");
@@ -85,7 +85,7 @@ fn simulate_free_rocking_writes_the_closed_form_impacts() {
 
 #[test]
 fn simulate_rigid_uplift_time() {
-    // model-notes §4.(iv): 0.2 g sin(4πt) lifts the right foot at t = 0.0421028575487967 s.
+    // docs/model.md#cf-uplift: 0.2 g sin(4πt) lifts the right foot at t = 0.0421028575487967 s.
     let dir = out_dir("uplift");
     rocking_ok(&[
         "simulate",
@@ -107,7 +107,7 @@ fn simulate_rigid_uplift_time() {
 
 #[test]
 fn simulate_fixed_base_harmonic() {
-    // model-notes §4.(iii), undamped: the fixed-base pier under 0.05 g at 3 Hz from rest,
+    // docs/model.md#cf-fixed-base, undamped: the fixed-base pier under 0.05 g at 3 Hz from rest,
     // against the exact solution at every row (RKN4 at ω·dt = 1.7e-3: error ~1e-13 m).
     let dir = out_dir("fixed");
     rocking_ok(&[
@@ -140,7 +140,7 @@ fn simulate_fixed_base_harmonic() {
         worst = worst.max((u - exact).abs());
     }
     assert!(worst < 1e-9 * 1e-3, "worst {worst:e}");
-    // Undamped fixed base: v_p/v_cr ≡ OM/OM_cr (model-notes §2.7).
+    // Undamped fixed base: v_p/v_cr ≡ OM/OM_cr (docs/model.md#normalisation).
     let s = json(&dir.join("summary.json"));
     let (v, om) = (
         s["peaks"]["v_over_v_cr"].as_f64().unwrap(),
@@ -151,7 +151,7 @@ fn simulate_fixed_base_harmonic() {
 
 #[test]
 fn restitution_table_matches_the_notes() {
-    // model-notes §1: h/b = 6.25 and W/P = 1.789e4/171.2 give 0.949469 (momentum) and
+    // docs/model.md#restitution: h/b = 6.25 and W/P = 1.789e4/171.2 give 0.949469 (momentum) and
     // 0.949944 (printed Eq. 9); h/b = 10, W/P = 6.7e6/6.56e6 gives 0.964968 and 0.976563.
     let path = out_dir("gamma").with_extension("csv");
     for (formula, a, b) in [("momentum", 0.949469, 0.964968), ("paper", 0.949944, 0.976563)] {
@@ -202,7 +202,7 @@ fn overturning_is_an_outcome() {
     let last = hist.last().unwrap();
     assert_eq!(last[2], "overturned");
     assert!(rel(last[0].parse().unwrap(), t) < 1e-15);
-    // α = atan(b/y_c), y_c = (W+P)h/(W+2P) (model-notes §1).
+    // α = atan(b/y_c), y_c = (W+P)h/(W+2P) (docs/model.md#overturning).
     let yc = (1.789e4 + 171.2) * 2.0 / (1.789e4 + 2.0 * 171.2);
     let alpha = (0.2_f64 / yc).atan();
     let theta: f64 = last[3].parse().unwrap();
@@ -217,7 +217,7 @@ fn preset_prints_a_model_file_that_reads_back() {
     std::fs::write(&path, &o.stdout).unwrap();
     let o = rocking_ok(&["info", path.to_str().unwrap(), "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    // model-notes §3: prototype f1 = 0.6110 Hz; γ = 0.964968 / 0.976563 (§1).
+    // docs/model.md#values: prototype f1 = 0.6110 Hz; γ = 0.964968 / 0.976563 (docs/model.md#restitution).
     assert!(rel(v["f1_hz"].as_f64().unwrap(), 0.6110) < 1e-4);
     assert!((v["restitution_momentum"].as_f64().unwrap() - 0.964968).abs() < 5e-7);
     assert!((v["restitution_paper"].as_f64().unwrap() - 0.976563).abs() < 5e-7);
@@ -276,7 +276,7 @@ fn bad_input_exits_with_2_and_says_why() {
         ),
         (
             vec!["simulate", "--preset", "paper-model", "--free", "1.5", "--overturn-angle", "alpha"],
-            // θcr = atan(0.1) = 0.0996687, α = atan(b/y_c) = 0.100607 (model-notes §3).
+            // θcr = atan(0.1) = 0.0996687, α = atan(b/y_c) = 0.100607 (docs/model.md#values).
             "error: --free 1.5: θ0 = 0.149503 rad is not inside the overturning angle 0.100607 rad (alpha); expected 0 < |RATIO| < 1.0094".into(),
         ),
         (

@@ -212,7 +212,7 @@ fn restitution_from_simulated_free_rocking() {
     assert!((mean - gamma).abs() < 1e-4, "{mean} {gamma}");
 }
 
-/// Table I (model-notes §3): force 1/375, stiffness 0.133, area 4e-4, time 1/√50.
+/// Table I (docs/model.md#values): force 1/375, stiffness 0.133, area 4e-4, time 1/√50.
 #[test]
 fn scale_the_prototype_to_the_papers_model() {
     let dir = out_dir("scale");

@@ -159,7 +159,7 @@ fn rows_carry_the_summary() {
             // A rigid frame has no column forces: empty, as in summary.json's null.
             assert!(r[col("v_over_v_cr")].is_empty());
         }
-        // b = 0.2 m: a_up = 0.101 g (model-notes §3); 0.1 g never lifts it.
+        // b = 0.2 m: a_up = 0.101 g (docs/model.md#values); 0.1 g never lifts it.
         if kind == "rigid" && &r[col("half_width")] == "0.2" && &r[col("amplitude_g")] == "0.1" {
             assert_eq!(&r[col("uplifts")], "0", "{r:?}");
         }

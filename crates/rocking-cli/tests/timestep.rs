@@ -6,7 +6,7 @@ mod common;
 
 use common::*;
 
-/// f2 = 55.3263 Hz of `paper-model` (model-notes §3): the automatic step is the largest
+/// f2 = 55.3263 Hz of `paper-model` (docs/model.md#values): the automatic step is the largest
 /// 0.01 s / 2^k with ω2·dt ≤ 0.15, i.e. below 0.15/(2π·55.3263) = 4.31e-4 s: 3.125e-4 s.
 const PAPER_MODEL_AUTO_DT: f64 = 3.125e-4;
 

@@ -395,7 +395,7 @@ fn c(key: &'static str, value: f64, unit: &'static str, description: &'static st
     }
 }
 
-/// The derived constants of `structure` (model-notes §2), in a fixed order.
+/// The derived constants of `structure` (docs/model.md#constants), in a fixed order.
 ///
 /// A-frame: `gravity_m_s2`, `r_m`, `theta_cr_rad`, `y_c_m`, `r_cm_m`, `alpha_rad`,
 /// `total_mass_kg`, `sticking_mass_kg`, `i_o_kg_m2`, `restitution_momentum`,

@@ -23,7 +23,7 @@ deck_weight = 1.789e4       # W [N], lumped at the apex
 column_weight = 171.2       # P [N], one column
 column_stiffness = 1.12e8   # k = EA/R [N/m] of one column, as Table I lists it
 # Not in the paper: inferred from the conventional columns of Table II
-# (P_cr = 3.0-3.4e5 N, about 35 N0; model-notes §2.7).
+# (P_cr = 3.0-3.4e5 N, about 35 N0; docs/model.md#normalisation).
 column_capacity = 3.36e5    # P_cr [N], one column
 
 [analysis]
@@ -47,7 +47,7 @@ deck_weight = 1.789e4       # W [N], lumped at the apex
 column_weight = 171.2       # P [N], one column
 column_stiffness = 1.12e8   # k = EA/R [N/m] of one column, as Table I lists it
 # Not in the paper: inferred from the conventional columns of Table II
-# (P_cr = 3.0-3.4e5 N, about 35 N0; model-notes §2.7).
+# (P_cr = 3.0-3.4e5 N, about 35 N0; docs/model.md#normalisation).
 column_capacity = 3.36e5    # P_cr [N], one column
 
 [analysis]

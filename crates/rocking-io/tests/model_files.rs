@@ -371,11 +371,11 @@ fn reads_a_frame_given_by_modulus_and_area_with_every_analysis_key() {
     assert_eq!(f.column_weight, 171.2);
     assert_eq!(f.column_capacity, None);
     assert_eq!(f.gravity, 9.80665);
-    // k = EA/R with R = √(h² + b²) (model-notes §0), to round-off.
+    // k = EA/R with R = √(h² + b²) (docs/model.md#conventions), to round-off.
     let k = f.column_stiffness.unwrap();
     let expected = 203e9 * 0.00111 / (2.0f64 * 2.0 + 0.2 * 0.2).sqrt();
     assert!((k - expected).abs() / expected < 1e-15);
-    // model-notes §3: EA/R reproduces Table I as 1.121e8 N/m (4 digits).
+    // docs/model.md#similitude: EA/R reproduces Table I as 1.121e8 N/m (4 digits).
     assert!((k - 1.121e8).abs() < 0.0005e8);
     assert_eq!(
         m.analysis,
@@ -468,7 +468,7 @@ fn every_preset_round_trips_through_its_toml() {
     assert_eq!(preset_toml("paper-tower"), None);
 }
 
-/// The presets hold Table I as the brief lists it (model-notes §3, §4), with the analysis
+/// The presets hold Table I as the brief lists it (docs/model.md#values, docs/model.md#closed-forms), with the analysis
 /// defaults.
 #[test]
 fn presets_hold_table_i() {

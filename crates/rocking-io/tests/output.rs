@@ -1,5 +1,5 @@
 //! Output writers: CSV histories that read back bit for bit, the summary JSON, and the
-//! derived constants checked against model-notes.
+//! derived constants checked against docs/model.md#values.
 
 use std::io::{self, Write};
 
@@ -26,51 +26,51 @@ use rocking::analysis::convergence::relative_change as rel;
 #[test]
 fn table_i_constants_of_the_scaled_model() {
     let k = |key| constant("paper-model", key);
-    // model-notes §3: f1 = 5.533 Hz (Eq. 2), f2 = 55.3 Hz, fv = 39.2 Hz, to the digits quoted.
+    // docs/model.md#values: f1 = 5.533 Hz (Eq. 2), f2 = 55.3 Hz, fv = 39.2 Hz, to the digits quoted.
     assert!((k("f1_hz") - 5.533).abs() < 5e-4);
     assert!((k("f2_hz") - 55.3).abs() < 0.05);
     assert!((k("fv_hz") - 39.2).abs() < 0.05);
-    // model-notes §4.(iii): ω1 = 34.7625571372228 rad/s.
+    // docs/model.md#cf-fixed-base: ω1 = 34.7625571372228 rad/s.
     assert!(rel(k("f1_hz") * 2.0 * std::f64::consts::PI, 34.7625571372228) < 1e-13);
-    // model-notes §3: u_c = 8.18e-5 m, N0 = 9162 N, I_o = 7416 kg·m², a_up = 0.1009 g.
+    // docs/model.md#values: u_c = 8.18e-5 m, N0 = 9162 N, I_o = 7416 kg·m², a_up = 0.1009 g.
     assert!((k("u_c_m") - 8.18e-5).abs() < 0.005e-5);
     assert!((k("n0_n") - 9162.0).abs() < 0.5);
     assert!((k("i_o_kg_m2") - 7416.0).abs() < 0.5);
     assert!((k("a_up_g") - 0.1009).abs() < 5e-5);
-    // model-notes §4.(iv): a_up = 0.990298784133945 m/s² = 0.100947888290922 g.
+    // docs/model.md#cf-uplift: a_up = 0.990298784133945 m/s² = 0.100947888290922 g.
     assert!(rel(k("a_up_m_s2"), 0.990298784133945) < 1e-13);
     assert!(rel(k("a_up_g"), 0.100947888290922) < 1e-13);
-    // model-notes §4.(iv): the mapped uplift state has v⁺ = −(u_c + u_s) = −1.628331097512112e-4 m.
+    // docs/model.md#cf-uplift: the mapped uplift state has v⁺ = −(u_c + u_s) = −1.628331097512112e-4 m.
     assert!(rel(k("u_c_m") + k("u_s_m"), 1.628331097512112e-4) < 1e-12);
-    // model-notes §4.(i): γ = 0.979950734196246 (MODEL); §1 table: printed Eq. 9 = 0.980139.
+    // docs/model.md#cf-linear-rocking: γ = 0.979950734196246 (MODEL); docs/model.md#restitution: printed Eq. 9 = 0.980139.
     assert!((k("restitution_momentum") - 0.979950734196246).abs() < 1e-14);
     assert!((k("restitution_paper") - 0.980139).abs() < 5e-7);
-    // model-notes §1: α = 0.10061 rad against θcr = 0.09967 rad.
+    // docs/model.md#overturning: α = 0.10061 rad against θcr = 0.09967 rad.
     assert!((k("alpha_rad") - 0.10061).abs() < 5e-6);
     assert!((k("theta_cr_rad") - 0.09967).abs() < 5e-6);
     // Table I as listed, and g.
     assert_eq!(k("column_stiffness_n_m"), 1.12e8);
     assert_eq!(k("column_capacity_n"), 3.36e5);
     assert_eq!(k("gravity_m_s2"), 9.81);
-    // R = √(2² + 0.2²) = √4.04 m (model-notes §0).
+    // R = √(2² + 0.2²) = √4.04 m (docs/model.md#conventions).
     assert!(rel(k("r_m"), 4.04f64.sqrt()) < 1e-15);
-    // v_land = Pc/(2k) with c = h/R (model-notes §2).
+    // v_land = Pc/(2k) with c = h/R (docs/model.md#constants).
     assert!(rel(k("v_land_m"), 171.2 * (2.0 / 4.04f64.sqrt()) / (2.0 * 1.12e8)) < 1e-14);
 }
 
 #[test]
 fn constants_of_the_wide_model() {
     let k = |key| constant("paper-model-wide", key);
-    // model-notes §1 table: γ = 0.949469 (momentum) and 0.949944 (printed Eq. 9).
+    // docs/model.md#restitution: γ = 0.949469 (momentum) and 0.949944 (printed Eq. 9).
     assert!((k("restitution_momentum") - 0.949469).abs() < 5e-7);
     assert!((k("restitution_paper") - 0.949944).abs() < 5e-7);
-    // model-notes §4.(i): γ = 0.949469050859521, a = (W+2P)b/I_o = 0.774544704793904 rad/s².
+    // docs/model.md#cf-linear-rocking: γ = 0.949469050859521, a = (W+2P)b/I_o = 0.774544704793904 rad/s².
     assert!((k("restitution_momentum") - 0.949469050859521).abs() < 1e-14);
     assert!(rel(k("om_cr_n_m") / k("i_o_kg_m2"), 0.774544704793904) < 1e-13);
-    // model-notes §3: a_up = 0.1615 g; §4.(v): α = 0.160133676197176 rad.
+    // docs/model.md#values: a_up = 0.1615 g; docs/model.md#cf-nonlinear-rocking: α = 0.160133676197176 rad.
     assert!((k("a_up_g") - 0.1615).abs() < 5e-5);
     assert!((k("alpha_rad") - 0.160133676197176).abs() < 1e-14);
-    // model-notes §4.(v): from θ0 = 0.32θcr the first impact comes at |θ̇⁻| =
+    // docs/model.md#cf-nonlinear-rocking: from θ0 = 0.32θcr the first impact comes at |θ̇⁻| =
     // 0.25740064396475 rad/s, and θ̇² = 2p²(cos(α−θ0) − cos α) with p² = MgR_cm/I_o.
     let (alpha, theta0) = (0.160133676197176_f64, 0.0507696838996485_f64);
     let p = 0.25740064396475 / (2.0 * ((alpha - theta0).cos() - alpha.cos())).sqrt();
@@ -80,14 +80,14 @@ fn constants_of_the_wide_model() {
 #[test]
 fn constants_of_the_prototype() {
     let k = |key| constant("paper-prototype", key);
-    // model-notes §3: f1 = 0.6110 Hz; vertical 6.11 Hz; axial rocking 3.68 Hz.
+    // docs/model.md#values: f1 = 0.6110 Hz; vertical 6.11 Hz; axial rocking 3.68 Hz.
     assert!((k("f1_hz") - 0.6110).abs() < 5e-5);
     assert!((k("f2_hz") - 6.11).abs() < 5e-3);
     assert!((k("fv_hz") - 3.68).abs() < 5e-3);
-    // model-notes §1 table: γ = 0.964968 (momentum), 0.976563 (printed Eq. 9).
+    // docs/model.md#restitution: γ = 0.964968 (momentum), 0.976563 (printed Eq. 9).
     assert!((k("restitution_momentum") - 0.964968).abs() < 5e-7);
     assert!((k("restitution_paper") - 0.976563).abs() < 5e-7);
-    // model-notes §1: α = 0.1484 rad, θcr = 0.0997 rad.
+    // docs/model.md#overturning: α = 0.1484 rad, θcr = 0.0997 rad.
     assert!((k("alpha_rad") - 0.1484).abs() < 5e-5);
     assert!((k("theta_cr_rad") - 0.0997).abs() < 5e-5);
     // No capacity is given for the prototype.
@@ -100,7 +100,7 @@ fn constants_of_a_block() {
     let block = Structure::Block(Block::new(1000.0, 0.2, 1.0).unwrap());
     let list = constants(&block);
     let k = |key: &str| list.iter().find(|c| c.key == key).unwrap().value;
-    // model-notes §4.(ii): α = 0.197395559849881, p = 2.68600489973417, γ = 0.942307692307692.
+    // docs/model.md#cf-housner-block: α = 0.197395559849881, p = 2.68600489973417, γ = 0.942307692307692.
     assert!((k("alpha_rad") - 0.197395559849881).abs() < 1e-14);
     assert_eq!(k("theta_cr_rad"), k("alpha_rad"));
     assert!(rel(k("p_rad_s"), 2.68600489973417) < 1e-13);
@@ -197,7 +197,7 @@ fn constants_table_is_aligned() {
         assert!(line.contains(&six_digits(c.value)), "{line}");
         assert!(line.ends_with(c.unit), "{line}");
     }
-    // model-notes §4.(iii): ω1 = 34.7625571372228 rad/s, so f1 = ω1/2π = 5.53263 Hz (6 digits).
+    // docs/model.md#cf-fixed-base: ω1 = 34.7625571372228 rad/s, so f1 = ω1/2π = 5.53263 Hz (6 digits).
     let f1 = lines.iter().find(|l| l.contains("f1_hz")).unwrap();
     assert!(f1.contains(" 5.53263 "), "{f1}");
 }
@@ -279,7 +279,7 @@ fn check_history(text: &str, samples: &[Sample], g: f64) {
     }
 }
 
-/// The rigid wide model, linear law, free rocking from 0.32 θcr (model-notes §4.(i)).
+/// The rigid wide model, linear law, free rocking from 0.32 θcr (docs/model.md#cf-linear-rocking).
 fn free_rocking_system() -> (System, f64) {
     let m = preset("paper-model-wide").unwrap();
     let analysis = Analysis {
@@ -295,7 +295,7 @@ fn free_rocking_system() -> (System, f64) {
 #[test]
 fn free_rocking_history_and_events_read_back_exactly() {
     let (sys, theta0) = free_rocking_system();
-    // model-notes §4.(i): θ0 = 0.32θcr = 0.0507696838996485 rad.
+    // docs/model.md#cf-linear-rocking: θ0 = 0.32θcr = 0.0507696838996485 rad.
     assert!(rel(theta0, 0.0507696838996485) < 1e-14);
     let (memory, _, history, events) = run(&sys, &Quiet, Initial::Free { theta0 }, 1.5);
     check_history(&history, &memory.samples, 9.81);
@@ -323,7 +323,7 @@ fn free_rocking_history_and_events_read_back_exactly() {
         assert!(same(row[3], Some(e.theta_dot_after)));
         assert_eq!(row[4], e.outcome.name());
     }
-    // model-notes §4.(i), MODEL_B032: impacts at t1 = 0.362071201297421 s and
+    // docs/model.md#cf-linear-rocking, MODEL_B032: impacts at t1 = 0.362071201297421 s and
     // t2 = 1.04962200097628 s with θ̇⁻ = −0.280440331723285 and +0.266269415584036 rad/s;
     // after the first the frame rocks about O' (θ < 0), after the second about O.
     let impacts: Vec<&Vec<&str>> = rows.iter().filter(|r| r[1] == "impact").collect();
@@ -338,7 +338,7 @@ fn free_rocking_history_and_events_read_back_exactly() {
 
 #[test]
 fn forced_rigid_history_has_the_ground_in_g_and_the_uplift_event() {
-    // model-notes §4.(iv): rigid MODEL, ẍg = 0.2 g sin(4πt) from rest: first uplift at
+    // docs/model.md#cf-uplift: rigid MODEL, ẍg = 0.2 g sin(4πt) from rest: first uplift at
     // t = 0.0421028575487967 s, about O' (σ = −1).
     let m = preset("paper-model").unwrap();
     let analysis = Analysis {
@@ -439,11 +439,11 @@ fn summary_json_of_free_rocking_to_rest() {
     let summary = simulate(&sys, &Quiet, Initial::Free { theta0 }, 60.0, &mut NoHistory).unwrap();
     let j = summary_json(&summary, &sys);
     assert_eq!(j["outcome"], "at_rest");
-    // model-notes §4.(i): t∞ = 13.968599702621 s; the 1e-9 rad/s rest threshold ends the
+    // docs/model.md#cf-linear-rocking: t∞ = 13.968599702621 s; the 1e-9 rad/s rest threshold ends the
     // geometric series about 5e-8 s early.
     assert!((j["rest_time_s"].as_f64().unwrap() - 13.968599702621).abs() < 1e-7);
     assert!(j["overturn_time_s"].is_null());
-    // model-notes §4.(i): γ = 0.949469050859521.
+    // docs/model.md#cf-linear-rocking: γ = 0.949469050859521.
     assert!((j["restitution"].as_f64().unwrap() - 0.949469050859521).abs() < 1e-14);
     // The largest rotation of free rocking is the release angle, 0.32 θcr.
     let peaks = &j["peaks"];

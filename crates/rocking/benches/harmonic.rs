@@ -24,7 +24,7 @@ fn harmonic(c: &mut Criterion) {
 }
 
 fn free_rocking(c: &mut Criterion) {
-    // model-notes §4.(i): rigid linear free rocking of MODEL_B032 to rest (376 impacts).
+    // docs/model.md#cf-linear-rocking: rigid linear free rocking of MODEL_B032 to rest (376 impacts).
     let frame = samples::paper_model_wide();
     let analysis = Analysis {
         kind: Kind::Rigid,

@@ -15,7 +15,7 @@
 //! let sys = System::new(&Structure::AFrame(frame.clone()), &analysis).unwrap();
 //! let theta0 = 0.32 * frame.theta_cr();
 //! let summary = simulate(&sys, &Quiet, Initial::Free { theta0 }, 60.0, &mut NoHistory).unwrap();
-//! // model-notes §4.(i): it comes to rest at t∞ = 13.968599702621 s.
+//! // docs/model.md#cf-linear-rocking: it comes to rest at t∞ = 13.968599702621 s.
 //! let Outcome::AtRest { t } = summary.outcome else { panic!() };
 //! // The 1e-9 rad/s rest threshold cuts the geometric series about 5e-8 s early.
 //! assert!((t - 13.968599702621).abs() < 1e-7);

@@ -1,4 +1,4 @@
-//! Canonical problems with known answers (model-notes §4), shared by tests, benchmarks,
+//! Canonical problems with known answers (docs/model.md#closed-forms), shared by tests, benchmarks,
 //! documentation and examples.
 
 use crate::model::{AFrame, Block};

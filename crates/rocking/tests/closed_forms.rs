@@ -1,4 +1,4 @@
-//! Every closed form of model-notes §4, to 1e-9 relative or better unless stated.
+//! Every closed form of docs/model.md#closed-forms, to 1e-9 relative or better unless stated.
 
 use rocking::prelude::*;
 use rocking::samples;
@@ -23,7 +23,7 @@ fn impacts(h: &History) -> Vec<&EventRecord> {
     h.events.iter().filter(|e| e.kind == EventKind::Impact).collect()
 }
 
-/// model-notes §4.(i): rigid A-frame, linear law (constant moment), MODEL_B032,
+/// docs/model.md#cf-linear-rocking: rigid A-frame, linear law (constant moment), MODEL_B032,
 /// θ0 = 0.32 θcr. RKN4 is exact for constant acceleration, so only round-off and the
 /// event location (1e-13 s) remain: 1e-11 relative.
 #[test]
@@ -72,7 +72,7 @@ fn rigid_linear_free_rocking_impacts() {
     }
 }
 
-/// model-notes §4.(i): the run comes to rest at the first impact whose θ̇⁺ is below the
+/// docs/model.md#cf-linear-rocking: the run comes to rest at the first impact whose θ̇⁺ is below the
 /// 1e-9 rad/s threshold, tₙ of the geometric series; the Zeno limit t∞ = t1(1+γ)/(1−γ)
 /// is reached to that threshold's share (≈ 5e-8 s, 4e-9 relative).
 #[test]
@@ -112,7 +112,7 @@ fn rigid_linear_free_rocking_duration() {
     }
 }
 
-/// model-notes §4.(ii): Housner block, first-order law, θ0 = α/2. Between impacts
+/// docs/model.md#cf-housner-block: Housner block, first-order law, θ0 = α/2. Between impacts
 /// θ = α − (α−θ0) cosh pt, which RKN4 integrates with error O((p dt)⁴): dt = 1e-4 s
 /// gives 1e-12.
 #[test]
@@ -173,7 +173,7 @@ fn housner_block_impacts() {
     );
 }
 
-/// Fixed-base pier, model-notes §4.(iii): u1 of the damped oscillator under
+/// Fixed-base pier, docs/model.md#cf-fixed-base: u1 of the damped oscillator under
 /// F sin Ωt from rest (exact solution), F = −ΓA, Γ = (W+P)/(W+2P/3).
 fn fixed_base_u1(t: f64, omega: f64, zeta: f64, big_omega: f64, f: f64) -> f64 {
     if zeta == 0.0 && (omega - big_omega).abs() < 1e-12 * omega {
@@ -268,7 +268,7 @@ fn fixed_base_convergence_rate() {
     eprintln!("RKN4 convergence: error ratio for dt 0.004 -> 0.002 = {:.3}", e1 / e2);
 }
 
-/// model-notes §4.(iv): rigid uplift under 0.2 g sin(4πt) from rest, about O' (σ = −1),
+/// docs/model.md#cf-uplift: rigid uplift under 0.2 g sin(4πt) from rest, about O' (σ = −1),
 /// at t = arcsin(a_up/0.2g)/(4π). The event is a function of time only, located to 1e-13 s.
 #[test]
 fn rigid_uplift_time() {
@@ -296,7 +296,7 @@ fn rigid_uplift_time() {
     report("4.(iv) Housner block uplift time", rel(h.events[0].t, expect));
 }
 
-/// model-notes §4.(iv): flexible model under the ramp ẍg = −1.0 g/s · t, undamped: uplift
+/// docs/model.md#cf-uplift: flexible model under the ramp ẍg = −1.0 g/s · t, undamped: uplift
 /// about O when s·u1 = u_c at t = 0.0956753757223155 s, and the mapped state.
 #[test]
 fn flexible_uplift_under_a_ramp() {
@@ -335,7 +335,7 @@ fn flexible_uplift_under_a_ramp() {
     );
 }
 
-/// model-notes §4.(v): rigid A-frame, nonlinear law, free rocking, MODEL_B032,
+/// docs/model.md#cf-nonlinear-rocking: rigid A-frame, nonlinear law, free rocking, MODEL_B032,
 /// θ0 = 0.32 θcr (quadrature). RKN4 with p·dt ≈ 5e-3: error ~1e-12.
 #[test]
 fn rigid_nonlinear_free_rocking() {

@@ -134,7 +134,7 @@ proptest! {
         }
     }
 
-    /// model-notes §4.(vi): in free rocking the flexible model's θ history is identical, bit
+    /// docs/model.md#cf-rigid-limit: in free rocking the flexible model's θ history is identical, bit
     /// for bit, to the rigid model's until the first impact whose outcome is "stick".
     #[test]
     fn flexible_free_rocking_is_rigid_until_it_sticks(
@@ -163,7 +163,7 @@ proptest! {
 
 /// The flexible model tends to the rigid one as EA grows: the first uplift under
 /// 0.2 g sin(4πt) approaches the rigid closed form 0.0421028575487967 s
-/// (model-notes §4.(iv)). The flexible frame's delay is a fraction of the horizontal
+/// (docs/model.md#cf-rigid-limit). The flexible frame's delay is a fraction of the horizontal
 /// period 2π/ω1 ∝ k^(−1/2), so the error falls by about 10 for each factor 100 in k.
 #[test]
 fn flexible_tends_to_rigid_as_the_stiffness_grows() {

@@ -1,4 +1,4 @@
-//! Similitude against the paper's Table I (model-notes §3) and against the simulator: a
+//! Similitude against the paper's Table I (docs/model.md#values) and against the simulator: a
 //! prototype and its exactly scaled model respond identically in scaled time.
 
 use rocking::excitation::synthetic::Synthetic;
@@ -11,7 +11,7 @@ fn rel(a: f64, b: f64) -> f64 {
 }
 
 /// λ = 1/50, steel (203 GPa, 7850 kg/m³) for concrete (30.44 GPa, 2400 kg/m³): force
-/// 1/375, stiffness 0.133, area 4e-4, time 1/√50 (model-notes §3, Table I).
+/// 1/375, stiffness 0.133, area 4e-4, time 1/√50 (docs/model.md#values, Table I).
 #[test]
 fn paper_prototype_at_one_fiftieth_reproduces_table_i() {
     let m = Materials {
@@ -28,12 +28,12 @@ fn paper_prototype_at_one_fiftieth_reproduces_table_i() {
     assert!(rel(f.frequency, 50f64.sqrt()) < 1e-14);
     assert!(rel(f.acceleration, 1.0) < 1e-14);
     // Table I: deck 1.789e4 N, column stiffness 1.12e8 N/m, column weight 171.2 N
-    // (ρgAR, model-notes §3: 171.8 N), quoted to 3-4 digits.
+    // (ρgAR, docs/model.md#values: 171.8 N), quoted to 3-4 digits.
     assert!(rel(s.model.deck_weight, 1.789e4) < 2e-3);
     assert!(rel(s.model.column_stiffness.unwrap(), 1.12e8) < 1e-3);
     assert!(rel(s.model.column_weight, 171.5) < 3e-3);
     // The unscaled column weight is the distortion, and it moves f1 from 4.32 Hz (the
-    // value with P scaled, model-notes §3) to 5.53 Hz.
+    // value with P scaled, docs/model.md#values) to 5.53 Hz.
     let d = &s.distortions[0];
     assert!(d.quantity.starts_with("column weight"));
     let f1 = |fr: &AFrame| fr.omega1().unwrap() / std::f64::consts::TAU;

@@ -1,4 +1,4 @@
-//! Peaks of a run and the normalised quantities of the paper's Table II (model-notes §2.7).
+//! Peaks of a run and the normalised quantities of the paper's Table II (docs/model.md#normalisation).
 
 use super::Outcome;
 use crate::dynamics::{Phase, Sample, System};

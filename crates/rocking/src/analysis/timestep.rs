@@ -386,7 +386,7 @@ mod tests {
 
     #[test]
     fn the_fastest_mode_of_each_kind() {
-        // model-notes §3: f1 = 5.533 Hz, f2 = 55.33 Hz, fv = 39.19 Hz; p = 2.2126 rad/s.
+        // docs/model.md#values: f1 = 5.533 Hz, f2 = 55.33 Hz, fv = 39.19 Hz; p = 2.2126 rad/s.
         let hz = |k| fastest_mode(&system(k)).omega / TAU;
         assert!((hz(Kind::Flexible) - 55.326).abs() < 1e-2);
         assert!((hz(Kind::Fixed) - 5.5326).abs() < 1e-3);

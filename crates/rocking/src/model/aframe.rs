@@ -1,5 +1,5 @@
 //! The A-frame pier of Chen, Liao, Lee & Wang (2006): two inclined columns from the feet
-//! at (±b, 0) to the apex (deck) at (0, h). Every derived constant of `model-notes` §2.
+//! at (±b, 0) to the apex (deck) at (0, h). Every derived constant of docs/model.md#constants.
 //!
 //! Notation: `R = √(h²+b²)`, `θcr = atan(b/h)`, `s = sin θcr = b/R`, `c = cos θcr = h/R`,
 //! W the deck weight lumped at the apex, P the weight of **one** column (spread evenly
@@ -193,7 +193,7 @@ impl AFrame {
 mod tests {
     use super::*;
 
-    /// Table I scaled model (model-notes §3).
+    /// Table I scaled model (docs/model.md#values).
     fn model() -> AFrame {
         AFrame::new(2.0, 0.2, 1.789e4, 171.2)
             .unwrap()
@@ -203,7 +203,7 @@ mod tests {
 
     #[test]
     fn uplift_acceleration_is_g_tan_alpha() {
-        // tan α = a_up/g (model-notes §2): the moment of the weights about the pivot equals
+        // tan α = a_up/g (docs/model.md#constants): the moment of the weights about the pivot equals
         // that of the inertia forces at uplift. (Table I's values are checked once, in
         // rocking-io's tests/output.rs.)
         let f = model();

@@ -71,7 +71,7 @@ mod tests {
 
     #[test]
     fn housner_constants() {
-        // model-notes §4.(ii): BLOCK α = 0.197395559849881, p = 2.68600489973417, to 1e-13.
+        // docs/model.md#cf-housner-block: BLOCK α = 0.197395559849881, p = 2.68600489973417, to 1e-13.
         let b = Block::new(1000.0, 0.2, 1.0).unwrap();
         assert!((b.alpha() - 0.197395559849881).abs() < 1e-13);
         assert!((b.p() - 2.68600489973417).abs() / 2.686 < 1e-13);

@@ -6,7 +6,7 @@ use crate::error::ModelError;
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Restitution {
     /// Conservation of angular momentum about the new pivot: γ = 1 − 2Mb²/I_o (default;
-    /// model-notes §1, Eq. 9 corrected). For a Housner block γ = 1 − 1.5 sin²α.
+    /// docs/model.md#restitution, Eq. 9 corrected). For a Housner block γ = 1 − 1.5 sin²α.
     #[default]
     Momentum,
     /// The paper's Eq. (9) exactly as printed (A-frame only), to reproduce the paper.
@@ -31,7 +31,7 @@ impl Restitution {
 }
 
 /// γ = 1 − 2Mb²/I_o [-]: angular momentum about the new pivot is conserved for any
-/// symmetric rigid body (model-notes §1). `m` \[kg\], `b` \[m\], `i_o` \[kg·m²\].
+/// symmetric rigid body (docs/model.md#restitution). `m` \[kg\], `b` \[m\], `i_o` \[kg·m²\].
 pub fn momentum(m: f64, b: f64, i_o: f64) -> f64 {
     1.0 - 2.0 * m * b * b / i_o
 }
@@ -60,13 +60,13 @@ mod tests {
         let alpha = (b / h).atan();
         let g = momentum(m, b, i_o);
         assert!((g - (1.0 - 1.5 * alpha.sin().powi(2))).abs() < 1e-15);
-        // model-notes §4.(ii): γ = 0.942307692307692.
+        // docs/model.md#cf-housner-block: γ = 0.942307692307692.
         assert!((g - 0.942307692307692).abs() < 1e-15);
     }
 
     #[test]
     fn printed_eq9_of_the_prototype() {
-        // model-notes §1 table: prototype printed Eq. 9 = 0.976563 (6 digits).
+        // docs/model.md#restitution: prototype printed Eq. 9 = 0.976563 (6 digits).
         let g = paper_eq9(6.7e6, 6.56e6, 100.0, 10.0);
         assert!((g - 0.976563).abs() < 5e-7);
     }
