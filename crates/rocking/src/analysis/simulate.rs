@@ -509,7 +509,9 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     ) -> Result<Option<Outcome>, SimError> {
         let sys = self.sys;
         let t = c.t;
-        if !(c.st.q.iter().chain(c.st.qd.iter()).all(|x| x.is_finite())) {
+        // 0·x is ±0 for a finite x and NaN for ±∞ or NaN: one comparison for all four.
+        let (q, qd) = (c.st.q, c.st.qd);
+        if 0.0 * q[0] + 0.0 * q[1] + 0.0 * qd[0] + 0.0 * qd[1] != 0.0 {
             return Err(SimError::NonFinite {
                 t,
                 phase: c.st.phase.name(),
