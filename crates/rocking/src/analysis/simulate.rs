@@ -201,10 +201,14 @@ fn segment<R: Rhs, G: GroundMotion + ?Sized>(
         Some(a) => a,
         None => ground.accel(t + 0.5 * h),
     };
+    // Inlined even where the middle stage is called twice (k2, and k3 with damping): a call
+    // would put the stage's state in memory.
     let s = rkn4_step_stages(
         h,
         (&st.q, &st.qd, &acc),
+        #[inline(always)]
         |q, qd| rhs.accel(ag_mid, q, qd, trig),
+        #[inline(always)]
         |q, qd| rhs.accel(ag_end, q, qd, trig),
         rhs.velocity_free(),
     );
@@ -252,7 +256,9 @@ fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
         let s = rkn4_step_stages(
             hh,
             (&st.q, &st.qd, &acc),
+            #[inline(always)]
             |q, qd| rhs.accel(a_mid, q, qd, trig),
+            #[inline(always)]
             |q, qd| rhs.accel(a_end, q, qd, trig),
             rhs.velocity_free(),
         );
