@@ -12,7 +12,7 @@ use crate::dynamics::{EventKind, Phase, Rhs, Side, State, Still, System, TrigCac
 use crate::error::{ModelError, SimError};
 use crate::excitation::{GroundMotion, StepMemo};
 use crate::integrator::{locate, rkn4_step_stages};
-use crate::model::Kind;
+use crate::model::{Kind, Law};
 
 /// How a run starts.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -381,7 +381,12 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             }
             let seg = match c.st.phase {
                 Phase::Stick => integrate!(&sys.stick_rhs()),
-                Phase::Rock(side) => integrate!(&sys.rock_rhs(side)),
+                // One copy for each law, its law a constant: no law tested per evaluation.
+                Phase::Rock(side) => match sys.law() {
+                    Law::Nonlinear => integrate!(&sys.rock_rhs_as(side, Law::Nonlinear)),
+                    Law::Linear => integrate!(&sys.rock_rhs_as(side, Law::Linear)),
+                    Law::Housner => integrate!(&sys.rock_rhs_as(side, Law::Housner)),
+                },
                 Phase::Rest | Phase::Overturned => integrate!(&Still),
             };
             match seg {

@@ -115,6 +115,10 @@ impl Rhs for StickRhs<'_> {
 /// Rocking on one side: the rotation and, for the flexible frame, the axial DOF.
 pub(crate) struct RockRhs<'a> {
     sigma: f64,
+    /// The rotation's law, the same as `rotation.law`: built from a constant in the loop
+    /// ([`System::rock_rhs_as`]), so that each law's equations are compiled without a test
+    /// of the law, and without trigonometry for the linear and Housner laws.
+    law: Law,
     rotation: &'a Rotation,
     axial: Option<&'a Axial>,
 }
@@ -123,12 +127,12 @@ impl Rhs for RockRhs<'_> {
     #[inline(always)]
     fn accel(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], trig: &TrigCache) -> [f64; 2] {
         let sigma = self.sigma;
-        let sc = if self.rotation.law == Law::Nonlinear {
+        let sc = if self.law == Law::Nonlinear {
             trig.sin_cos(sigma * q[0])
         } else {
             (0.0, 1.0)
         };
-        let th = self.rotation.accel(sigma, q[0], ag, sc);
+        let th = self.rotation.accel_by(self.law, sigma, q[0], ag, sc);
         let vdd = match self.axial {
             Some(a) => a.accel(sigma, q[1], qd[1], ag, a.phi(sc)),
             None => 0.0,
@@ -331,6 +335,10 @@ impl System {
     pub fn overturn_angle(&self) -> f64 {
         self.theta_ov
     }
+    /// The rocking law.
+    pub(crate) fn law(&self) -> Law {
+        self.rotation.law
+    }
     /// α \[rad\], the angle at which the centre of mass is over the pivot.
     pub fn alpha(&self) -> f64 {
         self.alpha
@@ -380,7 +388,16 @@ impl System {
     /// The equations of rocking on `side`.
     #[inline(always)]
     pub(crate) fn rock_rhs(&self, side: Side) -> RockRhs<'_> {
+        self.rock_rhs_as(side, self.rotation.law)
+    }
+
+    /// The equations of rocking on `side` with the law given as `law`, which must be the
+    /// structure's own (`rotation.law`); the loop passes it as a constant, one per law.
+    #[inline(always)]
+    pub(crate) fn rock_rhs_as(&self, side: Side, law: Law) -> RockRhs<'_> {
+        debug_assert_eq!(law, self.rotation.law);
         RockRhs {
+            law,
             sigma: side.sigma(),
             rotation: &self.rotation,
             axial: self.axial.as_ref(),

@@ -42,7 +42,14 @@ impl Rotation {
     /// \[m/s²\]. `sc` is (sin q, cos q) with q = σθ, needed by the nonlinear law only.
     #[inline]
     pub fn accel(&self, sigma: f64, theta: f64, ag: f64, sc: (f64, f64)) -> f64 {
-        match self.law {
+        self.accel_by(self.law, sigma, theta, ag, sc)
+    }
+
+    /// [`Rotation::accel`] by the law `law` (the structure's own): with `law` a constant, the
+    /// loop compiled for it tests no law and computes only that law's terms.
+    #[inline(always)]
+    pub(crate) fn accel_by(&self, law: Law, sigma: f64, theta: f64, ag: f64, sc: (f64, f64)) -> f64 {
+        match law {
             Law::Nonlinear => {
                 let (s, c) = sc;
                 -(sigma * (self.a_g * c - self.b_g * s) + ag * (self.a_x * c + self.b_x * s))
