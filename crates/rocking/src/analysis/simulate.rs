@@ -381,11 +381,14 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             }
             let seg = match c.st.phase {
                 Phase::Stick => integrate!(&sys.stick_rhs()),
-                // One copy for each law, its law a constant: no law tested per evaluation.
-                Phase::Rock(side) => match sys.law() {
-                    Law::Nonlinear => integrate!(&sys.rock_rhs_as(side, Law::Nonlinear)),
-                    Law::Linear => integrate!(&sys.rock_rhs_as(side, Law::Linear)),
-                    Law::Housner => integrate!(&sys.rock_rhs_as(side, Law::Housner)),
+                // One copy for each law and for the rigid and flexible kinds, the law and the
+                // axial DOF's presence constants: neither is tested per evaluation.
+                Phase::Rock(side) => match (sys.law(), sys.has_axial()) {
+                    (Law::Nonlinear, true) => integrate!(&sys.rock_rhs_as(side, Law::Nonlinear)),
+                    (Law::Nonlinear, false) => integrate!(&sys.rock_rhs_rigid(side, Law::Nonlinear)),
+                    (Law::Linear, true) => integrate!(&sys.rock_rhs_as(side, Law::Linear)),
+                    (Law::Linear, false) => integrate!(&sys.rock_rhs_rigid(side, Law::Linear)),
+                    (Law::Housner, _) => integrate!(&sys.rock_rhs_as(side, Law::Housner)),
                 },
                 Phase::Rest | Phase::Overturned => integrate!(&Still),
             };

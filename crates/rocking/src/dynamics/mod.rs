@@ -404,6 +404,22 @@ impl System {
         }
     }
 
+    /// [`System::rock_rhs_as`] for a structure without the axial DOF (rigid), which must have
+    /// none: the loop compiled for it has no test of the axial DOF and no k3 stage.
+    #[inline(always)]
+    pub(crate) fn rock_rhs_rigid(&self, side: Side, law: Law) -> RockRhs<'_> {
+        debug_assert!(self.axial.is_none());
+        RockRhs {
+            axial: None,
+            ..self.rock_rhs_as(side, law)
+        }
+    }
+
+    /// Whether the rocking phase carries the axial DOF of the supporting leg (flexible).
+    pub(crate) fn has_axial(&self) -> bool {
+        self.axial.is_some()
+    }
+
     /// The mechanical energy of the rigid rotation per unit I_o \[1/s²\], ½θ̇² + V(|θ|) with V
     /// the potential of the rocking law (zero at θ = 0), for θ \[rad\] and θ̇ \[rad/s\]. Without
     /// ground motion it is constant between impacts and falls by γ² at each.
