@@ -12,7 +12,7 @@ use crate::dynamics::{EventKind, Phase, Rhs, Side, State, Still, System, TrigCac
 use crate::error::{ModelError, SimError};
 use crate::excitation::{GroundMotion, StepMemo};
 use crate::integrator::{locate, rkn4_step_stages};
-use crate::model::Kind;
+use crate::model::{Kind, Law};
 
 /// How a run starts.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -201,10 +201,14 @@ fn segment<R: Rhs, G: GroundMotion + ?Sized>(
         Some(a) => a,
         None => ground.accel(t + 0.5 * h),
     };
+    // Inlined even where the middle stage is called twice (k2, and k3 with damping): a call
+    // would put the stage's state in memory.
     let s = rkn4_step_stages(
         h,
         (&st.q, &st.qd, &acc),
+        #[inline(always)]
         |q, qd| rhs.accel(ag_mid, q, qd, trig),
+        #[inline(always)]
         |q, qd| rhs.accel(ag_end, q, qd, trig),
         rhs.velocity_free(),
     );
@@ -252,7 +256,9 @@ fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
         let s = rkn4_step_stages(
             hh,
             (&st.q, &st.qd, &acc),
+            #[inline(always)]
             |q, qd| rhs.accel(a_mid, q, qd, trig),
+            #[inline(always)]
             |q, qd| rhs.accel(a_end, q, qd, trig),
             rhs.velocity_free(),
         );
@@ -375,7 +381,15 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             }
             let seg = match c.st.phase {
                 Phase::Stick => integrate!(&sys.stick_rhs()),
-                Phase::Rock(side) => integrate!(&sys.rock_rhs(side)),
+                // One copy for each law and for the rigid and flexible kinds, the law and the
+                // axial DOF's presence constants: neither is tested per evaluation.
+                Phase::Rock(side) => match (sys.law(), sys.has_axial()) {
+                    (Law::Nonlinear, true) => integrate!(&sys.rock_rhs_as(side, Law::Nonlinear)),
+                    (Law::Nonlinear, false) => integrate!(&sys.rock_rhs_rigid(side, Law::Nonlinear)),
+                    (Law::Linear, true) => integrate!(&sys.rock_rhs_as(side, Law::Linear)),
+                    (Law::Linear, false) => integrate!(&sys.rock_rhs_rigid(side, Law::Linear)),
+                    (Law::Housner, _) => integrate!(&sys.rock_rhs_as(side, Law::Housner)),
+                },
                 Phase::Rest | Phase::Overturned => integrate!(&Still),
             };
             match seg {
@@ -509,7 +523,9 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     ) -> Result<Option<Outcome>, SimError> {
         let sys = self.sys;
         let t = c.t;
-        if !(c.st.q.iter().chain(c.st.qd.iter()).all(|x| x.is_finite())) {
+        // 0·x is ±0 for a finite x and NaN for ±∞ or NaN: one comparison for all four.
+        let (q, qd) = (c.st.q, c.st.qd);
+        if 0.0 * q[0] + 0.0 * q[1] + 0.0 * qd[0] + 0.0 * qd[1] != 0.0 {
             return Err(SimError::NonFinite {
                 t,
                 phase: c.st.phase.name(),
