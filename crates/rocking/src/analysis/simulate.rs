@@ -1,4 +1,4 @@
-//! The one segmented loop all analyses share (model-notes §2.8): integrate the current
+//! The one segmented loop all analyses share (docs/model.md#numerics): integrate the current
 //! phase over a grid step with RKN4, detect events by sign change, locate the earliest
 //! inside the step, apply the transition at the located time, integrate the rest of the
 //! step, go on. The output grid t_n = n·dt is kept. Nothing is allocated per step.

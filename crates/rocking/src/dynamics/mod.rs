@@ -159,7 +159,7 @@ impl Rhs for Still {
     }
 }
 
-/// Threshold on |θ̇⁺| below which a rigid impact ends in rest \[rad/s\] (model-notes §2.4).
+/// Threshold on |θ̇⁺| below which a rigid impact ends in rest \[rad/s\] (docs/model.md#rigid-rest).
 pub const REST_THETA_DOT: f64 = 1e-9;
 
 impl System {

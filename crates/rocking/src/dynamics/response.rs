@@ -1,4 +1,4 @@
-//! Output quantities of a state (model-notes §2.7): deck absolute acceleration and
+//! Output quantities of a state (docs/model.md#outputs): deck absolute acceleration and
 //! displacement, column foot-end forces, base overturning moment.
 
 use super::{Phase, Side, State, System, TrigCache};

@@ -1,4 +1,4 @@
-//! Event functions (normalised, model-notes §2.8) and the state maps applied at each event
+//! Event functions (normalised, docs/model.md#events) and the state maps applied at each event
 //! (§2.4, §2.5). Each event fires when its function is ≤ 0 at the start of a step and > 0
 //! at its end.
 //!
@@ -201,7 +201,7 @@ impl System {
         }
     }
 
-    /// The state released from rest at θ0 [rad] (model-notes §2.8): `θ = θ0`, `θ̇ = 0`, and
+    /// The state released from rest at θ0 [rad] (docs/model.md#free-release): `θ = θ0`, `θ̇ = 0`, and
     /// for the flexible frame the supporting leg in static equilibrium,
     /// `v = −Wv cos φ/k` (φ = θcr − |θ0| for the nonlinear law, θcr for the linear one).
     pub(crate) fn released(&self, theta0: f64) -> State {

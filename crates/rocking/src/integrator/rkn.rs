@@ -1,5 +1,5 @@
 //! Classical 4th-order Runge-Kutta-Nyström step (Kreyszig form) for second-order systems
-//! `q̈ = f(t, q, q̇)` of fixed size N (model-notes §2.8):
+//! `q̈ = f(t, q, q̇)` of fixed size N (docs/model.md#numerics):
 //!
 //! ```text
 //! k1 = f(t,       q,                    q̇)
@@ -117,7 +117,7 @@ mod tests {
 
     #[test]
     fn exact_for_constant_acceleration() {
-        // q̈ = a: q(h) = q0 + v0 h + a h²/2 exactly (model-notes §2.8).
+        // q̈ = a: q(h) = q0 + v0 h + a h²/2 exactly (docs/model.md#numerics).
         let mut f = |_t: f64, _q: &[f64; 1], _v: &[f64; 1]| [-0.75];
         let s = rkn4_step(0.0, 0.5, &[1.0], &[2.0], &[-0.75], &mut f);
         assert!((s.q[0] - (1.0 + 2.0 * 0.5 - 0.75 * 0.25 / 2.0)).abs() < 1e-15);
