@@ -7,7 +7,7 @@
 //! file as named in the spec, `sine`/`cosine`/`ricker`, `harmonic` or `synthetic`), `pga_g`
 //! (the motion's peak ground acceleration \[g\]), `scale` (a record's factor), `amplitude_g`
 //! \[g\], `period_s` \[s\], `frequency_hz` \[Hz\], `seed`, `dt_s` \[s\], `outcome`
-//! (`end_of_excitation`, `at_rest`, `overturned`, or `error`), `overturn_time_s` \[s\],
+//! (`end_of_excitation`, `duration_reached`, `at_rest`, `overturned`, or `error`), `overturn_time_s` \[s\],
 //! `impacts`, then the values of `summary.json` under the same names: `uplifts`,
 //! `rest_time_s`, every peak (`deck_accel_g`, ..., `tension_over_p_cr`),
 //! `rocking_time_fraction`, `support_tension_flag`, `restitution`, `simulated_time_s`,

@@ -102,7 +102,7 @@ fn ending(s: &Summary) -> String {
     match s.outcome {
         Outcome::Overturned { t } => format!("overturns at {t:.2} s"),
         Outcome::AtRest { t } => format!("at rest at {t:.2} s"),
-        Outcome::EndOfExcitation => "stands".into(),
+        Outcome::EndOfExcitation | Outcome::DurationReached => "stands".into(),
     }
 }
 

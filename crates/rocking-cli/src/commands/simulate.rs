@@ -406,6 +406,9 @@ fn print_summary(name: &str, sys: &System, excitation: &str, s: &Summary) {
     println!("excitation: {excitation}; simulated {:.4} s", s.simulated_time_s);
     let outcome = match s.outcome {
         Outcome::EndOfExcitation => "end of excitation: standing when the run ended".to_string(),
+        Outcome::DurationReached => {
+            "duration reached before the end of the excitation: standing when the run ended".to_string()
+        }
         Outcome::AtRest { t } => format!("came to rest at t = {t:.6} s"),
         Outcome::Overturned { t } => format!("OVERTURNED at t = {t:.6} s"),
     };

@@ -3,8 +3,12 @@
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Outcome {
-    /// The simulated time ran out (the excitation and its tail are over).
+    /// The simulated time ran out after the excitation had ended (the excitation and its
+    /// tail are over).
     EndOfExcitation,
+    /// The simulated time ran out before the excitation had ended: the run was cut short
+    /// (a `duration` shorter than the excitation) while the ground still moved.
+    DurationReached,
     /// The structure came to rest, at time `t` \[s\], with the ground at rest from then on.
     AtRest {
         /// Time \[s\].
@@ -18,10 +22,12 @@ pub enum Outcome {
 }
 
 impl Outcome {
-    /// The name used in `summary.json`: `end_of_excitation`, `at_rest`, `overturned`.
+    /// The name used in `summary.json`: `end_of_excitation`, `duration_reached`, `at_rest`,
+    /// `overturned`.
     pub fn name(&self) -> &'static str {
         match self {
             Outcome::EndOfExcitation => "end_of_excitation",
+            Outcome::DurationReached => "duration_reached",
             Outcome::AtRest { .. } => "at_rest",
             Outcome::Overturned { .. } => "overturned",
         }

@@ -627,6 +627,10 @@ where
         }
     }
     bounds.check(sys, c.t, &c.st, c.impulse)?;
+    // Cut short by more than half a step before the excitation's end.
+    if outcome == Outcome::EndOfExcitation && c.t + 0.5 * dt < c.quiet_from {
+        outcome = Outcome::DurationReached;
+    }
     let simulated = c.t;
     let peaks = run.peaks.finish(sys);
     Ok(Summary {
