@@ -1,5 +1,6 @@
 //! Errors of the program and their exit codes.
 
+use rocking::{ErrorKind, Kinded};
 use std::fmt;
 
 /// Bad input from the user: exit status 2.
@@ -19,23 +20,34 @@ pub fn bad(msg: impl Into<String>) -> anyhow::Error {
     anyhow::Error::new(BadInput(msg.into()))
 }
 
-/// 2 for bad input (anywhere in the chain), 1 otherwise.
-pub fn exit_code(e: &anyhow::Error) -> u8 {
-    for cause in e.chain() {
-        if cause.is::<BadInput>()
-            || cause.is::<rocking_io::model_file::ModelFileError>()
-            || cause.is::<rocking_io::records::RecordError>()
-            || cause.is::<rocking_io::results::ResultsError>()
-            || cause.is::<rocking::ModelError>()
-            || matches!(
-                cause.downcast_ref::<rocking::SimError>(),
-                Some(rocking::SimError::Model(_))
-            )
-        {
-            return 2;
-        }
+impl Kinded for BadInput {
+    fn kind(&self) -> ErrorKind {
+        ErrorKind::Input
     }
-    1
+}
+
+/// 2 for bad input (a cause of [`ErrorKind::Input`] anywhere in the chain), 1 for a
+/// computation or write that failed.
+pub fn exit_code(e: &anyhow::Error) -> u8 {
+    if e.chain().filter_map(kind).any(|k| k == ErrorKind::Input) {
+        2
+    } else {
+        1
+    }
+}
+
+/// The kind of `cause`, if it is one of the errors that have one. `anyhow` erases the type,
+/// so each [`Kinded`] type that reaches the binary is named here once.
+fn kind(cause: &(dyn std::error::Error + 'static)) -> Option<ErrorKind> {
+    fn of<T: Kinded + 'static>(cause: &(dyn std::error::Error + 'static)) -> Option<ErrorKind> {
+        cause.downcast_ref::<T>().map(Kinded::kind)
+    }
+    of::<BadInput>(cause)
+        .or_else(|| of::<rocking::ModelError>(cause))
+        .or_else(|| of::<rocking::SimError>(cause))
+        .or_else(|| of::<rocking_io::model_file::ModelFileError>(cause))
+        .or_else(|| of::<rocking_io::records::RecordError>(cause))
+        .or_else(|| of::<rocking_io::results::ResultsError>(cause))
 }
 
 /// The error and its causes on one line.

@@ -86,9 +86,10 @@ use std::io::BufRead;
 use std::str::FromStr;
 
 use rocking::dynamics::System;
+use rocking::error::{alternatives, Shape};
 use rocking::model::{AFrame, Analysis, Block, Damping, Kind, Law, OverturnAngle, Restitution, Structure};
 use rocking::units::DEFAULT_GRAVITY;
-use rocking::ModelError;
+use rocking::{ModelError, Parameter};
 use toml_edit::{ImDocument, Item, TableLike, Value};
 
 /// A parsed and validated model file: the structure and how it is analysed.
@@ -125,6 +126,13 @@ pub struct ModelFileError {
     line: Option<usize>,
     key: Option<String>,
     message: String,
+}
+
+/// A model file that cannot be read or is wrong is bad input.
+impl rocking::Kinded for ModelFileError {
+    fn kind(&self) -> rocking::ErrorKind {
+        rocking::ErrorKind::Input
+    }
 }
 
 impl ModelFileError {
@@ -445,36 +453,64 @@ impl<'a> Parser<'a> {
         self.err(None, Some(key), format!("missing key `{key}` ({description})"))
     }
 
-    /// A range error of the rocking crate, mapped to the key and its line.
+    /// An error of the rocking crate, said at its key and line: the parameter carries its
+    /// key, the kind's fields give the message.
     fn model_error(&self, e: ModelError) -> ModelFileError {
-        match e {
+        let (key, message) = match e {
             ModelError::OutOfRange {
                 parameter,
                 value,
                 expected,
             } => {
-                let key = if parameter == "gravity"
-                    || parameter == "dt"
-                    || parameter == "restitution"
-                    || parameter.starts_with("damping.")
-                {
-                    format!("analysis.{parameter}")
-                } else {
-                    format!("structure.{parameter}")
-                };
-                let line = self.lines.get(&key).copied();
+                let key = key_of(&parameter);
                 let shown = match self.raw.get(&key) {
                     Some(raw) => raw.clone(),
                     None => value.to_string(),
                 };
-                self.err(
-                    line,
-                    Some(&key),
-                    format!("{key} = {shown} is out of range: expected {expected}"),
-                )
+                let message = format!("{key} = {shown} is out of range: expected {expected}");
+                (key, message)
             }
-            ModelError::NotApplicable(msg) => self.err(None, None, msg),
-        }
+            ModelError::NotApplicable {
+                option,
+                value,
+                defined_in,
+                given,
+                instead,
+            } => {
+                let key = key_of(&option);
+                let defined = defined_in.map(|d| format!(" (the paper's {d})")).unwrap_or_default();
+                let (other, given) = (noun(given.other()), noun(given));
+                let message =
+                    format!("{key} = \"{value}\"{defined} applies to {other} only; use {instead} for {given}");
+                (key, message)
+            }
+            ModelError::OnlyValue {
+                option,
+                value,
+                given,
+                only,
+            } => {
+                let key = key_of(&option);
+                let given = noun(given);
+                let message = format!(
+                    "{key} = \"{value}\" does not apply to {given}: {given} is analysed with {} = {only}",
+                    option.name
+                );
+                (key, message)
+            }
+            ModelError::Needs {
+                option,
+                value,
+                needs,
+                give,
+            } => {
+                let key = key_of(&option);
+                let message = format!("{key} = \"{value}\" needs {needs}: give {}", alternatives(give, key_of));
+                (key, message)
+            }
+            other => return self.err(None, None, other.to_string()),
+        };
+        self.err(self.lines.get(&key).copied(), Some(&key), message)
     }
 
     fn model(&mut self, root: &'a dyn TableLike) -> Result<ModelFile, ModelFileError> {
@@ -534,7 +570,6 @@ impl<'a> Parser<'a> {
             damping: raw.damping,
         };
         analysis.validate().map_err(|e| self.model_error(e))?;
-        self.combinations(&structure, &analysis, stiff)?;
         System::new(&structure, &analysis).map_err(|e| self.model_error(e))?;
         let dt = raw.dt.map(|value| GivenDt {
             value,
@@ -552,49 +587,6 @@ impl<'a> Parser<'a> {
             analysis,
             dt,
         })
-    }
-
-    /// Options that do not apply to this structure, reported at their key.
-    fn combinations(&self, s: &Structure, a: &Analysis, stiff: bool) -> Result<(), ModelFileError> {
-        let at = |key: &str, msg: String| self.err(self.lines.get(key).copied(), Some(key), msg);
-        let block = matches!(s, Structure::Block(_));
-        if block && a.kind != Kind::Rigid {
-            return Err(at(
-                "analysis.kind",
-                format!(
-                    "analysis.kind = \"{}\" does not apply to a block: \
-                     a block is analysed with kind = \"rigid\"",
-                    a.kind.name()
-                ),
-            ));
-        }
-        if !block && !stiff && a.kind != Kind::Rigid {
-            return Err(at(
-                "analysis.kind",
-                format!(
-                    "analysis.kind = \"{}\" needs the column stiffness: give structure.column_stiffness, \
-                     or structure.youngs_modulus and structure.column_area",
-                    a.kind.name()
-                ),
-            ));
-        }
-        if !block && a.law == Law::Housner {
-            return Err(at(
-                "analysis.law",
-                "analysis.law = \"housner\" applies to a block only; \
-                 use \"nonlinear\" or \"linear\" for an a-frame"
-                    .into(),
-            ));
-        }
-        if block && a.restitution == Restitution::Paper {
-            return Err(at(
-                "analysis.restitution",
-                "analysis.restitution = \"paper\" (the paper's Eq. 9) applies to an a-frame only; \
-                 use \"momentum\" or a number in (0, 1] for a block"
-                    .into(),
-            ));
-        }
-        Ok(())
     }
 
     // About 100 lines: the `[structure]` table's two types share the reading of `type` and
@@ -739,5 +731,18 @@ impl<'a> Parser<'a> {
             }
         }
         Ok(a)
+    }
+}
+
+/// A parameter's key in the file (`structure.height`), or its name outside the model.
+fn key_of(p: &Parameter) -> String {
+    p.key().unwrap_or_else(|| p.name.to_string())
+}
+
+/// A type of structure as the file names it: `an a-frame`, `a block`.
+fn noun(shape: Shape) -> &'static str {
+    match shape {
+        Shape::AFrame => "an a-frame",
+        Shape::Block => "a block",
     }
 }

@@ -36,6 +36,13 @@ impl fmt::Display for ResultsError {
 
 impl std::error::Error for ResultsError {}
 
+/// A results file that cannot be read is bad input to the figure or report.
+impl rocking::Kinded for ResultsError {
+    fn kind(&self) -> rocking::ErrorKind {
+        rocking::ErrorKind::Input
+    }
+}
+
 fn err(file: &Path, line: Option<u64>, message: impl Into<String>) -> ResultsError {
     ResultsError {
         file: file.to_path_buf(),

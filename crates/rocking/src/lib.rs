@@ -33,7 +33,7 @@ pub mod samples;
 pub mod similitude;
 pub mod units;
 
-pub use error::{ModelError, SimError};
+pub use error::{ErrorKind, Kinded, ModelError, Parameter, SimError};
 
 /// The names most programs need.
 pub mod prelude {

@@ -385,7 +385,7 @@ fn durations_that_are_not_multiples_of_dt_are_covered() {
 
 fn param(e: ModelError) -> &'static str {
     match e {
-        ModelError::OutOfRange { parameter, .. } => parameter,
+        ModelError::OutOfRange { parameter, .. } => parameter.name,
         other => panic!("expected OutOfRange, got {other}"),
     }
 }
@@ -542,7 +542,10 @@ fn bad_parameters_are_rejected_with_their_names_and_units() {
     // Too many steps: a huge duration, or a filter so lightly damped and slow that the
     // warm-up alone exceeds the limit.
     let long = Synthetic::new(1, 1.0, 1e7).unwrap_err();
-    assert!(matches!(long, ModelError::NotApplicable(_)), "{long}");
+    assert!(
+        matches!(long, ModelError::Inconsistent { input: "synthetic", .. }),
+        "{long}"
+    );
     let slow = CloughPenzien {
         omega_f: 1e-3,
         zeta_f: 0.01,

@@ -76,3 +76,10 @@ impl fmt::Display for RecordError {
         write!(f, ": {}", self.message)
     }
 }
+
+/// A record that cannot be read is bad input.
+impl rocking::Kinded for RecordError {
+    fn kind(&self) -> rocking::ErrorKind {
+        rocking::ErrorKind::Input
+    }
+}

@@ -81,7 +81,8 @@ where
         return Err(ModelError::out_of_range("tail", tail, "a finite number >= 0 [s]").into());
     }
     if rocking.analysis().kind == Kind::Fixed {
-        return Err(ModelError::NotApplicable(
+        return Err(ModelError::inconsistent(
+            "kind",
             "the rocking pier of a comparison needs kind = \"flexible\" or \"rigid\"".into(),
         )
         .into());

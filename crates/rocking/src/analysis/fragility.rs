@@ -103,18 +103,24 @@ fn inverse(m: [[f64; 2]; 2]) -> Option<[[f64; 2]; 2]> {
 fn check(levels: &[Level]) -> Result<(), ModelError> {
     for l in levels {
         if !(l.im.is_finite() && l.im > 0.0) || l.count == 0 || l.exceeded > l.count {
-            return Err(ModelError::NotApplicable(format!(
-                "intensity level {}: {} of {} exceeded; expected an intensity > 0 and 0 <= exceeded <= count >= 1",
-                l.im, l.exceeded, l.count
-            )));
+            return Err(ModelError::inconsistent(
+                "fragility",
+                format!(
+                    "intensity level {}: {} of {} exceeded; expected an intensity > 0 and 0 <= exceeded <= count >= 1",
+                    l.im, l.exceeded, l.count
+                ),
+            ));
         }
     }
     let exceeded: u64 = levels.iter().map(|l| l.exceeded).sum();
     let count: u64 = levels.iter().map(|l| l.count).sum();
     if exceeded == 0 || exceeded == count {
-        return Err(ModelError::NotApplicable(format!(
+        return Err(ModelError::inconsistent(
+            "fragility",
+            format!(
             "{exceeded} of {count} analyses exceeded the limit: a fragility needs some that did and some that did not"
-        )));
+        ),
+        ));
     }
     // A finite maximum exists only if some exceedance lies below some non-exceedance
     // (Albert & Anderson 1984, for binary regression).
@@ -174,13 +180,14 @@ pub fn fit(levels: &[Level]) -> Result<Fragility, ModelError> {
             return finish(levels, a, b, ll, iterations);
         }
     }
-    Err(ModelError::NotApplicable(
+    Err(ModelError::inconsistent(
+        "fragility",
         "the fragility fit did not converge in 200 iterations".into(),
     ))
 }
 
 fn separated() -> ModelError {
-    ModelError::NotApplicable(
+    ModelError::inconsistent("fragility", 
         "the exceedances are perfectly separated by intensity (beta -> 0): no lognormal fragility fits; add intensity levels between the last safe and the first exceeding one"
             .into(),
     )

@@ -18,13 +18,16 @@ impl Grid {
     /// A grid of axes with these lengths (each ≥ 1). No axes: one case.
     pub fn new(sizes: Vec<usize>) -> Result<Self, ModelError> {
         if sizes.contains(&0) {
-            return Err(ModelError::NotApplicable("an axis of a grid has no values".into()));
+            return Err(ModelError::inconsistent(
+                "grid",
+                "an axis of a grid has no values".into(),
+            ));
         }
         let mut n: usize = 1;
         for &s in &sizes {
             n = n
                 .checked_mul(s)
-                .ok_or_else(|| ModelError::NotApplicable("a grid of more than usize::MAX cases".into()))?;
+                .ok_or_else(|| ModelError::inconsistent("grid", "a grid of more than usize::MAX cases".into()))?;
         }
         Ok(Grid { sizes })
     }
@@ -61,9 +64,10 @@ impl Shard {
     /// Shard K/N, checked: N ≥ 1 and 0 ≤ K < N.
     pub fn new(index: usize, count: usize) -> Result<Self, ModelError> {
         if count == 0 || index >= count {
-            return Err(ModelError::NotApplicable(format!(
-                "shard {index}/{count}: expected K/N with N >= 1 and 0 <= K < N"
-            )));
+            return Err(ModelError::inconsistent(
+                "shard",
+                format!("shard {index}/{count}: expected K/N with N >= 1 and 0 <= K < N"),
+            ));
         }
         Ok(Shard { index, count })
     }

@@ -49,7 +49,8 @@ fn initial_state(sys: &System, initial: Initial) -> Result<State, SimError> {
         }),
         Initial::Free { theta0 } => {
             if kind == Kind::Fixed {
-                return Err(ModelError::NotApplicable(
+                return Err(ModelError::inconsistent(
+                    "kind",
                     "free rocking needs kind = \"flexible\" or \"rigid\"; the fixed-base pier cannot rock".into(),
                 )
                 .into());

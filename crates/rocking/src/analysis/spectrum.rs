@@ -289,7 +289,11 @@ pub fn overturning_boundaries(
         return Err(ModelError::out_of_range("tol", tol, "a finite number > 0").into());
     }
     if amplitudes.windows(2).any(|w| w[0] >= w[1]) || amplitudes.iter().any(|a| !(a.is_finite() && *a >= 0.0)) {
-        return Err(ModelError::NotApplicable("the amplitudes must increase, each finite and >= 0".into()).into());
+        return Err(ModelError::inconsistent(
+            "amplitudes",
+            "the amplitudes must increase, each finite and >= 0".into(),
+        )
+        .into());
     }
     let sys = case.system(o)?;
     let outcomes: Vec<bool> = sweep(amplitudes, |_, &a| case.overturns(&sys, a))

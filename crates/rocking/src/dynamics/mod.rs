@@ -18,7 +18,8 @@ pub use phase::{Phase, Side, State};
 pub use response::Sample;
 pub use transitions::EventKind;
 
-use crate::error::ModelError;
+use crate::error::{ModelError, Parameter, Shape};
+use crate::model::aframe::STIFFNESS_GIVEN_BY;
 use crate::model::{Analysis, Kind, Law, OverturnAngle, Restitution, Structure};
 use rocking::{Axial, Rotation};
 use sticking::Sticking;
@@ -166,10 +167,12 @@ impl System {
         let g = structure.gravity();
         let gamma = match analysis.restitution {
             Restitution::Momentum => structure.restitution_momentum(),
-            Restitution::Paper => structure.restitution_paper().ok_or_else(|| {
-                ModelError::NotApplicable(
-                    "restitution = \"paper\" (Eq. 9) applies to the A-frame only; use \"momentum\" or a number for a block".into(),
-                )
+            Restitution::Paper => structure.restitution_paper().ok_or_else(|| ModelError::NotApplicable {
+                option: Parameter::analysis("restitution"),
+                value: "paper",
+                defined_in: Some("Eq. 9"),
+                given: Shape::Block,
+                instead: "\"momentum\" or a number in (0, 1]",
             })?,
             Restitution::Value(v) => v,
         };
@@ -209,9 +212,13 @@ impl System {
             ),
         };
         if analysis.law == Law::Housner && !matches!(structure, Structure::Block(_)) {
-            return Err(ModelError::NotApplicable(
-                "law = \"housner\" applies to a block only; use \"nonlinear\" or \"linear\" for the A-frame".into(),
-            ));
+            return Err(ModelError::NotApplicable {
+                option: Parameter::analysis("law"),
+                value: "housner",
+                defined_in: None,
+                given: Shape::AFrame,
+                instead: "\"nonlinear\" or \"linear\"",
+            });
         }
         let rotation = Rotation {
             law: analysis.law,
@@ -256,17 +263,19 @@ impl System {
         match (structure, analysis.kind) {
             (_, Kind::Rigid) => {}
             (Structure::Block(_), k) => {
-                return Err(ModelError::NotApplicable(format!(
-                    "kind = \"{}\" needs an elastic A-frame; a block is analysed with kind = \"rigid\"",
-                    k.name()
-                )))
+                return Err(ModelError::OnlyValue {
+                    option: Parameter::analysis("kind"),
+                    value: k.name(),
+                    given: Shape::Block,
+                    only: "\"rigid\"",
+                })
             }
             (Structure::AFrame(f), kind) => {
-                let k = f.column_stiffness.ok_or_else(|| {
-                    ModelError::NotApplicable(format!(
-                        "kind = \"{}\" needs the column stiffness: give column_stiffness, or youngs_modulus and column_area",
-                        kind.name()
-                    ))
+                let k = f.column_stiffness.ok_or_else(|| ModelError::Needs {
+                    option: Parameter::analysis("kind"),
+                    value: kind.name(),
+                    needs: "the column stiffness",
+                    give: STIFFNESS_GIVEN_BY,
                 })?;
                 let ms = f.sticking_mass();
                 let (w1, w2) = (f.omega1().unwrap_or(0.0), f.omega2().unwrap_or(0.0));

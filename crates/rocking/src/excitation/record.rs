@@ -23,7 +23,10 @@ impl Record {
     pub fn new(dt: f64, values: Vec<f64>) -> Result<Self, ModelError> {
         positive("dt", dt, "a finite number > 0 [s]")?;
         if values.is_empty() {
-            return Err(ModelError::NotApplicable("a record needs at least one value".into()));
+            return Err(ModelError::inconsistent(
+                "record",
+                "a record needs at least one value".into(),
+            ));
         }
         if let Some(bad) = values.iter().find(|v| !v.is_finite()) {
             return Err(ModelError::out_of_range("accel", *bad, "finite accelerations"));
@@ -50,7 +53,8 @@ impl Record {
         positive("pga", pga, "a finite number > 0")?;
         let peak = self.pga();
         if peak == 0.0 {
-            return Err(ModelError::NotApplicable(
+            return Err(ModelError::inconsistent(
+                "record",
                 "cannot scale a record of zeros to a PGA".into(),
             ));
         }

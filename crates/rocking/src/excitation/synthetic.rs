@@ -202,10 +202,13 @@ impl Synthetic {
         }
         let steps = self.warmup_steps() + self.intervals();
         if steps.is_nan() || steps > MAX_STEPS as f64 {
-            return Err(ModelError::NotApplicable(format!(
+            return Err(ModelError::inconsistent(
+                "synthetic",
+                format!(
                 "a synthetic motion of {} s at dt = {} s with its filter warm-up would take {:e} steps, more than {}",
                 self.duration, self.dt, steps, MAX_STEPS
-            )));
+            ),
+            ));
         }
         Ok(())
     }

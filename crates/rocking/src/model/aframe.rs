@@ -5,7 +5,7 @@
 //! W the deck weight lumped at the apex, P the weight of **one** column (spread evenly
 //! along it), `k = EA/R` the axial stiffness of one column.
 
-use crate::error::{non_negative, positive, ModelError};
+use crate::error::{non_negative, positive, ModelError, Parameter};
 use crate::units::DEFAULT_GRAVITY;
 
 /// A-frame pier geometry, weights and column stiffness. SI units.
@@ -56,24 +56,45 @@ impl AFrame {
     /// The same frame with the column stiffness computed from E \[Pa\] and A \[m²\] as
     /// `k = EA/R`, validated.
     pub fn with_modulus_and_area(self, youngs_modulus: f64, area: f64) -> Result<Self, ModelError> {
-        positive("youngs_modulus", youngs_modulus, "a finite number > 0 [Pa]")?;
-        positive("column_area", area, "a finite number > 0 [m^2]")?;
+        positive(
+            Parameter::structure("youngs_modulus"),
+            youngs_modulus,
+            "a finite number > 0 [Pa]",
+        )?;
+        positive(Parameter::structure("column_area"), area, "a finite number > 0 [m^2]")?;
         let k = youngs_modulus * area / self.r();
         self.with_stiffness(k)
     }
 
     /// Checks every field against its documented range.
     pub fn validate(&self) -> Result<(), ModelError> {
-        positive("height", self.height, "a finite number > 0 [m]")?;
-        positive("half_width", self.half_width, "a finite number > 0 [m]")?;
-        positive("deck_weight", self.deck_weight, "a finite number > 0 [N]")?;
-        non_negative("column_weight", self.column_weight, "a finite number >= 0 [N]")?;
-        positive("gravity", self.gravity, "a finite number > 0 [m/s^2]")?;
+        positive(Parameter::structure("height"), self.height, "a finite number > 0 [m]")?;
+        positive(
+            Parameter::structure("half_width"),
+            self.half_width,
+            "a finite number > 0 [m]",
+        )?;
+        positive(
+            Parameter::structure("deck_weight"),
+            self.deck_weight,
+            "a finite number > 0 [N]",
+        )?;
+        non_negative(
+            Parameter::structure("column_weight"),
+            self.column_weight,
+            "a finite number >= 0 [N]",
+        )?;
+        // Gravity is given with the analysis (`[analysis]` of a model file).
+        positive(
+            Parameter::analysis("gravity"),
+            self.gravity,
+            "a finite number > 0 [m/s^2]",
+        )?;
         if let Some(k) = self.column_stiffness {
-            positive("column_stiffness", k, "a finite number > 0 [N/m]")?;
+            positive(Parameter::structure("column_stiffness"), k, "a finite number > 0 [N/m]")?;
         }
         if let Some(p) = self.column_capacity {
-            positive("column_capacity", p, "a finite number > 0 [N]")?;
+            positive(Parameter::structure("column_capacity"), p, "a finite number > 0 [N]")?;
         }
         Ok(())
     }
@@ -188,6 +209,16 @@ impl AFrame {
         self.column_stiffness.map(|k| self.column_weight * c / (2.0 * k))
     }
 }
+
+/// The ways to give an A-frame its column stiffness: `column_stiffness`, or
+/// `youngs_modulus` and `column_area` (k = EA/R).
+pub(crate) const STIFFNESS_GIVEN_BY: &[&[Parameter]] = &[
+    &[Parameter::structure("column_stiffness")],
+    &[
+        Parameter::structure("youngs_modulus"),
+        Parameter::structure("column_area"),
+    ],
+];
 
 #[cfg(test)]
 mod tests {

@@ -1,7 +1,7 @@
 //! The Housner rectangular rigid block (Housner 1963): mass m, half-width b, half-height h,
 //! rocking about its bottom corners at (±b, 0).
 
-use crate::error::{positive, ModelError};
+use crate::error::{positive, ModelError, Parameter};
 use crate::units::DEFAULT_GRAVITY;
 
 /// Rectangular rigid block. SI units.
@@ -32,10 +32,23 @@ impl Block {
 
     /// Checks every field against its documented range.
     pub fn validate(&self) -> Result<(), ModelError> {
-        positive("mass", self.mass, "a finite number > 0 [kg]")?;
-        positive("half_width", self.half_width, "a finite number > 0 [m]")?;
-        positive("half_height", self.half_height, "a finite number > 0 [m]")?;
-        positive("gravity", self.gravity, "a finite number > 0 [m/s^2]")?;
+        positive(Parameter::structure("mass"), self.mass, "a finite number > 0 [kg]")?;
+        positive(
+            Parameter::structure("half_width"),
+            self.half_width,
+            "a finite number > 0 [m]",
+        )?;
+        positive(
+            Parameter::structure("half_height"),
+            self.half_height,
+            "a finite number > 0 [m]",
+        )?;
+        // Gravity is given with the analysis (`[analysis]` of a model file).
+        positive(
+            Parameter::analysis("gravity"),
+            self.gravity,
+            "a finite number > 0 [m/s^2]",
+        )?;
         Ok(())
     }
 

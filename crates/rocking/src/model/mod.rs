@@ -10,7 +10,7 @@ pub use block::Block;
 pub use names::{ParseRestitutionError, UnknownName};
 pub use restitution::Restitution;
 
-use crate::error::{positive, ModelError};
+use crate::error::{positive, ModelError, Parameter};
 
 /// A structure that can rock.
 #[derive(Debug, Clone, PartialEq)]
@@ -166,7 +166,11 @@ impl Damping {
             ("damping.rocking_axial", self.rocking_axial),
         ] {
             if !(z.is_finite() && (0.0..1.0).contains(&z)) {
-                return Err(ModelError::out_of_range(name, z, "a damping ratio in [0, 1)"));
+                return Err(ModelError::out_of_range(
+                    Parameter::analysis(name),
+                    z,
+                    "a damping ratio in [0, 1)",
+                ));
             }
         }
         Ok(())
@@ -207,7 +211,7 @@ impl Default for Analysis {
 impl Analysis {
     /// Checks the numeric fields against their ranges.
     pub fn validate(&self) -> Result<(), ModelError> {
-        positive("dt", self.dt, "a finite number > 0 [s]")?;
+        positive(Parameter::analysis("dt"), self.dt, "a finite number > 0 [s]")?;
         if let Restitution::Value(v) = self.restitution {
             Restitution::value(v)?;
         }

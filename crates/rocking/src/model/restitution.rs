@@ -1,6 +1,6 @@
 //! Coefficient of restitution γ = θ̇⁺/θ̇⁻ at an impact, for rigid-body rocking.
 
-use crate::error::ModelError;
+use crate::error::{ModelError, Parameter};
 
 /// How the coefficient of restitution is chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -22,7 +22,7 @@ impl Restitution {
             Ok(Restitution::Value(gamma))
         } else {
             Err(ModelError::out_of_range(
-                "restitution",
+                Parameter::analysis("restitution"),
                 gamma,
                 "\"momentum\", \"paper\" or a number in (0, 1]",
             ))

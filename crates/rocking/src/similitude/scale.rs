@@ -185,7 +185,10 @@ fn check_materials(m: &Materials) -> Result<&Materials, ModelError> {
 /// The model columns' weight ρ_m g A_m R_m, with A_m = λ_A A_p and A_p = k_p R_p/E_p.
 fn column_weight(p: &AFrame, model: &AFrame, m: &Materials, area_scale: f64) -> Result<f64, ModelError> {
     let k = p.column_stiffness.ok_or_else(|| {
-        ModelError::NotApplicable("a model material needs the prototype's column stiffness (its area is k R/E)".into())
+        ModelError::inconsistent(
+            "column_stiffness",
+            "a model material needs the prototype's column stiffness (its area is k R/E)".into(),
+        )
     })?;
     let area_p = k * p.r() / m.prototype.0;
     Ok(m.model.1 * model.gravity * area_p * area_scale * model.r())
