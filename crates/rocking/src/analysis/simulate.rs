@@ -49,7 +49,8 @@ fn initial_state(sys: &System, initial: Initial) -> Result<State, SimError> {
         }),
         Initial::Free { theta0 } => {
             if kind == Kind::Fixed {
-                return Err(ModelError::NotApplicable(
+                return Err(ModelError::inconsistent(
+                    "kind",
                     "free rocking needs kind = \"flexible\" or \"rigid\"; the fixed-base pier cannot rock".into(),
                 )
                 .into());
@@ -643,6 +644,10 @@ where
         }
     }
     bounds.check(sys, c.t, &c.st, c.impulse)?;
+    // Cut short by more than half a step before the excitation's end.
+    if outcome == Outcome::EndOfExcitation && c.t + 0.5 * dt < c.quiet_from {
+        outcome = Outcome::DurationReached;
+    }
     let simulated = c.t;
     let peaks = run.peaks.finish(sys);
     Ok(Summary {
