@@ -8,6 +8,7 @@
 
 pub mod arx;
 pub mod error;
+pub mod halfcycle;
 pub mod lsq;
 pub mod modes;
 pub mod order;

@@ -26,6 +26,7 @@
 //! **From θ** (a rotation record): each impact is a zero of θ; quadratic fits on each side
 //! give the crossing time (their mean) and θ̇⁻, θ̇⁺ as their slopes there.
 
+use super::halfcycle::odd_fit;
 use super::polyfit::{polyfit, Poly};
 use super::signal::check_signal;
 use super::IdentifyError;
@@ -309,12 +310,28 @@ fn from_theta_dot(t: &[f64], x: &[f64], noise: f64) -> Vec<Impact> {
         .map(|w| bracket(t, x, span(t, w[0], w[1]), noise))
         .collect();
     let times = chain_times(&brackets, &zs);
-    let impacts = brackets
-        .iter()
-        .zip(times)
-        .filter_map(|(b, ts)| b.as_ref().map(|b| impact(ts, b.left.value(ts), b.right.value(ts))))
+    let impacts = (0..brackets.len())
+        .filter_map(|j| {
+            let b = brackets[j].as_ref()?;
+            let ts = times[j];
+            let before = j
+                .checked_sub(1)
+                .and_then(|i| half_cycle(t, x, &brackets, zs[i].t, i))
+                .unwrap_or_else(|| b.left.clone());
+            let after = half_cycle(t, x, &brackets, zs.get(j)?.t, j).unwrap_or_else(|| b.right.clone());
+            Some(impact(ts, before.value(ts), after.value(ts)))
+        })
         .collect();
     with_half_periods(impacts)
+}
+
+/// The odd fit of the half-cycle about θ̇ zero `m` between brackets `j` and `j + 1`: the
+/// samples after the one impact's interval and before the next's; `None` when either
+/// impact was not found.
+fn half_cycle(t: &[f64], x: &[f64], brackets: &[Option<Bracket>], m: f64, j: usize) -> Option<Poly> {
+    let (a, b) = (brackets[j].as_ref()?, brackets.get(j + 1)?.as_ref()?);
+    let r = span(t, a.hi, b.lo);
+    odd_fit(&t[r.clone()], &x[r], m)
 }
 
 /// Impact times: each bracket's interval narrowed by its neighbours' intervals mirrored
