@@ -97,13 +97,14 @@ fn noise_free_theta_gives_the_gamma_used() {
     }
 }
 
-/// White noise of 0.05 % of the peak |θ̇| (three noise streams): within 1e-3 at 1 kHz
-/// (issue). At 100 Hz the issue's 1e-3 is not met with noise: within 2e-3 (measured up
-/// to 1.6e-3; README).
+/// White noise of 0.05 % of the peak |θ̇| (three noise streams): within 1e-3 (issue) at
+/// 1 kHz and at 100 Hz (measured up to 3.3e-4 and 7.3e-4; README). At 0.2 % noise the
+/// 100 Hz mean misses 1e-3 (README), so that level is only in the table below.
 #[test]
 fn noisy_theta_dot() {
     for law in [Law::Linear, Law::Nonlinear] {
-        for (dt_s, tol) in [(0.001, 1e-3), (0.01, 2e-3)] {
+        for dt_s in [0.001, 0.01] {
+            let tol = 1e-3;
             let (t, _, thd, gamma) = free_rocking(dt_s, law);
             for seed in [3, 5, 7] {
                 let e = identify_restitution(&t, &with_noise(&thd, 0.0005, seed), Signal::ThetaDot, "x").unwrap();
@@ -139,7 +140,7 @@ fn table_of_errors() {
                 for seed in [3, 5, 7] {
                     let e = identify_restitution(&t, &with_noise(&thd, level, seed), Signal::ThetaDot, "x").unwrap();
                     println!(
-                        "{law:?} {dt_s} {level} {seed}: n {} skipped {} err {:.1e} std {:.1e}",
+                        "{law:?} {dt_s} {level} {seed}: n {} skipped {} err {:.2e} std {:.1e}",
                         e.impacts.len(),
                         e.skipped,
                         e.mean_ratio - gamma,

@@ -6,7 +6,8 @@
 //! θ̇ = −a·sgn θ·s is a line; under the exact rotation it is sinh-like, an odd series in s.
 //! The fit is
 //!
-//! θ̇(t) ≈ c₀ + c₁u + c₃u³ (+ c₅u⁵ from [`QUINTIC_SAMPLES`] samples), u = (t − m)/h,
+//! θ̇(t) ≈ c₀ + c₁u (+ c₃u³ from [`CUBIC_SAMPLES`], + c₅u⁵ from [`QUINTIC_SAMPLES`]
+//! samples), u = (t − m)/h,
 //!
 //! with h the half-width of the samples about m \[s\]; c₀ absorbs the error of m. All the
 //! samples of the half-cycle enter, so θ̇ at its ends (θ̇⁺ of the impact before, θ̇⁻ of
@@ -16,11 +17,15 @@ use super::lsq;
 use super::polyfit::Poly;
 use nalgebra::{DMatrix, DVector};
 
-/// Fewest samples for the odd cubic (three coefficients).
-pub const MIN_SAMPLES: usize = 6;
+/// Fewest samples for a fit (the line).
+pub const MIN_SAMPLES: usize = 4;
+
+/// From this many samples the fit takes the odd cubic term: a short half-cycle is nearly
+/// a line under either law, and the extra term would only add noise.
+pub const CUBIC_SAMPLES: usize = 30;
 
 /// From this many samples the fit takes the odd quintic term too.
-pub const QUINTIC_SAMPLES: usize = 40;
+pub const QUINTIC_SAMPLES: usize = 80;
 
 /// Fits θ̇ samples (t \[s\], x \[rad/s\]) odd about `m` \[s\]; `None` with fewer than
 /// [`MIN_SAMPLES`] samples or a degenerate fit. The result is a [`Poly`] in (t − m)/h.

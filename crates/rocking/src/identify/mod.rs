@@ -6,7 +6,9 @@
 //! Everything here works on sampled signals in memory, in SI units; reading the files is
 //! `rocking-io`'s work.
 
+pub mod alternation;
 pub mod arx;
+pub mod chain;
 pub mod error;
 pub mod halfcycle;
 pub mod lsq;

@@ -12,20 +12,22 @@
 //! time-reversible between impacts, so each stretch is symmetric about its θ̇ zero m:
 //! t*_{j+1} = 2m_j − t*_j. Each impact is known to lie in its sample interval; the
 //! neighbours' intervals, mirrored through the zeros between (and widened by six times
-//! the zeros' standard errors at each step), narrow it down to a fraction of a sample.
-//! θ̇⁻ and θ̇⁺ are local fits at the impact time t*: each over the half of its side nearest
-//! the impact (a quadratic from 8 samples, else a line).
+//! the zeros' standard errors at each step), narrow it down (`chain`). θ̇⁻ and θ̇⁺ at t*
+//! come from fits of the whole half-cycle on each side, odd about its θ̇ zero
+//! (`halfcycle`; a local fit of half the side when the neighbouring impact was not
+//! found). The mirror chain leaves one shift free, +ε, −ε, +ε… from impact to impact,
+//! which makes the ratios alternate; it is chosen so that they do not (`alternation`).
 //!
 //! An impact whose jump |θ̇⁻| − |θ̇⁺| (at the end of its interval) does not stand out of
 //! the record's noise (ten times its robust deviation) is not taken; impacts slower than a tenth of the fastest are
-//! left out of the statistics (and counted). When the neighbours cannot pin the impact
-//! time inside its sample interval, its error alternates in sign from impact to impact
-//! (the mirror images move the other way), so that it cancels in the mean ratio of a run
-//! of successive impacts but shows in their scatter. The half-periods between successive impacts shorten with the amplitude.
+//! left out of the statistics (and counted). The half-periods between successive impacts
+//! shorten with the amplitude.
 //!
 //! **From θ** (a rotation record): each impact is a zero of θ; quadratic fits on each side
 //! give the crossing time (their mean) and θ̇⁻, θ̇⁺ as their slopes there.
 
+use super::alternation::{balance, Sides};
+use super::chain::{chain_times, Zero};
 use super::halfcycle::odd_fit;
 use super::polyfit::{polyfit, Poly};
 use super::signal::check_signal;
@@ -189,13 +191,6 @@ fn span(t: &[f64], a: f64, b: f64) -> std::ops::Range<usize> {
     lo..hi.max(lo)
 }
 
-/// A zero of θ̇ (a rotation extremum): its time and standard error \[s\].
-#[derive(Debug, Clone, Copy)]
-struct Zero {
-    t: f64,
-    sigma: f64,
-}
-
 /// The zeros of θ̇ by a local cubic (a line with fewer than 12 samples) over a quarter of
 /// the distance to the neighbouring crossings on each side.
 fn zeros(t: &[f64], x: &[f64], band: f64) -> Vec<Zero> {
@@ -309,18 +304,30 @@ fn from_theta_dot(t: &[f64], x: &[f64], noise: f64) -> Vec<Impact> {
         .windows(2)
         .map(|w| bracket(t, x, span(t, w[0], w[1]), noise))
         .collect();
-    let times = chain_times(&brackets, &zs);
-    let impacts = (0..brackets.len())
-        .filter_map(|j| {
+    let intervals: Vec<Option<(f64, f64)>> = brackets.iter().map(|b| b.as_ref().map(|b| (b.lo, b.hi))).collect();
+    let times = chain_times(&intervals, &zs);
+    let mut sides: Vec<Option<Sides>> = (0..brackets.len())
+        .map(|j| {
             let b = brackets[j].as_ref()?;
-            let ts = times[j];
             let before = j
                 .checked_sub(1)
                 .and_then(|i| half_cycle(t, x, &brackets, zs[i].t, i))
                 .unwrap_or_else(|| b.left.clone());
             let after = half_cycle(t, x, &brackets, zs.get(j)?.t, j).unwrap_or_else(|| b.right.clone());
-            Some(impact(ts, before.value(ts), after.value(ts)))
+            Some(Sides {
+                t: times[j],
+                lo: b.lo,
+                hi: b.hi,
+                before,
+                after,
+            })
         })
+        .collect();
+    balance(&mut sides);
+    let impacts = sides
+        .iter()
+        .flatten()
+        .map(|s| impact(s.t, s.before.value(s.t), s.after.value(s.t)))
         .collect();
     with_half_periods(impacts)
 }
@@ -332,42 +339,6 @@ fn half_cycle(t: &[f64], x: &[f64], brackets: &[Option<Bracket>], m: f64, j: usi
     let (a, b) = (brackets[j].as_ref()?, brackets.get(j + 1)?.as_ref()?);
     let r = span(t, a.hi, b.lo);
     odd_fit(&t[r.clone()], &x[r], m)
-}
-
-/// Impact times: each bracket's interval narrowed by its neighbours' intervals mirrored
-/// through the θ̇ zeros between (bracket j lies between zero j−1 and zero j).
-fn chain_times(brackets: &[Option<Bracket>], zs: &[Zero]) -> Vec<f64> {
-    let n = brackets.len();
-    let own: Vec<Option<(f64, f64)>> = brackets.iter().map(|b| b.as_ref().map(|b| (b.lo, b.hi))).collect();
-    let mirror = |iv: (f64, f64), z: &Zero| {
-        let w = 6.0 * z.sigma;
-        (2.0 * z.t - iv.1 - w, 2.0 * z.t - iv.0 + w)
-    };
-    let meet = |a: (f64, f64), b: Option<(f64, f64)>| match b {
-        Some(b) if a.0.max(b.0) <= a.1.min(b.1) => (a.0.max(b.0), a.1.min(b.1)),
-        _ => a,
-    };
-    let mut fwd = own.clone();
-    for j in 1..n {
-        if let (Some(cur), Some(prev)) = (fwd[j], fwd[j - 1]) {
-            fwd[j] = Some(meet(cur, Some(mirror(prev, &zs[j - 1]))));
-        }
-    }
-    let mut bwd = own.clone();
-    for j in (0..n.saturating_sub(1)).rev() {
-        if let (Some(cur), Some(next)) = (bwd[j], bwd[j + 1]) {
-            bwd[j] = Some(meet(cur, Some(mirror(next, &zs[j]))));
-        }
-    }
-    (0..n)
-        .map(|j| match (fwd[j], bwd[j]) {
-            (Some(f), b) => {
-                let iv = meet(f, b);
-                0.5 * (iv.0 + iv.1)
-            }
-            _ => f64::NAN,
-        })
-        .collect()
 }
 
 fn impact(t: f64, before: f64, after: f64) -> Impact {
