@@ -101,7 +101,7 @@ struct Point {
 /// (weighted means ū, r̄); 0 with fewer than three impacts or no spread in u.
 fn shift(p: &[Point]) -> f64 {
     let sw: f64 = p.iter().map(|q| q.w).sum();
-    if p.len() < 3 || !(sw > 0.0) {
+    if p.len() < 3 || sw <= 0.0 || !sw.is_finite() {
         return 0.0;
     }
     let rm = p.iter().map(|q| q.w * q.r).sum::<f64>() / sw;
