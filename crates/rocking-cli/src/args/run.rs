@@ -1,0 +1,151 @@
+//! Single runs (simulate, compare, info, restitution, presets, records) and their outputs
+//! (plot, report, demo).
+
+use super::*;
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub excitation: ExcitationArgs,
+    #[command(flatten)]
+    pub analysis: AnalysisArgs,
+    #[command(flatten)]
+    pub record: RecordArgs,
+    /// Scale the record or synthetic motion to this peak ground acceleration [g] (> 0).
+    #[arg(long, value_name = "G", conflicts_with = "scale")]
+    pub pga: Option<f64>,
+    /// Multiply the record's or synthetic motion's accelerations by F (> 0).
+    #[arg(long, value_name = "F")]
+    pub scale: Option<f64>,
+    /// Simulated time [s]; default: the excitation's length + 5 s (free rocking: until rest, at most 60 s).
+    #[arg(long, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Write history.csv, events.csv and summary.json into this folder (the files of an
+    /// earlier run there are replaced).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Run again at dt/2 and print every peak at both steps with its relative change.
+    #[arg(long)]
+    pub check_convergence: bool,
+    #[command(flatten)]
+    pub history: crate::history::HistoryArgs,
+    #[command(flatten)]
+    pub budget: crate::budget::BudgetArgs,
+    /// Also draw the figures into DIR/figures/ (needs --out).
+    #[arg(long, requires = "out")]
+    pub plot: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FormulaArg {
+    /// γ = 1 − 2Mb²/I_o (angular momentum; the corrected Eq. 9).
+    Momentum,
+    /// The paper's Eq. 9 as printed.
+    Paper,
+}
+
+#[derive(Debug, Args)]
+pub struct RestitutionArgs {
+    /// Aspect ratios h/b: FROM:TO:STEP (inclusive), e.g. 2:12:0.5.
+    #[arg(long, value_name = "FROM:TO:STEP")]
+    pub aspect: String,
+    /// Weight ratios W/P (deck weight over one column's weight), comma-separated
+    /// (`--mass-ratio` is an older name).
+    #[arg(long, value_name = "LIST", alias = "mass-ratio")]
+    pub weight_ratio: String,
+    /// Which formula.
+    #[arg(long, value_enum, default_value = "momentum")]
+    pub formula: FormulaArg,
+    /// Also write the table as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct PresetArgs {
+    /// The preset's name; without it the names are listed.
+    pub name: Option<String>,
+}
+
+#[derive(Debug, Args)]
+pub struct RecordInfoArgs {
+    /// The record file.
+    #[arg(value_name = "FILE")]
+    pub file: PathBuf,
+    #[command(flatten)]
+    pub record: RecordArgs,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The motion of a comparison: exactly one.
+#[derive(Debug, Args)]
+#[group(required = true, multiple = false)]
+pub struct MotionArgs {
+    /// A recorded accelerogram.
+    #[arg(long, value_name = "FILE")]
+    pub record: Option<PathBuf>,
+    /// A synthetic Clough-Penzien motion (default duration 20 s); each --pga level sets its
+    /// PGA, so the spec gives none.
+    #[arg(long, value_name = "SEED[,,DURATION_S]", value_parser = parse_synthetic, allow_hyphen_values = true)]
+    pub synthetic: Option<SyntheticSpec>,
+}
+
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub motion: MotionArgs,
+    #[command(flatten)]
+    pub record: RecordArgs,
+    /// The PGA levels [g], comma-separated, e.g. 0.2,0.34,0.5.
+    #[arg(long, value_name = "LIST", value_parser = parse_pga_list, required = true, allow_hyphen_values = true)]
+    pub pga: PgaList,
+    #[command(flatten)]
+    pub analysis: AnalysisArgs,
+    /// Write table.csv, table.json and every run's files into this folder (the files and
+    /// level folders of an earlier run there are replaced).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Run every level again at dt/2 and print every peak at both steps with its relative change.
+    #[arg(long)]
+    pub check_convergence: bool,
+    #[command(flatten)]
+    pub history: crate::history::HistoryArgs,
+    #[command(flatten)]
+    pub budget: crate::budget::BudgetArgs,
+    /// Also draw the figures into DIR/figures/ (needs --out).
+    #[arg(long, requires = "out")]
+    pub plot: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct PlotArgs {
+    /// An output folder of simulate, compare or demo.
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// An output folder of simulate, compare or demo.
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct DemoArgs {
+    /// The output folder.
+    #[arg(long, value_name = "DIR", default_value = "rocking-demo")]
+    pub out: PathBuf,
+    /// Also compare on this recorded accelerogram (played as --time-scale 0.125, as for the
+    /// shake-table model), beside the synthetic motion.
+    #[arg(long, value_name = "FILE")]
+    pub record: Option<PathBuf>,
+}
