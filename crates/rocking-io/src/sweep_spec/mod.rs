@@ -1,0 +1,474 @@
+//! Sweep specifications: a grid of analyses in TOML (`rocking sweep SPEC.toml`).
+//!
+//! ```toml
+//! [model]
+//! preset = "paper-model"          # or file = "pier.toml" (relative to the spec)
+//! kinds = ["flexible", "fixed"]   # optional; default: the model's own kind
+//!
+//! [vary]                          # optional; any numeric [structure] or [analysis] key
+//! half_width = [0.16, 0.20, 0.24]
+//! height = { from = 1.5, to = 3.0, count = 4 }
+//!
+//! [[motion]]
+//! records = ["elCentro.AT2"]      # relative to the spec; or records_dir = "suite/"
+//! time_scale = 0.125              # optional, default 1
+//! pga = { from = 0.05, to = 0.5, count = 10 }   # [g]; or scale = [...]; neither: as recorded
+//! tail = 5                        # optional, free vibration after the motion [s], default 5
+//!
+//! [[motion]]
+//! pulse = "sine"                  # sine | cosine | ricker, or a list of them
+//! amplitude = [0.1, 0.2]          # [g]
+//! period = { from = 0.2, to = 1.0, count = 5 }  # [s]
+//!
+//! [[motion]]
+//! harmonic = { amplitude = [0.2], frequency = [3.0, 5.5], duration = 10 }  # g, Hz, s
+//!
+//! [[motion]]
+//! synthetic = { seeds = { from = 1, to = 100 }, pga = [0.3], duration = 20 }  # -, g, s
+//! ```
+//!
+//! A list is an array of numbers, one number, or `{ from, to, count }` (`count` values
+//! evenly spaced from `from` to `to`, both included: (from·(n−1−i) + to·i)/(n−1), the ends exact); seeds are whole numbers, a list or
+//! `{ from, to }` (every seed from `from` to `to`, both included).
+//!
+//! # Case order
+//!
+//! Cases are numbered from 0: the motion blocks in file order; inside a block, the
+//! product of its motion lists (records then `pga`/`scale`; pulse shapes, amplitudes,
+//! periods; harmonic amplitudes, frequencies; seeds, PGAs), then the `[vary]` keys in
+//! file order, then the kinds, the last of these varying fastest (nested loops in that
+//! order, see [`rocking::analysis::Grid`]).
+//!
+//! # Errors
+//!
+//! One line, `FILE:LINE: message`, naming the key, the value and what was expected.
+
+mod parse;
+
+pub use parse::parse_spec;
+
+use std::path::PathBuf;
+
+use crate::records::{Format, Units};
+use rocking::analysis::Grid;
+use rocking::excitation::PulseShape;
+use rocking::model::Kind;
+
+/// What is wrong with a sweep specification: `FILE:LINE: message`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct SpecError(pub String);
+
+/// Where the model comes from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ModelSource {
+    /// A built-in preset, by name.
+    Preset(String),
+    /// A model file: the path as written, and resolved against the spec's folder.
+    File {
+        /// As written in the spec.
+        written: String,
+        /// Resolved.
+        path: PathBuf,
+    },
+}
+
+/// One `[vary]` key: a numeric key of the model file and its values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vary {
+    /// The key as written (`half_width`, `dt`, `damping.rocking_axial`).
+    pub key: String,
+    /// Its line in the spec.
+    pub line: usize,
+    /// The values, in order.
+    pub values: Vec<f64>,
+}
+
+/// A record file of a motion block.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RecordFile {
+    /// The name shown in `results.csv` (as written, or the file's name in `records_dir`).
+    pub name: String,
+    /// The path, resolved against the spec's folder.
+    pub path: PathBuf,
+}
+
+/// How a record is scaled.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Level {
+    /// To each peak ground acceleration \[g\].
+    Pga(Vec<f64>),
+    /// By each factor \[-\].
+    Scale(Vec<f64>),
+    /// As recorded.
+    AsRecorded,
+}
+
+impl Level {
+    fn len(&self) -> usize {
+        match self {
+            Level::Pga(v) | Level::Scale(v) => v.len(),
+            Level::AsRecorded => 1,
+        }
+    }
+}
+
+/// The motions of one `[[motion]]` block.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Motions {
+    /// Recorded accelerograms.
+    Records {
+        /// The files (empty until a `records_dir` is listed by the caller).
+        files: Vec<RecordFile>,
+        /// `records_dir`, resolved, when the files are every record in a folder.
+        dir: Option<PathBuf>,
+        /// Every time multiplied by this \[-\], > 0.
+        time_scale: f64,
+        /// The scaling.
+        level: Level,
+        /// The records' format (default: detected).
+        format: Option<Format>,
+        /// The records' units when a file does not state them.
+        units: Option<Units>,
+    },
+    /// Single pulses.
+    Pulse {
+        /// Shapes.
+        shapes: Vec<PulseShape>,
+        /// Amplitudes \[g\], ≥ 0.
+        amplitude_g: Vec<f64>,
+        /// Periods \[s\], > 0.
+        period_s: Vec<f64>,
+    },
+    /// Harmonic ground accelerations A·g·sin(2πft).
+    Harmonic {
+        /// Amplitudes \[g\], ≥ 0.
+        amplitude_g: Vec<f64>,
+        /// Frequencies \[Hz\], > 0.
+        frequency_hz: Vec<f64>,
+        /// Duration \[s\], > 0.
+        duration_s: f64,
+    },
+    /// Clough-Penzien synthetic motions.
+    Synthetic {
+        /// Seeds.
+        seeds: Vec<u64>,
+        /// PGAs \[g\], > 0.
+        pga_g: Vec<f64>,
+        /// Duration \[s\], > 0.
+        duration_s: f64,
+    },
+}
+
+/// One `[[motion]]` block.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionBlock {
+    /// Its line in the spec.
+    pub line: usize,
+    /// The motions.
+    pub motions: Motions,
+    /// Free vibration after each motion \[s\], ≥ 0; default 5.
+    pub tail_s: f64,
+}
+
+impl MotionBlock {
+    /// The lengths of the block's motion lists, in case order.
+    fn axes(&self) -> Vec<usize> {
+        match &self.motions {
+            Motions::Records { files, level, .. } => vec![files.len(), level.len()],
+            Motions::Pulse {
+                shapes,
+                amplitude_g,
+                period_s,
+            } => vec![shapes.len(), amplitude_g.len(), period_s.len()],
+            Motions::Harmonic {
+                amplitude_g,
+                frequency_hz,
+                ..
+            } => vec![amplitude_g.len(), frequency_hz.len()],
+            Motions::Synthetic { seeds, pga_g, .. } => vec![seeds.len(), pga_g.len()],
+        }
+    }
+
+    /// The motion of digits `d` (one per motion axis).
+    fn motion(&self, d: &[usize]) -> CaseMotion {
+        match &self.motions {
+            Motions::Records { level, .. } => CaseMotion::Record {
+                file: d[0],
+                pga_g: match level {
+                    Level::Pga(v) => Some(v[d[1]]),
+                    _ => None,
+                },
+                scale: match level {
+                    Level::Scale(v) => Some(v[d[1]]),
+                    _ => None,
+                },
+            },
+            Motions::Pulse {
+                shapes,
+                amplitude_g,
+                period_s,
+            } => CaseMotion::Pulse {
+                shape: shapes[d[0]],
+                amplitude_g: amplitude_g[d[1]],
+                period_s: period_s[d[2]],
+            },
+            Motions::Harmonic {
+                amplitude_g,
+                frequency_hz,
+                duration_s,
+            } => CaseMotion::Harmonic {
+                amplitude_g: amplitude_g[d[0]],
+                frequency_hz: frequency_hz[d[1]],
+                duration_s: *duration_s,
+            },
+            Motions::Synthetic {
+                seeds,
+                pga_g,
+                duration_s,
+            } => CaseMotion::Synthetic {
+                seed: seeds[d[0]],
+                pga_g: pga_g[d[1]],
+                duration_s: *duration_s,
+            },
+        }
+    }
+}
+
+/// The motion of one case.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CaseMotion {
+    /// Record number `file` of its block, scaled to `pga_g` \[g\] or by `scale`.
+    Record {
+        /// Index into the block's files.
+        file: usize,
+        /// Target PGA \[g\].
+        pga_g: Option<f64>,
+        /// Scale factor \[-\].
+        scale: Option<f64>,
+    },
+    /// A pulse.
+    Pulse {
+        /// Shape.
+        shape: PulseShape,
+        /// Amplitude \[g\].
+        amplitude_g: f64,
+        /// Period \[s\].
+        period_s: f64,
+    },
+    /// A harmonic motion.
+    Harmonic {
+        /// Amplitude \[g\].
+        amplitude_g: f64,
+        /// Frequency \[Hz\].
+        frequency_hz: f64,
+        /// Duration \[s\].
+        duration_s: f64,
+    },
+    /// A synthetic motion.
+    Synthetic {
+        /// Seed.
+        seed: u64,
+        /// PGA \[g\].
+        pga_g: f64,
+        /// Duration \[s\].
+        duration_s: f64,
+    },
+}
+
+/// One case of a sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// Its number, from 0.
+    pub number: usize,
+    /// Its motion block.
+    pub block: usize,
+    /// Its motion.
+    pub motion: CaseMotion,
+    /// The value of each `[vary]` key, in file order.
+    pub vary: Vec<f64>,
+    /// The model variant: (combination of `[vary]` values) · kinds + kind, an index into
+    /// [`SweepSpec::variants`].
+    pub variant: usize,
+    /// Its kind.
+    pub kind: Kind,
+}
+
+/// A parsed sweep specification.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepSpec {
+    /// The spec's name in messages.
+    pub source: String,
+    /// The spec's text as read.
+    pub text: String,
+    /// The model.
+    pub model: ModelSource,
+    /// The kinds; empty: the model's own (the caller fills it in).
+    pub kinds: Vec<Kind>,
+    /// The `[vary]` keys in file order.
+    pub vary: Vec<Vary>,
+    /// The motion blocks in file order.
+    pub motions: Vec<MotionBlock>,
+}
+
+/// The name of a pulse shape: `sine`, `cosine`, `ricker`.
+pub fn pulse_name(shape: PulseShape) -> &'static str {
+    match shape {
+        PulseShape::Sine => "sine",
+        PulseShape::Cosine => "cosine",
+        PulseShape::Ricker => "ricker",
+    }
+}
+
+impl SweepSpec {
+    fn block_grid(&self, b: &MotionBlock) -> Grid {
+        let mut axes = b.axes();
+        axes.extend(self.vary.iter().map(|v| v.values.len()));
+        axes.push(self.kinds.len().max(1));
+        Grid::new(axes).expect("every list has a value")
+    }
+
+    /// The number of cases.
+    pub fn count(&self) -> usize {
+        self.motions.iter().map(|b| self.block_grid(b).count()).sum()
+    }
+
+    /// The number of model variants: combinations of `[vary]` values × kinds.
+    pub fn variant_count(&self) -> usize {
+        self.vary.iter().map(|v| v.values.len()).product::<usize>() * self.kinds.len()
+    }
+
+    /// Model variant `i` (< `variant_count()`): the `[vary]` values and the kind, the
+    /// kind fastest, then the last `[vary]` key; `case.variant` indexes these.
+    pub fn variant(&self, i: usize) -> (Vec<f64>, Kind) {
+        let k = self.kinds.len();
+        let grid = Grid::new(self.vary.iter().map(|v| v.values.len()).collect()).expect("non-empty lists");
+        let values = grid
+            .digits(i / k)
+            .iter()
+            .zip(&self.vary)
+            .map(|(&d, v)| v.values[d])
+            .collect();
+        (values, self.kinds[i % k])
+    }
+
+    /// Every model variant, in order.
+    pub fn variants(&self) -> Vec<(Vec<f64>, Kind)> {
+        (0..self.variant_count()).map(|i| self.variant(i)).collect()
+    }
+
+    /// Case number `n` (< `count()`).
+    pub fn case(&self, n: usize) -> Case {
+        let mut rest = n;
+        for (bi, b) in self.motions.iter().enumerate() {
+            let grid = self.block_grid(b);
+            if rest >= grid.count() {
+                rest -= grid.count();
+                continue;
+            }
+            let d = grid.digits(rest);
+            let m = b.axes().len();
+            let nv = self.vary.len();
+            let vary: Vec<f64> = self.vary.iter().zip(&d[m..m + nv]).map(|(v, &i)| v.values[i]).collect();
+            let combo = d[m..m + nv]
+                .iter()
+                .zip(&self.vary)
+                .fold(0, |acc, (&i, v)| acc * v.values.len() + i);
+            let k = d[m + nv];
+            return Case {
+                number: n,
+                block: bi,
+                motion: b.motion(&d[..m]),
+                vary,
+                variant: combo * self.kinds.len() + k,
+                kind: self.kinds[k],
+            };
+        }
+        panic!("case {n} of a sweep of {} cases", self.count())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    const SPEC: &str = r#"
+[model]
+preset = "paper-model"
+kinds = ["flexible", "fixed"]
+
+[vary]
+half_width = [0.16, 0.20, 0.24]
+height = { from = 1.5, to = 3.0, count = 4 }
+
+[[motion]]
+records = ["a.AT2", "b.AT2"]
+time_scale = 0.125
+pga = { from = 0.05, to = 0.5, count = 10 }
+
+[[motion]]
+pulse = "sine"
+amplitude = [0.1, 0.2]
+period = { from = 0.2, to = 1.0, count = 5 }
+
+[[motion]]
+harmonic = { amplitude = [0.2], frequency = [3.0, 5.5], duration = 10 }
+
+[[motion]]
+synthetic = { seeds = { from = 1, to = 100 }, pga = [0.3], duration = 20 }
+"#;
+
+    #[test]
+    fn the_issue_example_has_the_product_of_its_lists() {
+        let s = parse_spec(SPEC, "s.toml", Path::new("/d")).unwrap();
+        let g = 3 * 4 * 2; // vary × kinds
+        assert_eq!(s.count(), (2 * 10 + 2 * 5 + 2 + 100) * g);
+        assert_eq!(s.vary[1].values, [1.5, 2.0, 2.5, 3.0]);
+        // Case 0: first record, first PGA, first of every vary list, first kind.
+        let c0 = s.case(0);
+        assert_eq!(c0.vary, [0.16, 1.5]);
+        assert_eq!(c0.kind, Kind::Flexible);
+        assert_eq!(s.case(1).kind, Kind::Fixed);
+        // Case 2: the next height (the last vary key is faster than the first).
+        assert_eq!(s.case(2).vary, [0.16, 2.0]);
+        // Case g: the second PGA level.
+        let Some(CaseMotion::Record {
+            pga_g: Some(p),
+            file: 0,
+            ..
+        }) = Some(s.case(g).motion)
+        else {
+            panic!()
+        };
+        assert!((p - 0.1).abs() < 1e-15);
+        // The first pulse case follows the 20 record motions.
+        assert!(
+            matches!(s.case(20 * g).motion, CaseMotion::Pulse { amplitude_g, period_s, .. } if amplitude_g == 0.1 && period_s == 0.2)
+        );
+        let last = s.case(s.count() - 1);
+        assert!(matches!(last.motion, CaseMotion::Synthetic { seed: 100, .. }));
+        assert_eq!(last.variant, s.variants().len() - 1);
+        assert_eq!(s.variants()[last.variant], (last.vary.clone(), last.kind));
+    }
+
+    #[test]
+    fn errors_name_the_line_and_the_key() {
+        let bad = SPEC.replace("count = 4", "count = 0");
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        assert!(e.starts_with("s.toml:8: height.count = 0"), "{e}");
+        let bad = SPEC.replace("amplitude = [0.1, 0.2]", "amplitude = [0.1, -0.2]");
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        assert!(
+            e.starts_with("s.toml:17: motion.amplitude = [0.1, -0.2]: -0.2 is out of range"),
+            "{e}"
+        );
+        let bad = SPEC.replace("kinds = [\"flexible\", \"fixed\"]", "kinds = [\"flexible\", \"stiff\"]");
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        assert!(e.contains("s.toml:4:") && e.contains("flexible, rigid, fixed"), "{e}");
+        let e = parse_spec("[model]\npreset = \"x\"\n", "s.toml", Path::new("."))
+            .unwrap_err()
+            .0;
+        assert!(e.contains("missing [[motion]]"), "{e}");
+    }
+}
