@@ -20,7 +20,7 @@ pub use transitions::EventKind;
 
 use crate::error::{ModelError, Parameter, Shape};
 use crate::model::aframe::STIFFNESS_GIVEN_BY;
-use crate::model::{Analysis, Kind, Law, OverturnAngle, Restitution, Structure};
+use crate::model::{AFrame, Analysis, Block, Kind, Law, OverturnAngle, Restitution, Structure};
 use rocking::{Axial, Rotation};
 use sticking::Sticking;
 
@@ -163,6 +163,83 @@ impl Rhs for Still {
 /// Threshold on |θ̇⁺| below which a rigid impact ends in rest \[rad/s\] (docs/model.md#rigid-rest).
 pub const REST_THETA_DOT: f64 = 1e-9;
 
+/// The rigid body's constants that the rotation, the outputs and the uplift use, named
+/// for what they are (each structure has its own constructor).
+struct RigidBody {
+    /// M b \[kg·m\]: OM_cr/g, the static moment of the weights about a foot per unit g.
+    m_b: f64,
+    /// M y_c \[kg·m\]: the static moment of the horizontal inertia about a foot.
+    m_yc: f64,
+    /// M R_cm \[kg·m\]: mass times the distance from a foot to the centre of mass.
+    m_rcm: f64,
+    /// I_o \[kg·m²\]: the moment of inertia about a foot.
+    i_o: f64,
+    /// Distance from a foot to the reference point (apex, or the block's centre) \[m\].
+    l_ref: f64,
+    /// Angle of that point from the vertical at rest \[rad\].
+    phi0: f64,
+    /// Height of that point \[m\].
+    h_ref: f64,
+    /// Half-width b \[m\].
+    b: f64,
+    /// OM_cr \[N·m\].
+    om_cr: f64,
+}
+
+impl RigidBody {
+    /// The A-frame's: the reference point is the apex (the deck).
+    fn of_frame(f: &AFrame) -> Self {
+        let g = f.gravity;
+        RigidBody {
+            m_b: f.om_cr() / g,
+            m_yc: (f.deck_weight + f.column_weight) * f.height / g,
+            m_rcm: f.total_mass() * f.r_cm(),
+            i_o: f.i_o(),
+            l_ref: f.r(),
+            phi0: f.theta_cr(),
+            h_ref: f.height,
+            b: f.half_width,
+            om_cr: f.om_cr(),
+        }
+    }
+
+    /// The block's: the reference point is its centre of mass.
+    fn of_block(bl: &Block) -> Self {
+        RigidBody {
+            m_b: bl.mass * bl.half_width,
+            m_yc: bl.mass * bl.half_height,
+            m_rcm: bl.mass * bl.r(),
+            i_o: bl.i_o(),
+            l_ref: bl.r(),
+            phi0: bl.alpha(),
+            h_ref: bl.half_height,
+            b: bl.half_width,
+            om_cr: bl.om_cr(),
+        }
+    }
+
+    fn of(structure: &Structure) -> Self {
+        match structure {
+            Structure::AFrame(f) => Self::of_frame(f),
+            Structure::Block(bl) => Self::of_block(bl),
+        }
+    }
+
+    /// The rotation's constants under `law` (docs/model.md#rocking-phase).
+    fn rotation(&self, law: Law, alpha: f64, g: f64) -> Rotation {
+        Rotation {
+            law,
+            a_g: self.m_b * g / self.i_o,
+            b_g: self.m_yc * g / self.i_o,
+            a_x: self.m_yc / self.i_o,
+            b_x: self.m_b / self.i_o,
+            alpha,
+            p2: self.m_rcm * g / self.i_o,
+            inv_g: 1.0 / g,
+        }
+    }
+}
+
 impl System {
     /// Compiles `structure` for `analysis`, checking that the options apply.
     pub fn new(structure: &Structure, analysis: &Analysis) -> Result<Self, ModelError> {
@@ -188,33 +265,7 @@ impl System {
             OverturnAngle::ThetaCr => theta_cr,
         };
         let fall = analysis.overturn_angle == OverturnAngle::Fall;
-        let (m_b, m_yc, m_rcm, i_o, l_ref, phi0, h_ref, b, om_cr) = match structure {
-            Structure::AFrame(f) => {
-                let gg = f.gravity;
-                (
-                    f.om_cr() / gg,
-                    (f.deck_weight + f.column_weight) * f.height / gg,
-                    f.total_mass() * f.r_cm(),
-                    f.i_o(),
-                    f.r(),
-                    f.theta_cr(),
-                    f.height,
-                    f.half_width,
-                    f.om_cr(),
-                )
-            }
-            Structure::Block(bl) => (
-                bl.mass * bl.half_width,
-                bl.mass * bl.half_height,
-                bl.mass * bl.r(),
-                bl.i_o(),
-                bl.r(),
-                bl.alpha(),
-                bl.half_height,
-                bl.half_width,
-                bl.om_cr(),
-            ),
-        };
+        let body = RigidBody::of(structure);
         if analysis.law == Law::Housner && !matches!(structure, Structure::Block(_)) {
             return Err(ModelError::NotApplicable {
                 option: Parameter::analysis("law"),
@@ -224,19 +275,10 @@ impl System {
                 instead: "\"nonlinear\" or \"linear\"",
             });
         }
-        let rotation = Rotation {
-            law: analysis.law,
-            a_g: m_b * g / i_o,
-            b_g: m_yc * g / i_o,
-            a_x: m_yc / i_o,
-            b_x: m_b / i_o,
-            alpha,
-            p2: m_rcm * g / i_o,
-            inv_g: 1.0 / g,
-        };
+        let rotation = body.rotation(analysis.law, alpha, g);
         let a_up_rigid = match analysis.law {
             Law::Housner => g * alpha,
-            _ => g * m_b / m_yc,
+            _ => g * body.m_b / body.m_yc,
         };
         let mut sys = System {
             structure: structure.clone(),
@@ -254,14 +296,14 @@ impl System {
             inv_a_up: 1.0 / a_up_rigid,
             inv_u_c: 0.0,
             a_up_rigid,
-            l_ref,
-            phi0,
-            sc0: phi0.sin_cos(),
-            h_ref,
-            b,
+            l_ref: body.l_ref,
+            phi0: body.phi0,
+            sc0: body.phi0.sin_cos(),
+            h_ref: body.h_ref,
+            b: body.b,
             theta_cr,
-            om_cr,
-            m_yc,
+            om_cr: body.om_cr,
+            m_yc: body.m_yc,
             flex: None,
         };
         match (structure, analysis.kind) {
@@ -281,47 +323,7 @@ impl System {
                     needs: "the column stiffness",
                     give: STIFFNESS_GIVEN_BY,
                 })?;
-                let ms = f.sticking_mass();
-                let (w1, w2) = (f.omega1().unwrap_or(0.0), f.omega2().unwrap_or(0.0));
-                let d = analysis.damping;
-                sys.sticking = Some(Sticking {
-                    ms,
-                    ls: f.load_mass(),
-                    k1: f.k1().unwrap_or(0.0),
-                    k2: f.k2().unwrap_or(0.0),
-                    c1: 2.0 * d.sticking_horizontal * ms * w1,
-                    c2: 2.0 * d.sticking_vertical * ms * w2,
-                    inv_ms: 1.0 / ms,
-                });
-                if kind == Kind::Flexible {
-                    let mv = f.axial_mass();
-                    sys.axial = Some(Axial {
-                        mv,
-                        cv: 2.0 * d.rocking_axial * mv * f.omega_v().unwrap_or(0.0),
-                        k,
-                        wv: f.axial_weight(),
-                        s: f.sin_cr(),
-                        c: f.cos_cr(),
-                        nonlinear: analysis.law == Law::Nonlinear,
-                        inv_mv: 1.0 / mv,
-                        wv_over_g: f.axial_weight() / g,
-                    });
-                }
-                sys.inv_u_c = 1.0 / f.u_c().unwrap_or(f64::INFINITY);
-                sys.flex = Some(FlexConstants {
-                    u_c: f.u_c().unwrap_or(0.0),
-                    u_s: f.u_s().unwrap_or(0.0),
-                    k,
-                    n0: f.n0(),
-                    v_land: f.v_land().unwrap_or(0.0),
-                    column_weight: f.column_weight,
-                    omega1: w1,
-                    omega2: w2,
-                    height: f.height,
-                    s: f.sin_cr(),
-                    c: f.cos_cr(),
-                    capacity: f.column_capacity,
-                });
+                sys.compile_elastic(f, k, kind == Kind::Flexible);
             }
         }
         Ok(sys)
@@ -434,5 +436,53 @@ impl System {
     /// ground motion it is constant between impacts and falls by γ² at each.
     pub fn rocking_energy(&self, theta: f64, theta_dot: f64) -> f64 {
         self.rotation.energy(theta, theta_dot)
+    }
+}
+
+impl System {
+    /// The elastic A-frame's constants (sticking, Eq. 2; with `flexible`, the axial DOF of
+    /// the supporting leg, Eq. 4b), for a column stiffness `k` \[N/m\].
+    fn compile_elastic(&mut self, f: &AFrame, k: f64, flexible: bool) {
+        let ms = f.sticking_mass();
+        let (w1, w2) = (f.omega1().unwrap_or(0.0), f.omega2().unwrap_or(0.0));
+        let d = self.analysis.damping;
+        self.sticking = Some(Sticking {
+            ms,
+            ls: f.load_mass(),
+            k1: f.k1().unwrap_or(0.0),
+            k2: f.k2().unwrap_or(0.0),
+            c1: 2.0 * d.sticking_horizontal * ms * w1,
+            c2: 2.0 * d.sticking_vertical * ms * w2,
+            inv_ms: 1.0 / ms,
+        });
+        if flexible {
+            let mv = f.axial_mass();
+            self.axial = Some(Axial {
+                mv,
+                cv: 2.0 * d.rocking_axial * mv * f.omega_v().unwrap_or(0.0),
+                k,
+                wv: f.axial_weight(),
+                s: f.sin_cr(),
+                c: f.cos_cr(),
+                nonlinear: self.analysis.law == Law::Nonlinear,
+                inv_mv: 1.0 / mv,
+                wv_over_g: f.axial_weight() / self.g,
+            });
+        }
+        self.inv_u_c = 1.0 / f.u_c().unwrap_or(f64::INFINITY);
+        self.flex = Some(FlexConstants {
+            u_c: f.u_c().unwrap_or(0.0),
+            u_s: f.u_s().unwrap_or(0.0),
+            k,
+            n0: f.n0(),
+            v_land: f.v_land().unwrap_or(0.0),
+            column_weight: f.column_weight,
+            omega1: w1,
+            omega2: w2,
+            height: f.height,
+            s: f.sin_cr(),
+            c: f.cos_cr(),
+            capacity: f.column_capacity,
+        });
     }
 }
