@@ -1,0 +1,245 @@
+//! Runs: `simulate` (one run, with its history and events), `sweep` (many, in parallel).
+//! The runs themselves go without the GIL.
+
+use crate::convert::to_py;
+use crate::errors::{bad, failed};
+use crate::model::Model;
+use crate::motion::{Built, Motion};
+use numpy::IntoPyArray;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use rayon::prelude::*;
+use rocking::analysis::timestep::ExcitationScales;
+use rocking::analysis::{simulate as run, History, Initial, NoHistory, Observer, Summary};
+use rocking::dynamics::{Phase, Sample, Side, System};
+use rocking::excitation::Quiet;
+use rocking::units::to_g;
+use rocking_io::output::summary_json;
+use serde_json::{json, Value};
+
+/// The longest default run of free rocking \[s\] (as the command line's).
+const FREE_ROCKING_LIMIT: f64 = 60.0;
+
+/// The phases as `history["phase"]` numbers them: code i is `PHASES[i]`.
+pub const PHASES: [&str; 5] = ["stick", "rest", "rock+", "rock-", "overturned"];
+
+/// A run ready to go: the system at its step, the motion, the length, and the parts of
+/// summary.json that the run does not make.
+pub struct Case {
+    sys: System,
+    built: Built,
+    duration: f64,
+    step: Value,
+}
+
+fn free_rocking(ratio: f64, sys: &System) -> PyResult<Built> {
+    let theta0 = ratio * sys.theta_cr();
+    let ov = sys.overturn_angle();
+    if !(ratio != 0.0 && theta0.abs() < ov) {
+        return Err(bad(format!(
+            "free {ratio}: θ0 = {:.6} rad is not inside the overturning angle {:.6} rad ({}); expected 0 < |RATIO| < {:.4}",
+            theta0.abs(),
+            ov,
+            sys.analysis().overturn_angle.name(),
+            ov / sys.theta_cr()
+        )));
+    }
+    Ok(Built {
+        ground: Box::new(Quiet),
+        initial: Initial::Free { theta0 },
+        default_duration: FREE_ROCKING_LIMIT,
+        scales: ExcitationScales::none(),
+        details: json!({"type": "free", "theta0_rad": theta0, "theta0_over_theta_cr": ratio}),
+    })
+}
+
+/// Checks the inputs of a run and resolves its step (with the GIL: no long work here).
+pub fn prepare(model: &Model, motion: Option<&Motion>, free: Option<f64>, duration: Option<f64>) -> PyResult<Case> {
+    let sys = model.system()?;
+    let built = match (motion, free) {
+        (Some(m), None) => m.build(sys.gravity())?,
+        (None, Some(r)) => free_rocking(r, &sys)?,
+        (Some(_), Some(_)) => return Err(bad("give a motion or free=RATIO, not both")),
+        (None, None) => return Err(bad("no excitation given: give a motion or free=RATIO")),
+    };
+    let (sys, step) = crate::timestep::resolve(model, &sys, &built.scales)?;
+    let duration = duration.unwrap_or(built.default_duration);
+    if !(duration.is_finite() && duration >= 0.0) {
+        return Err(bad(format!("duration {duration}: expected a finite number >= 0 [s]")));
+    }
+    Ok(Case {
+        sys,
+        built,
+        duration,
+        step,
+    })
+}
+
+impl Case {
+    /// Runs with `obs` (no Python here: callable without the GIL).
+    fn run<O: Observer>(&self, obs: &mut O) -> Result<Summary, String> {
+        run(&self.sys, &*self.built.ground, self.built.initial, self.duration, obs).map_err(|e| e.to_string())
+    }
+
+    /// summary.json's structure for `s`.
+    fn summary(&self, s: &Summary) -> Value {
+        let mut v = summary_json(s, &self.sys);
+        v["excitation"] = self.built.details.clone();
+        v["time_step"] = self.step.clone();
+        v
+    }
+}
+
+/// The result of `simulate`: `summary` (dict), `history` (dict of arrays), `events`.
+#[pyclass(module = "rocking", name = "Result", frozen)]
+pub struct RunResult {
+    #[pyo3(get)]
+    summary: PyObject,
+    #[pyo3(get)]
+    history: PyObject,
+    #[pyo3(get)]
+    events: PyObject,
+}
+
+#[pymethods]
+impl RunResult {
+    /// The history and the events as pandas DataFrames (pandas must be installed); the
+    /// history's phases as their labels.
+    fn to_pandas(&self, py: Python<'_>) -> PyResult<(PyObject, PyObject)> {
+        let pd = py.import("pandas")?;
+        let h = self.history.bind(py).downcast::<PyDict>()?.copy()?;
+        if let Some(codes) = h.get_item("phase")? {
+            let labels = h.get_item("phase_labels")?.expect("labels beside the phases");
+            h.del_item("phase_labels")?;
+            let cat = pd.getattr("Categorical")?.call_method1("from_codes", (codes, labels))?;
+            h.set_item("phase", cat)?;
+        }
+        let hist = pd.getattr("DataFrame")?.call1((h,))?;
+        let ev = pd.getattr("DataFrame")?.call1((self.events.bind(py),))?;
+        Ok((hist.unbind(), ev.unbind()))
+    }
+}
+
+fn phase_code(p: Phase) -> u8 {
+    match p {
+        Phase::Stick => 0,
+        Phase::Rest => 1,
+        Phase::Rock(Side::Plus) => 2,
+        Phase::Rock(Side::Minus) => 3,
+        Phase::Overturned => 4,
+    }
+}
+
+type Col = (&'static str, fn(&Sample, f64) -> f64);
+
+/// The numeric columns of history.csv, missing values as NaN; accelerations in g.
+const COLUMNS: [Col; 12] = [
+    ("t_s", |s, _| s.t),
+    ("ground_accel_g", |s, g| to_g(s.ground_accel, g)),
+    ("theta_rad", |s, _| s.theta),
+    ("theta_dot_rad_s", |s, _| s.theta_dot),
+    ("u1_m", |s, _| s.u1),
+    ("u2_m", |s, _| s.u2),
+    ("v_m", |s, _| s.v.unwrap_or(f64::NAN)),
+    ("deck_disp_m", |s, _| s.u1),
+    ("deck_accel_g", |s, g| to_g(s.deck_accel, g)),
+    ("axial_force_left_n", |s, _| s.axial_force_left.unwrap_or(f64::NAN)),
+    ("axial_force_right_n", |s, _| s.axial_force_right.unwrap_or(f64::NAN)),
+    ("overturning_moment_n_m", |s, _| s.overturning_moment),
+];
+
+fn history_dict<'py>(py: Python<'py>, h: &History, g: f64) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (i, (name, f)) in COLUMNS.iter().enumerate() {
+        let col: Vec<f64> = h.samples.iter().map(|s| f(s, g)).collect();
+        d.set_item(name, col.into_pyarray(py))?;
+        if i == 1 {
+            let codes: Vec<u8> = h.samples.iter().map(|s| phase_code(s.phase)).collect();
+            d.set_item("phase", codes.into_pyarray(py))?;
+        }
+    }
+    d.set_item("phase_labels", PyList::new(py, PHASES)?)?;
+    Ok(d)
+}
+
+fn events_list<'py>(py: Python<'py>, h: &History) -> PyResult<Bound<'py, PyList>> {
+    let l = PyList::empty(py);
+    for e in &h.events {
+        let v = json!({"t_s": e.t, "event": e.kind.name(), "theta_dot_before_rad_s": e.theta_dot_before,
+            "theta_dot_after_rad_s": e.theta_dot_after, "outcome": e.outcome.name()});
+        l.append(to_py(py, &v)?)?;
+    }
+    Ok(l)
+}
+
+/// One run of `model` under `motion` (or free rocking from `free`·θcr).
+#[pyfunction]
+#[pyo3(signature = (model, motion=None, free=None, duration=None, history=true))]
+pub fn simulate(
+    py: Python<'_>,
+    model: &Model,
+    motion: Option<&Motion>,
+    free: Option<f64>,
+    duration: Option<f64>,
+    history: bool,
+) -> PyResult<RunResult> {
+    let case = prepare(model, motion, free, duration)?;
+    let mut h: Option<History> = history.then(History::default);
+    let s = py.allow_threads(|| case.run(&mut h)).map_err(failed)?;
+    let h = h.unwrap_or_default();
+    let g = case.sys.gravity();
+    Ok(RunResult {
+        summary: to_py(py, &case.summary(&s))?.unbind(),
+        history: if history {
+            history_dict(py, &h, g)?.into_any().unbind()
+        } else {
+            py.None()
+        },
+        events: if history {
+            events_list(py, &h)?.into_any().unbind()
+        } else {
+            py.None()
+        },
+    })
+}
+
+/// The summaries of `cases`, a list of (model, motion) pairs, in their order; run in
+/// parallel on `threads` threads (default: one a core) without the GIL.
+#[pyfunction]
+#[pyo3(signature = (cases, threads=None))]
+pub fn sweep<'py>(
+    py: Python<'py>,
+    cases: Vec<(PyRef<'py, Model>, PyRef<'py, Motion>)>,
+    threads: Option<usize>,
+) -> PyResult<Bound<'py, PyList>> {
+    let prepared: Vec<Case> = cases
+        .iter()
+        .enumerate()
+        .map(|(i, (m, g))| prepare(m, Some(g), None, None).map_err(|e| bad(format!("case {i}: {}", e.value(py)))))
+        .collect::<PyResult<_>>()?;
+    if threads == Some(0) {
+        return Err(bad("threads 0: expected a whole number >= 1"));
+    }
+    let values = py.allow_threads(|| -> Result<Vec<Value>, String> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.unwrap_or(0))
+            .build()
+            .map_err(|e| e.to_string())?;
+        pool.install(|| {
+            prepared
+                .par_iter()
+                .enumerate()
+                .map(|(i, c)| {
+                    c.run(&mut NoHistory)
+                        .map(|s| c.summary(&s))
+                        .map_err(|e| format!("case {i}: {e}"))
+                })
+                .collect()
+        })
+    });
+    let list = PyList::empty(py);
+    for v in values.map_err(failed)? {
+        list.append(to_py(py, &v)?)?;
+    }
+    Ok(list)
+}
