@@ -24,7 +24,7 @@ pub struct Model {
 impl Model {
     /// The system to run, checked (`model NAME: ...` as bad input when it is not valid).
     pub fn system(&self) -> PyResult<System> {
-        let mut an = self.file.analysis.clone();
+        let mut an = self.file.analysis;
         if let Some(dt) = self.dt {
             an.dt = dt;
         }

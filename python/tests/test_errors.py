@@ -1,0 +1,67 @@
+"""Bad input raises ValueError or OSError with the binary's message; nothing panics."""
+
+import numpy as np
+import pytest
+
+import rocking
+from conftest import run_binary
+
+
+def binary_error(*args):
+    p = run_binary(*args, check=False)
+    assert p.returncode == 2, p.stderr
+    return p.stderr.strip().removeprefix("error: ")
+
+
+def test_unknown_preset():
+    msg = binary_error("info", "--preset", "no-such-model")
+    with pytest.raises(ValueError) as e:
+        rocking.Model.preset("no-such-model")
+    assert str(e.value) == msg
+
+
+def test_negative_width(tmp_path):
+    text = run_binary("preset", "paper-model").stdout
+    lines = [("half_width = -0.2" if l.strip().startswith("half_width") else l) for l in text.splitlines()]
+    path = tmp_path / "bad.toml"
+    path.write_text("\n".join(lines) + "\n")
+    msg = binary_error("info", path)
+    with pytest.raises(ValueError) as e:
+        rocking.Model.from_toml(path)
+    assert str(e.value) == msg
+    with pytest.raises(ValueError, match="half_width"):
+        rocking.Model.preset("paper-model").with_(half_width=-0.2)
+
+
+def test_missing_files(tmp_path):
+    missing = tmp_path / "missing.toml"
+    msg = binary_error("info", missing)
+    with pytest.raises(OSError) as e:
+        rocking.Model.from_toml(missing)
+    assert str(e.value) == msg
+    rec = tmp_path / "missing.at2"
+    msg = binary_error("simulate", "--preset", "paper-model", "--record", rec)
+    with pytest.raises(OSError) as e:
+        rocking.Record.read(rec)
+    assert str(e.value) == msg
+
+
+def test_nan_in_array():
+    with pytest.raises(ValueError, match="finite"):
+        rocking.Record(0.01, np.array([0.0, np.nan, 0.1]))
+
+
+def test_two_dimensional_array():
+    with pytest.raises(ValueError, match="1-D"):
+        rocking.Record(0.01, np.zeros((10, 2)))
+
+
+def test_bad_parameters():
+    with pytest.raises(ValueError, match="kind"):
+        rocking.Model.preset("paper-model").with_(kind="wobbly")
+    with pytest.raises(ValueError):
+        rocking.Harmonic(0.2, -3.0, 10.0)
+    with pytest.raises(ValueError, match="pulse shape"):
+        rocking.Pulse("square", 0.2, 0.5)
+    with pytest.raises(ValueError, match="duration"):
+        rocking.simulate(rocking.Model.preset("paper-model"), rocking.Harmonic(0.2, 3.0, 1.0), duration=float("inf"))
