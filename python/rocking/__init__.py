@@ -12,9 +12,9 @@ that fails raises RuntimeError; the messages are those of the command line.
 """
 
 from . import _rocking
-from ._rocking import Model, Motion, simulate, sweep
+from ._rocking import Model, Motion, compare, simulate, sweep
 
-__all__ = ["Model", "Motion", "Harmonic", "Pulse", "Synthetic", "Record", "simulate", "sweep", "PHASES"]
+__all__ = ["Model", "Motion", "Harmonic", "Pulse", "Synthetic", "Record", "simulate", "compare", "sweep", "PHASES"]
 
 #: The labels of the phase codes of ``Result.history["phase"]``.
 PHASES = ("stick", "rest", "rock+", "rock-", "overturned")

@@ -5,6 +5,7 @@
 //! that cannot be opened `OSError`, a failed computation `RuntimeError`, with the
 //! messages of the command line.
 
+mod compare;
 mod convert;
 mod errors;
 mod model;
@@ -27,5 +28,6 @@ fn rocking_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(motion::read_file, m)?)?;
     m.add_function(wrap_pyfunction!(run::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(run::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
     Ok(())
 }

@@ -163,6 +163,27 @@ impl Motion {
         }
     }
 
+    /// A recorded or synthetic motion as played (time-scaled, not scaled to a PGA) for a
+    /// model of gravity `g` \[m/s²\]: the base of a comparison.
+    pub fn base_record(&self, g: f64) -> PyResult<RecordMotion> {
+        match &self.kind {
+            Kind::Synthetic {
+                seed,
+                pga_g,
+                duration_s,
+            } => {
+                let rec = SyntheticMotion::new(*seed, from_g(*pga_g, g), *duration_s)
+                    .and_then(|s| s.generate())
+                    .map_err(|e| bad_in("synthetic", e))?;
+                self.play(rec, None)
+            }
+            Kind::Samples { .. } => self.play(self.samples(g)?, None),
+            _ => Err(bad(
+                "compare takes a Record or a Synthetic motion (scaled to each PGA level)",
+            )),
+        }
+    }
+
     /// The samples in m/s², values in g being multiples of `g`.
     fn samples(&self, g: f64) -> PyResult<RecordMotion> {
         let Kind::Samples {

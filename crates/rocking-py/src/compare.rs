@@ -1,0 +1,50 @@
+//! `compare`: the fixed-base twin against the rocking pier at PGA levels, the structure of
+//! `table.json` (the paper's Table II), run without the GIL.
+
+use crate::convert::to_py;
+use crate::errors::{bad, failed};
+use crate::model::Model;
+use crate::motion::Motion;
+use pyo3::prelude::*;
+use rocking::analysis::timestep::ExcitationScales;
+use rocking::analysis::{compare as run_compare, NoHistory};
+use rocking::model::Kind;
+use rocking::units::from_g;
+use rocking_io::compare_table::table_json;
+
+/// The table of `rocking compare` for `model` (flexible or rigid) under `motion` (a Record
+/// or Synthetic) scaled to each PGA in `pga` \[g\] (finite, > 0), followed by `tail` \[s\] at rest.
+#[pyfunction]
+#[pyo3(signature = (model, motion, pga, tail=crate::motion::DEFAULT_TAIL))]
+pub fn compare<'py>(
+    py: Python<'py>,
+    model: &Model,
+    motion: &Motion,
+    pga: Vec<f64>,
+    tail: f64,
+) -> PyResult<Bound<'py, PyAny>> {
+    if model.file.analysis.kind == Kind::Fixed {
+        return Err(bad(
+            "kind fixed: the rocking pier of a comparison is flexible or rigid; its fixed-base twin is always run",
+        ));
+    }
+    if pga.is_empty() {
+        return Err(bad("pga: expected at least one PGA level [g]"));
+    }
+    if let Some(p) = pga.iter().find(|p| !(p.is_finite() && **p > 0.0)) {
+        return Err(bad(format!("pga {p}: expected finite numbers > 0 [g]")));
+    }
+    let sys = model.system()?;
+    let g = sys.gravity();
+    let base = motion.base_record(g)?;
+    let scales = ExcitationScales::sampled(base.dt());
+    let (sys, _) = crate::timestep::resolve_twins(model, &sys, &scales)?;
+    let text = py.allow_threads(|| {
+        let motion_at = |pga_g: f64| base.clone().scaled_to_pga(from_g(pga_g, g));
+        run_compare(&sys, &pga, motion_at, tail, |_, _| NoHistory)
+            .map(|levels| table_json(&levels))
+            .map_err(|e| e.to_string())
+    });
+    let value: serde_json::Value = serde_json::from_str(&text.map_err(failed)?).map_err(failed)?;
+    to_py(py, &value)
+}

@@ -1,0 +1,78 @@
+"""compare equals table.json of `rocking compare`; sweep equals simulate case by case;
+two Python threads each running a long sweep both finish with the right results."""
+
+import json
+import threading
+
+import pytest
+
+import rocking
+from conftest import run_binary
+
+
+def same_table(py, cli):
+    """Equal structures, numbers to 1e-12 relative: the binary's runs write their history
+    and the Python's do not, and the two observers' paths through the library differ in
+    the last bit of a few rocking-pier peaks (1 ulp seen); anything physical is far larger."""
+    if isinstance(cli, dict):
+        assert set(py) == set(cli)
+        for k in cli:
+            same_table(py[k], cli[k])
+    elif isinstance(cli, list):
+        assert len(py) == len(cli)
+        for a, b in zip(py, cli):
+            same_table(a, b)
+    elif isinstance(cli, float):
+        assert py == pytest.approx(cli, rel=1e-12, abs=1e-300)
+    else:
+        assert py == cli
+
+
+def test_compare_equals_table_json(tmp_path, record_file):
+    path, _ = record_file
+    out = tmp_path / "cmp"
+    run_binary("compare", "--preset", "paper-model", "--record", path, "--units", "g", "--pga", "0.2,0.4", "--out", out)
+    cli = json.loads((out / "table.json").read_text())
+    model = rocking.Model.preset("paper-model")
+    same_table(rocking.compare(model, rocking.Record.read(path, units="g"), pga=[0.2, 0.4]), cli)
+
+
+def test_compare_synthetic_equals_table_json(tmp_path):
+    out = tmp_path / "cmp"
+    run_binary("compare", "--preset", "paper-model", "--synthetic", "3,,4", "--pga", "0.3", "--out", out)
+    cli = json.loads((out / "table.json").read_text())
+    model = rocking.Model.preset("paper-model")
+    same_table(rocking.compare(model, rocking.Synthetic(3, 0.3, 4.0), pga=[0.3]), cli)
+
+
+def cases():
+    m = rocking.Model.preset("paper-model")
+    motion = rocking.Synthetic(11, pga_g=0.3, duration_s=4.0)
+    return [(m.with_(half_width=b), motion.scaled(pga_g=p)) for b in (0.18, 0.2, 0.22) for p in (0.1, 0.2, 0.3)]
+
+
+def test_sweep_equals_simulate_in_case_order():
+    cs = cases()
+    out = rocking.sweep(cs, threads=2)
+    assert len(out) == len(cs)
+    for (m, g), s in zip(cs, out):
+        assert s == rocking.simulate(m, g, history=False).summary
+
+
+def test_two_threads_each_running_a_sweep_finish():
+    # Each thread's results equal the same sweep run alone; a deadlock or a lost GIL
+    # would leave a thread unfinished (join with a generous timeout, then assert).
+    cs = cases() * 3
+    expected = rocking.sweep(cs)
+    results = [None, None]
+
+    def work(i):
+        results[i] = rocking.sweep(cs, threads=1)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=600)
+    assert not any(t.is_alive() for t in threads)
+    assert results[0] == expected and results[1] == expected
