@@ -11,6 +11,8 @@ Bad input raises ValueError (a parameter or option) or OSError (a file); a compu
 that fails raises RuntimeError; the messages are those of the command line.
 """
 
+import numpy as _np
+
 from . import _rocking
 from ._rocking import Model, Motion, compare, simulate, sweep
 
@@ -50,7 +52,8 @@ class Record:
     """
 
     def __new__(cls, dt, accel, units="g"):
-        return _rocking.record(dt, accel, units)
+        # A float64 array is passed as it is; a list or another dtype is converted.
+        return _rocking.record(dt, _np.asarray(accel, dtype=_np.float64), units)
 
     @staticmethod
     def read(path, format=None, units=None, channel=None):

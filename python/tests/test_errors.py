@@ -65,3 +65,21 @@ def test_bad_parameters():
         rocking.Pulse("square", 0.2, 0.5)
     with pytest.raises(ValueError, match="duration"):
         rocking.simulate(rocking.Model.preset("paper-model"), rocking.Harmonic(0.2, 3.0, 1.0), duration=float("inf"))
+
+
+def test_record_from_a_list_and_its_repr():
+    m = rocking.Record(0.01, [0, 1, 0, -1])
+    assert "4 points" in repr(m)
+
+
+def test_sweep_names_the_bad_case():
+    m = rocking.Model.preset("paper-model")
+    with pytest.raises(ValueError, match="case 1: "):
+        # dt = 0.5 s is beyond the stability limit: refused before any case runs.
+        rocking.sweep([(m, rocking.Harmonic(0.2, 3.0, 1.0)), (m.with_(dt=0.5), rocking.Harmonic(0.2, 3.0, 1.0))])
+
+
+def test_to_pandas_without_history():
+    r = rocking.simulate(rocking.Model.preset("paper-model"), rocking.Harmonic(0.2, 3.0, 1.0), history=False)
+    with pytest.raises(ValueError, match="history=True"):
+        r.to_pandas()

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import rocking
-from conftest import summary_of
+from conftest import run_binary, summary_of
 
 KINDS = ["flexible", "rigid", "fixed"]
 
@@ -35,11 +35,17 @@ def same_summary(py, cli):
 @pytest.mark.parametrize("kind", KINDS)
 @pytest.mark.parametrize("excitation", sorted(EXCITATIONS))
 def test_simulate_equals_binary(tmp_path, kind, excitation):
-    if kind == "fixed" and excitation == "free":
-        pytest.skip("a fixed-base pier does not rock freely (the binary refuses it too)")
     args, py_args = EXCITATIONS[excitation]
-    cli = summary_of(tmp_path, "--preset", "paper-model", "--kind", kind, *args)
     model = rocking.Model.preset("paper-model").with_(kind=kind)
+    if kind == "fixed" and excitation == "free":
+        # A fixed-base pier does not rock: the binary refuses it as bad input (exit 2).
+        p = run_binary("simulate", "--preset", "paper-model", "--kind", kind, *args, check=False)
+        assert p.returncode == 2
+        with pytest.raises(ValueError) as e:
+            rocking.simulate(model, **py_args())
+        assert p.stderr.strip().endswith("error: " + str(e.value))
+        return
+    cli = summary_of(tmp_path, "--preset", "paper-model", "--kind", kind, *args)
     r = rocking.simulate(model, **py_args(), history=False)
     same_summary(r.summary, cli)
 

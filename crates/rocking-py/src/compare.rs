@@ -2,7 +2,7 @@
 //! `table.json` (the paper's Table II), run without the GIL.
 
 use crate::convert::to_py;
-use crate::errors::{bad, failed};
+use crate::errors::{bad, failed, sim};
 use crate::model::Model;
 use crate::motion::Motion;
 use pyo3::prelude::*;
@@ -41,10 +41,8 @@ pub fn compare<'py>(
     let (sys, _) = crate::timestep::resolve_twins(model, &sys, &scales)?;
     let text = py.allow_threads(|| {
         let motion_at = |pga_g: f64| base.clone().scaled_to_pga(from_g(pga_g, g));
-        run_compare(&sys, &pga, motion_at, tail, |_, _| NoHistory)
-            .map(|levels| table_json(&levels))
-            .map_err(|e| e.to_string())
+        run_compare(&sys, &pga, motion_at, tail, |_, _| NoHistory).map(|levels| table_json(&levels))
     });
-    let value: serde_json::Value = serde_json::from_str(&text.map_err(failed)?).map_err(failed)?;
+    let value: serde_json::Value = serde_json::from_str(&text.map_err(sim)?).map_err(failed)?;
     to_py(py, &value)
 }

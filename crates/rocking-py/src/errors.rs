@@ -25,3 +25,12 @@ pub fn failed(msg: impl Display) -> PyErr {
 pub fn bad_in(what: &str, e: impl Display) -> PyErr {
     bad(format!("{what}: {e}"))
 }
+
+/// A run's error: bad input to the analysis (`SimError::Model`) is `ValueError`, as the
+/// command line's exit status 2; a computation that failed is `RuntimeError`.
+pub fn sim(e: rocking::SimError) -> PyErr {
+    match e {
+        rocking::SimError::Model(m) => bad(m),
+        other => failed(other),
+    }
+}

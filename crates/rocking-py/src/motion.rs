@@ -259,7 +259,45 @@ impl Motion {
     }
 
     fn __repr__(&self) -> String {
-        format!("{:?}", self)
+        let what = match &self.kind {
+            Kind::Harmonic {
+                amp_g,
+                freq_hz,
+                duration_s,
+                phase,
+            } => {
+                format!("Harmonic(amp_g={amp_g}, freq_hz={freq_hz}, duration_s={duration_s}, phase={phase})")
+            }
+            Kind::Pulse { shape, amp_g, period_s } => format!("Pulse({shape:?}, amp_g={amp_g}, period_s={period_s})"),
+            Kind::Synthetic {
+                seed,
+                pga_g,
+                duration_s,
+            } => {
+                format!("Synthetic({seed}, pga_g={pga_g}, duration_s={duration_s})")
+            }
+            Kind::Samples {
+                dt,
+                values,
+                units,
+                file,
+            } => format!(
+                "Record({} points at dt={dt} s in {}{})",
+                values.len(),
+                units.name(),
+                file.as_ref()
+                    .map(|f| format!(", from {}", f.0.display()))
+                    .unwrap_or_default()
+            ),
+        };
+        let mut mods = String::new();
+        if let Some(f) = self.time_scale {
+            mods.push_str(&format!(".time_scaled({f})"));
+        }
+        if let Some(p) = self.pga_g {
+            mods.push_str(&format!(".scaled(pga_g={p})"));
+        }
+        what + &mods
     }
 }
 

@@ -2,7 +2,7 @@
 //! The runs themselves go without the GIL.
 
 use crate::convert::to_py;
-use crate::errors::{bad, failed};
+use crate::errors::{bad, failed, sim};
 use crate::model::Model;
 use crate::motion::{Built, Motion};
 use numpy::IntoPyArray;
@@ -14,6 +14,7 @@ use rocking::analysis::{simulate as run, History, Initial, NoHistory, Observer, 
 use rocking::dynamics::{Phase, Sample, Side, System};
 use rocking::excitation::Quiet;
 use rocking::units::to_g;
+use rocking::SimError;
 use rocking_io::output::summary_json;
 use serde_json::{json, Value};
 
@@ -77,8 +78,8 @@ pub fn prepare(model: &Model, motion: Option<&Motion>, free: Option<f64>, durati
 
 impl Case {
     /// Runs with `obs` (no Python here: callable without the GIL).
-    fn run<O: Observer>(&self, obs: &mut O) -> Result<Summary, String> {
-        run(&self.sys, &*self.built.ground, self.built.initial, self.duration, obs).map_err(|e| e.to_string())
+    fn run<O: Observer>(&self, obs: &mut O) -> Result<Summary, SimError> {
+        run(&self.sys, &*self.built.ground, self.built.initial, self.duration, obs)
     }
 
     /// summary.json's structure for `s`.
@@ -106,6 +107,9 @@ impl RunResult {
     /// The history and the events as pandas DataFrames (pandas must be installed); the
     /// history's phases as their labels.
     fn to_pandas(&self, py: Python<'_>) -> PyResult<(PyObject, PyObject)> {
+        if self.history.is_none(py) {
+            return Err(bad("no history to convert: run simulate with history=True"));
+        }
         let pd = py.import("pandas")?;
         let h = self.history.bind(py).downcast::<PyDict>()?.copy()?;
         if let Some(codes) = h.get_item("phase")? {
@@ -185,7 +189,7 @@ pub fn simulate(
 ) -> PyResult<RunResult> {
     let case = prepare(model, motion, free, duration)?;
     let mut h: Option<History> = history.then(History::default);
-    let s = py.allow_threads(|| case.run(&mut h)).map_err(failed)?;
+    let s = py.allow_threads(|| case.run(&mut h)).map_err(sim)?;
     let h = h.unwrap_or_default();
     let g = case.sys.gravity();
     Ok(RunResult {
@@ -215,7 +219,10 @@ pub fn sweep<'py>(
     let prepared: Vec<Case> = cases
         .iter()
         .enumerate()
-        .map(|(i, (m, g))| prepare(m, Some(g), None, None).map_err(|e| bad(format!("case {i}: {}", e.value(py)))))
+        .map(|(i, (m, g))| {
+            prepare(m, Some(g), None, None)
+                .map_err(|e| PyErr::from_type(e.get_type(py), format!("case {i}: {}", e.value(py))))
+        })
         .collect::<PyResult<_>>()?;
     if threads == Some(0) {
         return Err(bad("threads 0: expected a whole number >= 1"));
