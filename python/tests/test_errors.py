@@ -83,3 +83,13 @@ def test_to_pandas_without_history():
     r = rocking.simulate(rocking.Model.preset("paper-model"), rocking.Harmonic(0.2, 3.0, 1.0), history=False)
     with pytest.raises(ValueError, match="history=True"):
         r.to_pandas()
+
+
+def test_huge_runs_are_refused_before_they_start():
+    # 1e9 s at a step of about 3e-4 s is 3e12 steps: refused as the binary refuses it.
+    m = rocking.Model.preset("paper-model")
+    with pytest.raises(ValueError, match="time steps, more than the limit"):
+        rocking.simulate(m, rocking.Harmonic(0.2, 3.0, 1e9))
+    # 2e5 s at dt = 0.0025 s: 8e7 steps, under the step limit, but 7.8 GB of history.
+    with pytest.raises(ValueError, match="history=False"):
+        rocking.simulate(m.with_(kind="rigid", dt=0.0025), rocking.Harmonic(0.2, 3.0, 2e5))

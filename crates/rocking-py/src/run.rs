@@ -21,6 +21,33 @@ use serde_json::{json, Value};
 /// The longest default run of free rocking \[s\] (as the command line's).
 const FREE_ROCKING_LIMIT: f64 = 60.0;
 
+/// The most time steps a run takes (as the command line's limit without `--force`).
+const MAX_STEPS: f64 = 1e8;
+
+/// The most bytes of history a run keeps in memory \[B\] (the command line's 2 GB).
+const MAX_HISTORY_BYTES: f64 = 2e9;
+
+/// Bytes a history row takes in the arrays: 12 f64 columns and a u8 phase \[B\].
+const ROW_BYTES: f64 = 97.0;
+
+/// Refuses a run over the size limits: bad input naming what to change.
+fn check_size(case: &Case, history: bool) -> PyResult<()> {
+    let steps = case.duration / case.sys.analysis().dt;
+    if steps > MAX_STEPS {
+        return Err(bad(format!(
+            "this run would take {steps:.3e} time steps, more than the limit of {MAX_STEPS:.0e}: shorten it (duration=) or use a larger dt"
+        )));
+    }
+    let bytes = steps * ROW_BYTES;
+    if history && bytes > MAX_HISTORY_BYTES {
+        return Err(bad(format!(
+            "this run would keep about {:.1} GB of history in memory, more than the limit of 2 GB: run it with history=False",
+            bytes / 1e9
+        )));
+    }
+    Ok(())
+}
+
 /// The phases as `history["phase"]` numbers them: code i is `PHASES[i]`.
 pub const PHASES: [&str; 5] = ["stick", "rest", "rock+", "rock-", "overturned"];
 
@@ -188,6 +215,7 @@ pub fn simulate(
     history: bool,
 ) -> PyResult<RunResult> {
     let case = prepare(model, motion, free, duration)?;
+    check_size(&case, history)?;
     let mut h: Option<History> = history.then(History::default);
     let s = py.allow_threads(|| case.run(&mut h)).map_err(sim)?;
     let h = h.unwrap_or_default();
@@ -221,6 +249,7 @@ pub fn sweep<'py>(
         .enumerate()
         .map(|(i, (m, g))| {
             prepare(m, Some(g), None, None)
+                .and_then(|c| check_size(&c, false).map(|_| c))
                 .map_err(|e| PyErr::from_type(e.get_type(py), format!("case {i}: {}", e.value(py))))
         })
         .collect::<PyResult<_>>()?;
