@@ -4,28 +4,14 @@ two Python threads each running a long sweep both finish with the right results.
 import json
 import threading
 
-import pytest
-
 import rocking
 from conftest import run_binary
 
 
 def same_table(py, cli):
-    """Equal structures, numbers to 1e-12 relative: the binary's runs write their history
-    and the Python's do not, and the two observers' paths through the library differ in
-    the last bit of a few rocking-pier peaks (1 ulp seen); anything physical is far larger."""
-    if isinstance(cli, dict):
-        assert set(py) == set(cli)
-        for k in cli:
-            same_table(py[k], cli[k])
-    elif isinstance(cli, list):
-        assert len(py) == len(cli)
-        for a, b in zip(py, cli):
-            same_table(a, b)
-    elif isinstance(cli, float):
-        assert py == pytest.approx(cli, rel=1e-12, abs=1e-300)
-    else:
-        assert py == cli
+    """The same library at the same step on the same scaled motions: the same floats
+    (compared exactly; table.json prints them shortest-round-trip)."""
+    assert py == cli
 
 
 def test_compare_equals_table_json(tmp_path, record_file):

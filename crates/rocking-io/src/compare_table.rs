@@ -80,9 +80,13 @@ impl Row {
 /// The text of `table.json` for the levels of a comparison (pretty-printed, with a final
 /// line end).
 pub fn table_json<O>(results: &[Level<O>]) -> String {
-    let table: Vec<Value> = results.iter().map(level_json).collect();
-    let text = serde_json::to_string_pretty(&Value::Array(table)).expect("a JSON value prints");
+    let text = serde_json::to_string_pretty(&table_value(results)).expect("a JSON value prints");
     text + "\n"
+}
+
+/// The value that `table.json` holds, for callers that want it unprinted.
+pub fn table_value<O>(results: &[Level<O>]) -> Value {
+    Value::Array(results.iter().map(level_json).collect())
 }
 
 fn level_json<O>(l: &Level<O>) -> Value {

@@ -2,7 +2,7 @@
 //! `table.json` (the paper's Table II), run without the GIL.
 
 use crate::convert::to_py;
-use crate::errors::{bad, failed, sim};
+use crate::errors::{bad, sim};
 use crate::model::Model;
 use crate::motion::Motion;
 use pyo3::prelude::*;
@@ -10,7 +10,7 @@ use rocking::analysis::timestep::ExcitationScales;
 use rocking::analysis::{compare as run_compare, NoHistory};
 use rocking::model::Kind;
 use rocking::units::from_g;
-use rocking_io::compare_table::table_json;
+use rocking_io::compare_table::table_value;
 
 /// The table of `rocking compare` for `model` (flexible or rigid) under `motion` (a Record
 /// or Synthetic) scaled to each PGA in `pga` \[g\] (finite, > 0), followed by `tail` \[s\] at rest.
@@ -39,10 +39,9 @@ pub fn compare<'py>(
     let base = motion.base_record(g)?;
     let scales = ExcitationScales::sampled(base.dt());
     let (sys, _) = crate::timestep::resolve_twins(model, &sys, &scales)?;
-    let text = py.allow_threads(|| {
+    let value = py.allow_threads(|| {
         let motion_at = |pga_g: f64| base.clone().scaled_to_pga(from_g(pga_g, g));
-        run_compare(&sys, &pga, motion_at, tail, |_, _| NoHistory).map(|levels| table_json(&levels))
+        run_compare(&sys, &pga, motion_at, tail, |_, _| NoHistory).map(|levels| table_value(&levels))
     });
-    let value: serde_json::Value = serde_json::from_str(&text.map_err(sim)?).map_err(failed)?;
-    to_py(py, &value)
+    to_py(py, &value.map_err(sim)?)
 }
