@@ -49,10 +49,10 @@ impl Bounds {
     /// which an event ends every rocking phase.
     pub fn new(sys: &System, initial: &State, theta_limit: f64) -> Self {
         let rot = &sys.rotation;
-        let r = sys.l_ref;
+        let r = sys.ref_point_distance;
         let beta = match rot.law {
-            Law::Nonlinear => rot.a_x.hypot(rot.b_x),
-            Law::Linear => rot.a_x,
+            Law::Nonlinear => rot.ground_cos_coeff.hypot(rot.ground_sin_coeff),
+            Law::Linear => rot.ground_cos_coeff,
             Law::Housner => rot.p2 * rot.inv_g,
         };
         let c = (-sys.rocking_energy(theta_limit, 0.0)).max(0.0);
@@ -63,7 +63,9 @@ impl Bounds {
         };
         let ls_over_ms = sys.sticking.map(|s| s.ls * s.inv_ms).unwrap_or(1.0);
         let (disp_max, s, cc) = match &sys.flex {
-            Some(f) if sys.analysis().kind != Kind::Rigid => (FORCE_MARGIN * f.n0 / f.k, f.s, f.c),
+            Some(f) if sys.analysis().kind != Kind::Rigid => {
+                (FORCE_MARGIN * f.n0 / f.k, f.sin_theta_cr, f.cos_theta_cr)
+            }
             _ => (f64::INFINITY, 0.0, 0.0),
         };
         Bounds {
@@ -182,7 +184,7 @@ mod tests {
         assert!(b.check(&s, 1.0, &rock([th, 0.0], [0.0, 0.0]), 0.0).is_ok());
         assert!(bound_of(b.check(&s, 1.0, &rock([th * 1.01, 0.0], [0.0; 2]), 0.0)).contains("overturning angle"));
         // Speed: R|θ̇| against 10 S(t); with ∫|ẍg|dt = 1 m/s the bound is 10(S0 + κ).
-        let limit = SPEED_MARGIN * (b.speed0 + b.kappa) / s.l_ref;
+        let limit = SPEED_MARGIN * (b.speed0 + b.kappa) / s.ref_point_distance;
         assert!(b.check(&s, 1.0, &rock([0.0; 2], [0.99 * limit, 0.0]), 1.0).is_ok());
         assert!(bound_of(b.check(&s, 1.0, &rock([0.0; 2], [1.01 * limit, 0.0]), 1.0)).contains("energy"));
         // Column force: k|v| against 1000 N0.
@@ -192,7 +194,7 @@ mod tests {
         assert!(bound_of(b.check(&s, 1.0, &rock([0.0, 1.01 * v], [0.0; 2]), 0.0)).contains("column force"));
         let stick = State {
             phase: Phase::Stick,
-            q: [1.01 * v / f.s, 0.0],
+            q: [1.01 * v / f.sin_theta_cr, 0.0],
             qd: [0.0; 2],
         };
         assert!(bound_of(b.check(&s, 1.0, &stick, 0.0)).contains("column force"));

@@ -1,6 +1,6 @@
 //! The exact energy test of the `fall` criterion: with the ground at rest for good, the
 //! free rotation conserves E = ½θ̇² + V(q) (q = |θ|) between impacts, and V has its only
-//! maximum at q = α (nonlinear law: V = a sin q + b_g(cos q − 1), V′ = 0 at tan q = b/y_c;
+//! maximum at q = α (nonlinear law: V = A_g sin q + B_g(cos q − 1), V′ = 0 at tan q = b/y_c;
 //! Housner: V = p²(αq − q²/2)). So, without integrating the fall, a rocking state overturns
 //! if and only if
 //!
@@ -40,7 +40,7 @@ impl System {
             Law::Housner => rot.p2 * (rot.alpha * q - 0.5 * q * q),
             _ => {
                 let (s, c) = trig.sin_cos(q);
-                rot.a_g * s + rot.b_g * (c - 1.0)
+                rot.gravity_cos_coeff * s + rot.gravity_sin_coeff * (c - 1.0)
             }
         };
         let e = 0.5 * qdot * qdot + v;

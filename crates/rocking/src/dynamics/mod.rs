@@ -31,6 +31,7 @@ pub struct System {
     analysis: Analysis,
     /// g \[m/s²\].
     pub(crate) g: f64,
+    /// The constants of the rigid rotation under the analysis' law (docs/model.md#rocking).
     pub(crate) rotation: Rotation,
     /// Present for the flexible and fixed kinds.
     pub(crate) sticking: Option<Sticking>,
@@ -44,46 +45,77 @@ pub struct System {
     pub(crate) alpha: f64,
     /// Whether the `fall` criterion is used (the energy test once the ground is at rest).
     pub(crate) fall: bool,
-    /// 1/θ_ov, 1/a_up, 1/u_c (0 for a rigid frame): the event functions' normalisations.
+    /// 1/θ_ov \[1/rad\]: the overturn function's normalisation (docs/model.md#events).
     pub(crate) inv_theta_ov: f64,
-    /// The impact function's normalisation: 1/θ_ov, or 1/α for the `fall` criterion.
+    /// The impact function's normalisation \[1/rad\]: 1/θ_ov, or 1/α for the `fall`
+    /// criterion (docs/model.md#events).
     pub(crate) inv_theta_impact: f64,
+    /// 1/a_up \[s²/m\]: the rigid uplift functions' normalisation (docs/model.md#events).
     pub(crate) inv_a_up: f64,
+    /// 1/u_c \[1/m\], 0 for a rigid frame: the elastic uplift functions' normalisation
+    /// (docs/model.md#events).
     pub(crate) inv_u_c: f64,
-    /// Uplift acceleration of the rigid model from rest [m/s²]: g tan α, or g α (Housner).
+    /// Uplift acceleration of the rigid model from rest a_up \[m/s²\]: g tan α, or g α
+    /// (Housner) (docs/model.md#uplift).
     pub(crate) a_up_rigid: f64,
-    /// Geometry of the reference point (A-frame apex / block centre of mass): distance
-    /// from a foot \[m\], its angle from the vertical at rest \[rad\], (sin, cos) of it, height \[m\].
-    pub(crate) l_ref: f64,
-    pub(crate) phi0: f64,
-    pub(crate) sc0: (f64, f64),
-    pub(crate) h_ref: f64,
-    /// Half-width b \[m\].
-    pub(crate) b: f64,
+    /// Distance from a foot to the reference point (the output point: the A-frame's apex,
+    /// the block's centre of mass) \[m\]: R = √(h² + b²), the column length, or the block's
+    /// half-diagonal (docs/model.md#outputs, docs/model.md#block). In rocking the
+    /// supporting leg's length is L = R + v.
+    pub(crate) ref_point_distance: f64,
+    /// Angle from the vertical of the line from a foot to the reference point, at rest
+    /// \[rad\]: θcr = atan(b/h) for the A-frame, α for the block; in rocking the angle is
+    /// φ = φ0 − σθ (docs/model.md#outputs).
+    pub(crate) ref_point_angle: f64,
+    /// (sin φ0, cos φ0) \[-\] of φ0, the `ref_point_angle` (docs/model.md#outputs).
+    pub(crate) ref_point_angle_sin_cos: (f64, f64),
+    /// Height of the reference point above the feet at rest \[m\]: h for the A-frame, the
+    /// half-height for the block (docs/model.md#outputs).
+    pub(crate) ref_point_height: f64,
+    /// Half-width b \[m\]: from the axis to a foot, the rocking centre
+    /// (docs/model.md#conventions).
+    pub(crate) half_width: f64,
     /// θcr \[rad\] for normalisation.
     pub(crate) theta_cr: f64,
-    /// OM_cr \[N·m\].
+    /// OM_cr \[N·m\]: (W + 2P)b, or m g b for the block (docs/model.md#constants).
     pub(crate) om_cr: f64,
-    /// M y_c [kg·m]: (W+P)h/g, the static moment of the horizontal inertia about a foot.
-    pub(crate) m_yc: f64,
-    /// Flexible constants: u_c, u_s, k, N0, v_land, P, ω1, h.
+    /// M y_c \[kg·m\]: the total mass times the height of the centre of mass, (W + P)h/g
+    /// for the A-frame, m h for the block; the moment at rest is OM = −M y_c ẍg
+    /// (docs/model.md#constants, docs/model.md#outputs).
+    pub(crate) mass_times_cm_height: f64,
+    /// The elastic A-frame's constants (flexible and fixed kinds).
     pub(crate) flex: Option<FlexConstants>,
 }
 
-/// Constants of the elastic A-frame.
+/// Constants of the elastic A-frame (docs/model.md#constants).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct FlexConstants {
+    /// u_c = N0/k = (W + 2P)/(2kc) \[m\]: the foot-end deformation that empties a column,
+    /// the uplift threshold (docs/model.md#uplift).
     pub u_c: f64,
+    /// u_s = (W + P)/(2kc) \[m\]: the static shortening of a column at the apex
+    /// (docs/model.md#uplift-map).
     pub u_s: f64,
+    /// k = EA/R \[N/m\]: the axial stiffness of one column (docs/model.md#conventions).
     pub k: f64,
+    /// N0 = (W + 2P)/(2c) \[N\]: the static axial force of each column at its foot.
     pub n0: f64,
+    /// v_land = Pc/(2k) \[m\]: the elongation of a column that has just landed
+    /// (docs/model.md#impact-outcome).
     pub v_land: f64,
+    /// P \[N\]: the weight of one column (docs/model.md#conventions).
     pub column_weight: f64,
+    /// ω1 = √(K1/Ms) \[rad/s\]: the horizontal sticking frequency (0 without it).
     pub omega1: f64,
+    /// ω2 = √(K2/Ms) \[rad/s\]: the vertical sticking frequency (0 without it).
     pub omega2: f64,
+    /// h \[m\]: the height of the apex above the feet (docs/model.md#conventions).
     pub height: f64,
-    pub s: f64,
-    pub c: f64,
+    /// s = sin θcr = b/R \[-\] (docs/model.md#conventions).
+    pub sin_theta_cr: f64,
+    /// c = cos θcr = h/R \[-\] (docs/model.md#conventions).
+    pub cos_theta_cr: f64,
+    /// P_cr \[N\]: the axial capacity of one column, if given (docs/model.md#normalisation).
     pub capacity: Option<f64>,
 }
 
@@ -166,23 +198,27 @@ pub const REST_THETA_DOT: f64 = 1e-9;
 /// The rigid body's constants that the rotation, the outputs and the uplift use, named
 /// for what they are (each structure has its own constructor).
 struct RigidBody {
-    /// M b \[kg·m\]: OM_cr/g, the static moment of the weights about a foot per unit g.
-    m_b: f64,
-    /// M y_c \[kg·m\]: the static moment of the horizontal inertia about a foot.
-    m_yc: f64,
-    /// M R_cm \[kg·m\]: mass times the distance from a foot to the centre of mass.
-    m_rcm: f64,
-    /// I_o \[kg·m²\]: the moment of inertia about a foot.
-    i_o: f64,
-    /// Distance from a foot to the reference point (apex, or the block's centre) \[m\].
-    l_ref: f64,
-    /// Angle of that point from the vertical at rest \[rad\].
-    phi0: f64,
-    /// Height of that point \[m\].
-    h_ref: f64,
-    /// Half-width b \[m\].
-    b: f64,
-    /// OM_cr \[N·m\].
+    /// M b \[kg·m\]: the total mass times the half-width, OM_cr/g, the static moment of the
+    /// weights about a foot per unit g (docs/model.md#rocking-nonlinear).
+    mass_times_half_width: f64,
+    /// M y_c \[kg·m\]: the total mass times the height of the centre of mass, the static
+    /// moment of the horizontal inertia about a foot (docs/model.md#rocking-nonlinear).
+    mass_times_cm_height: f64,
+    /// M R_cm \[kg·m\]: the total mass times the distance from a foot to the centre of mass
+    /// (docs/model.md#constants).
+    mass_times_cm_distance: f64,
+    /// I_o \[kg·m²\]: the moment of inertia about a foot (docs/model.md#constants).
+    inertia_about_foot: f64,
+    /// Distance from a foot to the reference point (apex, or the block's centre) \[m\]
+    /// (docs/model.md#outputs).
+    ref_point_distance: f64,
+    /// Angle of that point from the vertical at rest \[rad\] (docs/model.md#outputs).
+    ref_point_angle: f64,
+    /// Height of that point \[m\] (docs/model.md#outputs).
+    ref_point_height: f64,
+    /// Half-width b \[m\] (docs/model.md#conventions).
+    half_width: f64,
+    /// OM_cr \[N·m\] (docs/model.md#constants).
     om_cr: f64,
 }
 
@@ -191,14 +227,14 @@ impl RigidBody {
     fn of_frame(f: &AFrame) -> Self {
         let g = f.gravity;
         RigidBody {
-            m_b: f.om_cr() / g,
-            m_yc: (f.deck_weight + f.column_weight) * f.height / g,
-            m_rcm: f.total_mass() * f.r_cm(),
-            i_o: f.i_o(),
-            l_ref: f.r(),
-            phi0: f.theta_cr(),
-            h_ref: f.height,
-            b: f.half_width,
+            mass_times_half_width: f.om_cr() / g,
+            mass_times_cm_height: (f.deck_weight + f.column_weight) * f.height / g,
+            mass_times_cm_distance: f.total_mass() * f.r_cm(),
+            inertia_about_foot: f.i_o(),
+            ref_point_distance: f.r(),
+            ref_point_angle: f.theta_cr(),
+            ref_point_height: f.height,
+            half_width: f.half_width,
             om_cr: f.om_cr(),
         }
     }
@@ -206,14 +242,14 @@ impl RigidBody {
     /// The block's: the reference point is its centre of mass.
     fn of_block(bl: &Block) -> Self {
         RigidBody {
-            m_b: bl.mass * bl.half_width,
-            m_yc: bl.mass * bl.half_height,
-            m_rcm: bl.mass * bl.r(),
-            i_o: bl.i_o(),
-            l_ref: bl.r(),
-            phi0: bl.alpha(),
-            h_ref: bl.half_height,
-            b: bl.half_width,
+            mass_times_half_width: bl.mass * bl.half_width,
+            mass_times_cm_height: bl.mass * bl.half_height,
+            mass_times_cm_distance: bl.mass * bl.r(),
+            inertia_about_foot: bl.i_o(),
+            ref_point_distance: bl.r(),
+            ref_point_angle: bl.alpha(),
+            ref_point_height: bl.half_height,
+            half_width: bl.half_width,
             om_cr: bl.om_cr(),
         }
     }
@@ -229,15 +265,31 @@ impl RigidBody {
     fn rotation(&self, law: Law, alpha: f64, g: f64) -> Rotation {
         Rotation {
             law,
-            a_g: self.m_b * g / self.i_o,
-            b_g: self.m_yc * g / self.i_o,
-            a_x: self.m_yc / self.i_o,
-            b_x: self.m_b / self.i_o,
+            gravity_cos_coeff: self.mass_times_half_width * g / self.inertia_about_foot,
+            gravity_sin_coeff: self.mass_times_cm_height * g / self.inertia_about_foot,
+            ground_cos_coeff: self.mass_times_cm_height / self.inertia_about_foot,
+            ground_sin_coeff: self.mass_times_half_width / self.inertia_about_foot,
             alpha,
-            p2: self.m_rcm * g / self.i_o,
+            p2: self.mass_times_cm_distance * g / self.inertia_about_foot,
             inv_g: 1.0 / g,
         }
     }
+}
+
+/// The coefficient of restitution γ \[-\] that `restitution` selects for `structure`
+/// (docs/model.md#restitution); the paper's Eq. 9 is not defined for a block.
+fn restitution_coefficient(structure: &Structure, restitution: Restitution) -> Result<f64, ModelError> {
+    Ok(match restitution {
+        Restitution::Momentum => structure.restitution_momentum(),
+        Restitution::Paper => structure.restitution_paper().ok_or_else(|| ModelError::NotApplicable {
+            option: Parameter::analysis("restitution"),
+            value: "paper",
+            defined_in: Some("Eq. 9"),
+            given: Shape::Block,
+            instead: "\"momentum\" or a number in (0, 1]",
+        })?,
+        Restitution::Value(v) => v,
+    })
 }
 
 impl System {
@@ -246,17 +298,7 @@ impl System {
         structure.validate()?;
         analysis.validate()?;
         let g = structure.gravity();
-        let gamma = match analysis.restitution {
-            Restitution::Momentum => structure.restitution_momentum(),
-            Restitution::Paper => structure.restitution_paper().ok_or_else(|| ModelError::NotApplicable {
-                option: Parameter::analysis("restitution"),
-                value: "paper",
-                defined_in: Some("Eq. 9"),
-                given: Shape::Block,
-                instead: "\"momentum\" or a number in (0, 1]",
-            })?,
-            Restitution::Value(v) => v,
-        };
+        let gamma = restitution_coefficient(structure, analysis.restitution)?;
         let theta_cr = structure.theta_cr();
         let alpha = structure.alpha();
         let theta_ov = match analysis.overturn_angle {
@@ -278,7 +320,7 @@ impl System {
         let rotation = body.rotation(analysis.law, alpha, g);
         let a_up_rigid = match analysis.law {
             Law::Housner => g * alpha,
-            _ => g * body.m_b / body.m_yc,
+            _ => g * body.mass_times_half_width / body.mass_times_cm_height,
         };
         let mut sys = System {
             structure: structure.clone(),
@@ -296,14 +338,14 @@ impl System {
             inv_a_up: 1.0 / a_up_rigid,
             inv_u_c: 0.0,
             a_up_rigid,
-            l_ref: body.l_ref,
-            phi0: body.phi0,
-            sc0: body.phi0.sin_cos(),
-            h_ref: body.h_ref,
-            b: body.b,
+            ref_point_distance: body.ref_point_distance,
+            ref_point_angle: body.ref_point_angle,
+            ref_point_angle_sin_cos: body.ref_point_angle.sin_cos(),
+            ref_point_height: body.ref_point_height,
+            half_width: body.half_width,
             theta_cr,
             om_cr: body.om_cr,
-            m_yc: body.m_yc,
+            mass_times_cm_height: body.mass_times_cm_height,
             flex: None,
         };
         match (structure, analysis.kind) {
@@ -462,8 +504,8 @@ impl System {
                 cv: 2.0 * d.rocking_axial * mv * f.omega_v().unwrap_or(0.0),
                 k,
                 wv: f.axial_weight(),
-                s: f.sin_cr(),
-                c: f.cos_cr(),
+                sin_theta_cr: f.sin_cr(),
+                cos_theta_cr: f.cos_cr(),
                 nonlinear: self.analysis.law == Law::Nonlinear,
                 inv_mv: 1.0 / mv,
                 wv_over_g: f.axial_weight() / self.g,
@@ -480,8 +522,8 @@ impl System {
             omega1: w1,
             omega2: w2,
             height: f.height,
-            s: f.sin_cr(),
-            c: f.cos_cr(),
+            sin_theta_cr: f.sin_cr(),
+            cos_theta_cr: f.cos_cr(),
             capacity: f.column_capacity,
         });
     }

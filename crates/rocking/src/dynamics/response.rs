@@ -65,15 +65,15 @@ impl System {
                 out.u2 = q[1];
                 out.deck_accel = ag + acc[0];
                 if let (Some(f), Some(s)) = (&self.flex, &self.sticking) {
-                    let dl = q[0] * f.s + q[1] * f.c;
-                    let dr = -q[0] * f.s + q[1] * f.c;
+                    let dl = q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr;
+                    let dr = -q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr;
                     out.axial_force_left = Some(f.k * (f.u_c - dl));
                     out.axial_force_right = Some(f.k * (f.u_c - dr));
                     out.overturning_moment = f.height * (s.k1 * q[0] + s.c1 * qd[0]);
                 }
             }
             Phase::Rest => {
-                out.overturning_moment = -self.m_yc * ag;
+                out.overturning_moment = -self.mass_times_cm_height * ag;
                 if let Some(f) = &self.flex {
                     out.axial_force_left = Some(f.n0);
                     out.axial_force_right = Some(f.n0);
@@ -90,16 +90,16 @@ impl System {
                     None => (0.0, 0.0, 0.0),
                 };
                 let (sq, cq) = trig.sin_cos(sigma * th);
-                let (s0, c0) = self.sc0;
+                let (s0, c0) = self.ref_point_angle_sin_cos;
                 // φ = φ0 − σθ (exact geometry for every law).
                 let sp = s0 * cq - c0 * sq;
                 let cp = c0 * cq + s0 * sq;
-                let l = self.l_ref + v;
-                let u_s_over_c = self.flex.map(|f| f.u_s / f.c).unwrap_or(0.0);
+                let l = self.ref_point_distance + v;
+                let u_s_over_c = self.flex.map(|f| f.u_s / f.cos_theta_cr).unwrap_or(0.0);
                 out.theta = th;
                 out.theta_dot = thd;
-                out.u1 = sigma * (self.b - l * sp);
-                out.u2 = l * cp - self.h_ref + u_s_over_c;
+                out.u1 = sigma * (self.half_width - l * sp);
+                out.u2 = l * cp - self.ref_point_height + u_s_over_c;
                 out.deck_accel = ag - sigma * vdd * sp + 2.0 * vd * thd * cp + l * (thdd * cp + sigma * thd * thd * sp);
                 out.overturning_moment = sigma * self.om_cr;
                 if let (Some(f), Some(ax)) = (&self.flex, &self.axial) {

@@ -16,19 +16,25 @@
 use crate::model::Law;
 
 /// Constants of the rigid rotation, written so that the linear law is the nonlinear one
-/// at q = 0 to the last bit.
+/// at q = 0 to the last bit (docs/model.md#rocking).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rotation {
     /// The law.
     pub law: Law,
-    /// M g b/I_o \[1/s²\] (= a, the constant-moment angular acceleration).
-    pub a_g: f64,
-    /// M g y_c/I_o \[1/s²\].
-    pub b_g: f64,
-    /// M y_c/I_o \[1/m\].
-    pub a_x: f64,
-    /// M b/I_o \[1/m\].
-    pub b_x: f64,
+    /// A_g = M g b/I_o \[1/s²\]: the coefficient of σ cos q in the gravity term of
+    /// `θ̈ = −σ(A_g cos q − B_g sin q) − ẍg (A_x cos q + B_x sin q)`
+    /// (docs/model.md#rocking-nonlinear); also a, the constant-moment angular acceleration
+    /// of the linear law (docs/model.md#rocking-linear).
+    pub gravity_cos_coeff: f64,
+    /// B_g = M g y_c/I_o \[1/s²\]: the coefficient of −σ sin q in the gravity term
+    /// (docs/model.md#rocking-nonlinear).
+    pub gravity_sin_coeff: f64,
+    /// A_x = M y_c/I_o \[1/m\]: the coefficient of ẍg cos q in the ground term
+    /// (docs/model.md#rocking-nonlinear); the whole ground term of the linear law.
+    pub ground_cos_coeff: f64,
+    /// B_x = M b/I_o \[1/m\]: the coefficient of ẍg sin q in the ground term
+    /// (docs/model.md#rocking-nonlinear).
+    pub ground_sin_coeff: f64,
     /// α \[rad\].
     pub alpha: f64,
     /// p² = M g R_cm/I_o \[1/s²\] (Housner law).
@@ -52,9 +58,10 @@ impl Rotation {
         match law {
             Law::Nonlinear => {
                 let (s, c) = sc;
-                -(sigma * (self.a_g * c - self.b_g * s) + ag * (self.a_x * c + self.b_x * s))
+                -(sigma * (self.gravity_cos_coeff * c - self.gravity_sin_coeff * s)
+                    + ag * (self.ground_cos_coeff * c + self.ground_sin_coeff * s))
             }
-            Law::Linear => -(sigma * self.a_g + ag * self.a_x),
+            Law::Linear => -(sigma * self.gravity_cos_coeff + ag * self.ground_cos_coeff),
             Law::Housner => -self.p2 * (sigma * (self.alpha - sigma * theta) + ag * self.inv_g),
         }
     }
@@ -65,15 +72,16 @@ impl Rotation {
     pub fn energy(&self, theta: f64, theta_dot: f64) -> f64 {
         let q = theta.abs();
         let v = match self.law {
-            Law::Nonlinear => self.b_g * (q.cos() - 1.0) + self.a_g * q.sin(),
-            Law::Linear => self.a_g * q,
+            Law::Nonlinear => self.gravity_sin_coeff * (q.cos() - 1.0) + self.gravity_cos_coeff * q.sin(),
+            Law::Linear => self.gravity_cos_coeff * q,
             Law::Housner => self.p2 * (self.alpha * q - 0.5 * q * q),
         };
         0.5 * theta_dot * theta_dot + v
     }
 }
 
-/// Constants of the axial DOF of the supporting leg (flexible A-frame only).
+/// Constants of the axial DOF of the supporting leg (flexible A-frame only;
+/// docs/model.md#axial).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Axial {
     /// mv = (W + 4P/3)/g \[kg\].
@@ -84,10 +92,10 @@ pub struct Axial {
     pub k: f64,
     /// Wv = W + 3P/2 \[N\].
     pub wv: f64,
-    /// sin θcr, cos θcr \[-\].
-    pub s: f64,
-    /// cos θcr \[-\].
-    pub c: f64,
+    /// s = sin θcr = b/R \[-\], θcr the columns' inclination (docs/model.md#conventions).
+    pub sin_theta_cr: f64,
+    /// c = cos θcr = h/R \[-\] (docs/model.md#conventions).
+    pub cos_theta_cr: f64,
     /// Whether φ follows θ (nonlinear law) or stays θcr (linear law).
     pub nonlinear: bool,
     /// 1/mv \[1/kg\].
@@ -102,9 +110,12 @@ impl Axial {
     pub fn phi(&self, sc: (f64, f64)) -> (f64, f64) {
         if self.nonlinear {
             let (sq, cq) = sc;
-            (self.s * cq - self.c * sq, self.c * cq + self.s * sq)
+            (
+                self.sin_theta_cr * cq - self.cos_theta_cr * sq,
+                self.cos_theta_cr * cq + self.sin_theta_cr * sq,
+            )
         } else {
-            (self.s, self.c)
+            (self.sin_theta_cr, self.cos_theta_cr)
         }
     }
 

@@ -1,7 +1,7 @@
 //! Sticking phase, Eq. (2): `Ms ü1 + C1 u̇1 + K1 u1 = −Ls ẍg`, `Ms ü2 + C2 u̇2 + K2 u2 = 0`.
 //! With uplift disabled the same equations are the fixed-base (conventional) pier.
 
-/// Constants of Eq. (2).
+/// Constants of Eq. (2) (docs/model.md#sticking, docs/model.md#constants).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sticking {
     /// Ms = (W + 2P/3)/g \[kg\].

@@ -56,10 +56,10 @@ impl System {
                 (Some(f), Kind::Flexible) => {
                     let (q, qd) = (&state.q, &state.qd);
                     let inv = self.inv_u_c;
-                    let dl = q[0] * f.s + q[1] * f.c;
-                    let dr = -q[0] * f.s + q[1] * f.c;
-                    let rl = qd[0] * f.s + qd[1] * f.c;
-                    let rr = -qd[0] * f.s + qd[1] * f.c;
+                    let dl = q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr;
+                    let dr = -q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr;
+                    let rl = qd[0] * f.sin_theta_cr + qd[1] * f.cos_theta_cr;
+                    let rr = -qd[0] * f.sin_theta_cr + qd[1] * f.cos_theta_cr;
                     [
                         Some((EventKind::UpliftPlus, (dl - f.u_c) * inv, rl * inv)),
                         Some((EventKind::UpliftMinus, (dr - f.u_c) * inv, rr * inv)),
@@ -97,8 +97,8 @@ impl System {
                     let q = &state.q;
                     let inv = self.inv_u_c;
                     [
-                        (q[0] * f.s + q[1] * f.c - f.u_c) * inv,
-                        (-q[0] * f.s + q[1] * f.c - f.u_c) * inv,
+                        (q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr - f.u_c) * inv,
+                        (-q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr - f.u_c) * inv,
                     ]
                 }
                 _ => [NONE, NONE],
@@ -135,10 +135,10 @@ impl System {
         match (state.phase, &self.flex) {
             (Phase::Stick, Some(f)) => {
                 let (q, qd) = (&state.q, &state.qd);
-                let r2 = self.l_ref * self.l_ref;
-                let theta_dot = (f.height * qd[0] + sigma * self.b * qd[1]) / r2;
-                let v = (-sigma * f.s * q[0] + f.c * q[1]) - f.u_s;
-                let vd = -sigma * f.s * qd[0] + f.c * qd[1];
+                let r2 = self.ref_point_distance * self.ref_point_distance;
+                let theta_dot = (f.height * qd[0] + sigma * self.half_width * qd[1]) / r2;
+                let v = (-sigma * f.sin_theta_cr * q[0] + f.cos_theta_cr * q[1]) - f.u_s;
+                let vd = -sigma * f.sin_theta_cr * qd[0] + f.cos_theta_cr * qd[1];
                 State {
                     phase: Phase::Rock(side),
                     q: [0.0, v],
@@ -168,11 +168,11 @@ impl System {
         let thd = state.qd[0];
         if let (Some(f), Some(_)) = (&self.flex, &self.axial) {
             let v = state.q[1];
-            let u1 = sigma * (f.u_c - f.u_s - v) / (2.0 * f.s);
-            let u2 = (f.u_c + f.u_s + v) / (2.0 * f.c);
+            let u1 = sigma * (f.u_c - f.u_s - v) / (2.0 * f.sin_theta_cr);
+            let u2 = (f.u_c + f.u_s + v) / (2.0 * f.cos_theta_cr);
             let u1d = f.height * thd;
             let amp = u1.hypot(u1d / f.omega1);
-            if f.s * amp < f.u_c {
+            if f.sin_theta_cr * amp < f.u_c {
                 return State {
                     phase: Phase::Stick,
                     q: [u1, u2],
@@ -235,7 +235,7 @@ impl System {
             Some(f) => {
                 let a1 = state.q[0].hypot(state.qd[0] / f.omega1);
                 let a2 = state.q[1].hypot(state.qd[1] / f.omega2);
-                f.s * a1 + f.c * a2 < 1e-6 * f.u_c
+                f.sin_theta_cr * a1 + f.cos_theta_cr * a2 < 1e-6 * f.u_c
             }
             None => true,
         }
