@@ -4,8 +4,17 @@
 //! Newton-Raphson on g (the paper's method) where the caller can give dg/dτ, kept inside
 //! the bracket; regula falsi (Illinois) where it cannot; bisection whenever a step leaves the
 //! bracket or fails to halve it. It always converges: the bracket [lo, hi] with
-//! g(lo) ≤ 0 < g(hi) is kept and shrinks to the tolerance. The answer is the upper end `hi`,
-//! where the event has happened.
+//! g(lo) ≤ 0 < g(hi) is kept and shrinks to the tolerance.
+//!
+//! With both end slopes known, the first candidate is the root of the cubic Hermite
+//! interpolant of g through (0, g0, g0') and (1, g1, g1'), whose error is O(h⁴) in the step:
+//! one Newton step from it lands within rounding of the root. A Newton step whose correction
+//! is already small (|Δτ| ≤ √(tol/10), so that its own error is below tol/100) is aimed
+//! tol/100 past the root, so that the next evaluation ends the search on the side where the
+//! event has happened. The answer is a point with g(τ) > 0 whose root lies within `tol`
+//! before it: the bracket's upper end `hi` once the bracket is narrower than `tol`, or
+//! earlier a point where g > 0 and the Newton correction g/g' is in [0, tol/50]. A smooth
+//! event is so located to within a few hundredths of `tol`, in two evaluations.
 
 /// A located root.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -16,6 +25,30 @@ pub struct Located<T> {
     pub value: T,
     /// Number of evaluations of the function.
     pub evaluations: usize,
+}
+
+/// The root in (0, 1) of the cubic Hermite interpolant of g with g(0) = `g0` ≤ 0 < g(1) =
+/// `g1` and slopes `m0`, `m1` \[1/τ\]: Newton on the cubic from the secant point, kept in
+/// the bracket. Falls back to the secant point where the cubic is not monotone enough.
+fn hermite_root(g0: f64, m0: f64, g1: f64, m1: f64) -> f64 {
+    let secant = g0 / (g0 - g1);
+    if !(m0.is_finite() && m1.is_finite()) {
+        return secant;
+    }
+    // H(τ) = g0 + m0 τ + c2 τ² + c3 τ³ with H(1) = g1, H'(1) = m1.
+    let c2 = 3.0 * (g1 - g0) - 2.0 * m0 - m1;
+    let c3 = 2.0 * (g0 - g1) + m0 + m1;
+    let mut x = secant;
+    for _ in 0..4 {
+        let hx = g0 + x * (m0 + x * (c2 + x * c3));
+        let dx = m0 + x * (2.0 * c2 + 3.0 * x * c3);
+        let next = x - hx / dx;
+        if !(next > 0.0 && next < 1.0) {
+            return secant;
+        }
+        x = next;
+    }
+    x
 }
 
 /// Finds τ in (0, 1] with g(τ) > 0 and g(τ − tol) ≤ 0 (to within `tol`), given that
@@ -32,19 +65,49 @@ where
     }
     let (mut lo, mut glo) = (0.0_f64, g0);
     let (mut hi, mut ghi, mut phi) = (1.0_f64, g1, p1);
-    // The latest point, for Newton: start from the end nearer the root.
-    let (mut x, mut gx, mut dgx) = if g1 < -g0 { (1.0, g1, dg1) } else { (0.0, g0, dg0) };
     let mut evaluations = 0;
     // Widths of the last two brackets, to force a bisection when they do not halve.
     let mut widths = [f64::INFINITY, f64::INFINITY];
     // Illinois: halve the weight of an end that stays put twice in a row.
     let (mut stuck_lo, mut stuck_hi) = (0u32, 0u32);
+    // A Newton correction this small lands within rounding of the root (quadratic convergence).
+    let small = (0.1 * tol).sqrt();
+    let mut cand = hermite_root(g0, dg0, g1, dg1);
     while hi - lo > tol && evaluations < 200 {
+        if !(cand > lo && cand < hi) {
+            cand = 0.5 * (lo + hi);
+            if !(cand > lo && cand < hi) {
+                break; // No float is left between the ends.
+            }
+        }
         let width = hi - lo;
-        let mut cand = f64::NAN;
-        if width <= 0.5 * widths[1] || widths[1].is_infinite() {
-            if dgx.is_finite() && dgx != 0.0 {
-                cand = x - gx / dgx;
+        let x = cand;
+        let (g, dg, p) = eval(x);
+        evaluations += 1;
+        if !g.is_finite() {
+            return None;
+        }
+        let newton = if dg.is_finite() && dg != 0.0 { g / dg } else { f64::NAN };
+        if g > 0.0 {
+            (hi, ghi, phi) = (x, g, p);
+            stuck_lo += 1;
+            stuck_hi = 0;
+            // Past the root, and Newton puts it within tol/50 behind: done.
+            if newton >= 0.0 && newton <= 0.02 * tol {
+                break;
+            }
+        } else {
+            (lo, glo) = (x, g);
+            stuck_hi += 1;
+            stuck_lo = 0;
+        }
+        widths = [width, widths[0]];
+        cand = f64::NAN;
+        if hi - lo <= 0.5 * widths[1] || widths[1].is_infinite() {
+            cand = x - newton;
+            if newton.abs() <= small {
+                // Aim tol/100 past the root, on the side where g > 0 (g rises through it).
+                cand += 0.01 * tol * dg.signum();
             }
             if !(cand > lo && cand < hi) {
                 let wl = if stuck_lo >= 2 { 0.5 } else { 1.0 };
@@ -53,38 +116,6 @@ where
                 cand = (lo * b - hi * a) / (b - a);
             }
         }
-        if !(cand > lo && cand < hi) {
-            cand = 0.5 * (lo + hi);
-        }
-        // Converging from one side: step just past the root to close the bracket.
-        if (cand - x).abs() < 0.5 * tol {
-            cand = if cand >= x { x + 0.5 * tol } else { x - 0.5 * tol };
-            cand = cand.clamp(lo + 0.25 * tol, hi - 0.25 * tol);
-        }
-        if !(cand > lo && cand < hi) {
-            break; // No float is left between the ends.
-        }
-        let (g, dg, p) = eval(cand);
-        evaluations += 1;
-        if !g.is_finite() {
-            return None;
-        }
-        if g > 0.0 {
-            hi = cand;
-            ghi = g;
-            phi = p;
-            stuck_lo += 1;
-            stuck_hi = 0;
-        } else {
-            lo = cand;
-            glo = g;
-            stuck_hi += 1;
-            stuck_lo = 0;
-        }
-        widths = [width, widths[0]];
-        x = cand;
-        gx = g;
-        dgx = dg;
     }
     Some(Located {
         tau: hi,
@@ -121,6 +152,30 @@ mod tests {
         let f = |t: f64| (t - 0.6, -1.0, ());
         let r = locate(-0.6, -1.0, (0.4, -1.0, ()), 1e-14, f).unwrap();
         assert!(r.tau > 0.6 && r.tau - 0.6 <= 1e-14);
+    }
+
+    #[test]
+    fn a_smooth_event_in_a_short_step_takes_two_evaluations() {
+        // g(τ) = −cos(ω(t0 + τh)) with ωh = 0.05, the root at ω(t0 + τh) = π/2. The cubic
+        // Hermite start is within (ωh)⁴/384 ≈ 2e-8 of it, one Newton step from there within
+        // rounding, and that step is aimed tol/2 past the root: the second evaluation ends it.
+        let (w, h, t0) = (2.0, 0.025, 0.77);
+        let g = |tau: f64| (-(w * (t0 + tau * h)).cos(), w * h * (w * (t0 + tau * h)).sin(), ());
+        let (g0, d0, _) = g(0.0);
+        let (g1, d1, _) = g(1.0);
+        let tol = 1e-13 / h;
+        let r = locate(g0, d0, (g1, d1, ()), tol, g).unwrap();
+        let root = (std::f64::consts::FRAC_PI_2 / w - t0) / h;
+        assert!(r.tau > root && r.tau - root <= tol, "{} vs {root}", r.tau);
+        assert_eq!(r.evaluations, 2);
+    }
+
+    #[test]
+    fn the_hermite_start_is_exact_for_a_cubic() {
+        // g(τ) = (τ − 0.25)(τ² + 1) = τ³ − τ²/4 + τ − 1/4, a cubic, so its Hermite
+        // interpolant is g itself: g(0) = −1/4, g'(0) = 1, g(1) = 3/2, g'(1) = 3 − 1/2 + 1.
+        let root = hermite_root(-0.25, 1.0, 1.5, 3.5);
+        assert!((root - 0.25).abs() < 1e-15, "{root}");
     }
 
     #[test]
