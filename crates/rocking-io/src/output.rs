@@ -11,7 +11,7 @@ use std::io::{self, Write};
 
 use rocking::analysis::{EventRecord, Observer, Outcome, Peaks, Summary};
 use rocking::dynamics::{Sample, System};
-use rocking::model::Structure;
+use rocking::model::{AFrame, Block, Structure};
 use rocking::units::to_g;
 
 use crate::history_columns::{Column, Field, ALL};
@@ -407,133 +407,155 @@ fn c(key: &'static str, value: f64, unit: &'static str, description: &'static st
 /// Block: `gravity_m_s2`, `r_m`, `theta_cr_rad` (= α), `alpha_rad`, `total_mass_kg`,
 /// `i_o_kg_m2`, `restitution_momentum`, `om_cr_n_m`, `a_up_m_s2` (g tan α = g b/h, the
 /// uplift acceleration of the exact law), `a_up_g`, `p_rad_s`.
-// Long (about 120 lines) because it is the list itself: one line per constant, its key,
-// value, unit and formula, in the order `rocking info` prints them; split, the list could
-// no longer be read, or checked against docs/model.md, in one place.
 pub fn constants(structure: &Structure) -> Vec<Constant> {
     let g = structure.gravity();
-    let hz = |w: Option<f64>| w.map(|w| w / (2.0 * PI));
     let mut out = vec![c("gravity_m_s2", g, "m/s^2", "gravitational acceleration g")];
     match structure {
         Structure::AFrame(f) => {
-            let a_up = f.a_up();
-            out.extend([
-                c("r_m", f.r(), "m", "column length R = sqrt(h^2 + b^2)"),
-                c(
-                    "theta_cr_rad",
-                    f.theta_cr(),
-                    "rad",
-                    "column inclination theta_cr = atan(b/h)",
-                ),
-                c("y_c_m", f.y_c(), "m", "height of the centre of mass y_c"),
-                c("r_cm_m", f.r_cm(), "m", "foot to centre of mass R_cm"),
-                c(
-                    "alpha_rad",
-                    f.alpha(),
-                    "rad",
-                    "static overturning angle alpha = atan(b/y_c)",
-                ),
-                c("total_mass_kg", f.total_mass(), "kg", "total mass M = (W + 2P)/g"),
-                c(
-                    "sticking_mass_kg",
-                    f.sticking_mass(),
-                    "kg",
-                    "sticking mass Ms = (W + 2P/3)/g",
-                ),
-                c("i_o_kg_m2", f.i_o(), "kg m^2", "rotational inertia about a foot I_o"),
-                c(
-                    "restitution_momentum",
-                    structure.restitution_momentum(),
-                    "-",
-                    "restitution, momentum rule gamma = 1 - 2Mb^2/I_o",
-                ),
-            ]);
-            if let Some(gp) = structure.restitution_paper() {
-                out.push(c(
-                    "restitution_paper",
-                    gp,
-                    "-",
-                    "restitution, the paper's Eq. 9 as printed",
-                ));
-            }
-            out.extend([
-                c("n0_n", f.n0(), "N", "static column force at the foot N0"),
-                c(
-                    "om_cr_n_m",
-                    f.om_cr(),
-                    "N m",
-                    "critical overturning moment OM_cr = (W + 2P)b",
-                ),
-                c("a_up_m_s2", a_up, "m/s^2", "uplift acceleration a_up = g tan(alpha)"),
-                c("a_up_g", to_g(a_up, g), "g", "uplift acceleration a_up/g"),
-                c(
-                    "p_rad_s",
-                    f.p(),
-                    "rad/s",
-                    "rocking frequency parameter p = sqrt(M g R_cm/I_o)",
-                ),
-            ]);
-            let optional = [
-                (
-                    f.column_stiffness,
-                    "column_stiffness_n_m",
-                    "N/m",
-                    "axial stiffness of one column k = EA/R",
-                ),
-                (f.k1(), "k1_n_m", "N/m", "horizontal sticking stiffness K1 = 2k s^2"),
-                (f.k2(), "k2_n_m", "N/m", "vertical sticking stiffness K2 = 2k c^2"),
-                (f.u_c(), "u_c_m", "m", "uplift deformation u_c = N0/k"),
-                (f.u_s(), "u_s_m", "m", "apex static shortening u_s"),
-                (
-                    f.v_land(),
-                    "v_land_m",
-                    "m",
-                    "elongation of a landed column v_land = Pc/(2k)",
-                ),
-                (hz(f.omega1()), "f1_hz", "Hz", "horizontal sticking frequency f1"),
-                (hz(f.omega2()), "f2_hz", "Hz", "vertical sticking frequency f2"),
-                (
-                    hz(f.omega_v()),
-                    "fv_hz",
-                    "Hz",
-                    "axial frequency of the rocking phase fv",
-                ),
-                (
-                    f.column_capacity,
-                    "column_capacity_n",
-                    "N",
-                    "axial capacity of one column P_cr",
-                ),
-            ];
-            out.extend(optional.into_iter().filter_map(|(v, k, u, d)| v.map(|v| c(k, v, u, d))));
+            out.extend(aframe_geometry_constants(f, structure));
+            out.extend(aframe_rocking_constants(f, g));
+            out.extend(aframe_column_constants(f));
         }
-        Structure::Block(b) => {
-            let a_up = b.a_up();
-            out.extend([
-                c("r_m", b.r(), "m", "half-diagonal R = sqrt(b^2 + h^2)"),
-                c("theta_cr_rad", b.alpha(), "rad", "normalising angle theta_cr = alpha"),
-                c("alpha_rad", b.alpha(), "rad", "slenderness alpha = atan(b/h)"),
-                c("total_mass_kg", b.mass, "kg", "mass m"),
-                c(
-                    "i_o_kg_m2",
-                    b.i_o(),
-                    "kg m^2",
-                    "rotational inertia about a corner I_o = (4/3) m R^2",
-                ),
-                c(
-                    "restitution_momentum",
-                    structure.restitution_momentum(),
-                    "-",
-                    "restitution, momentum rule gamma = 1 - 1.5 sin^2(alpha)",
-                ),
-                c("om_cr_n_m", b.om_cr(), "N m", "critical overturning moment m g b"),
-                c("a_up_m_s2", a_up, "m/s^2", "uplift acceleration a_up = g tan(alpha)"),
-                c("a_up_g", to_g(a_up, g), "g", "uplift acceleration a_up/g"),
-                c("p_rad_s", b.p(), "rad/s", "frequency parameter p = sqrt(m g R/I_o)"),
-            ]);
-        }
+        Structure::Block(b) => out.extend(block_constants(b, structure, g)),
     }
     out
+}
+
+/// An A-frame's geometry, masses, inertia and restitution, from `r_m` to
+/// `restitution_paper` (the last when the paper's Eq. 9 applies).
+fn aframe_geometry_constants(f: &AFrame, structure: &Structure) -> Vec<Constant> {
+    let mut out = vec![
+        c("r_m", f.r(), "m", "column length R = sqrt(h^2 + b^2)"),
+        c(
+            "theta_cr_rad",
+            f.theta_cr(),
+            "rad",
+            "column inclination theta_cr = atan(b/h)",
+        ),
+        c("y_c_m", f.y_c(), "m", "height of the centre of mass y_c"),
+        c("r_cm_m", f.r_cm(), "m", "foot to centre of mass R_cm"),
+        c(
+            "alpha_rad",
+            f.alpha(),
+            "rad",
+            "static overturning angle alpha = atan(b/y_c)",
+        ),
+        c("total_mass_kg", f.total_mass(), "kg", "total mass M = (W + 2P)/g"),
+        c(
+            "sticking_mass_kg",
+            f.sticking_mass(),
+            "kg",
+            "sticking mass Ms = (W + 2P/3)/g",
+        ),
+        c("i_o_kg_m2", f.i_o(), "kg m^2", "rotational inertia about a foot I_o"),
+        c(
+            "restitution_momentum",
+            structure.restitution_momentum(),
+            "-",
+            "restitution, momentum rule gamma = 1 - 2Mb^2/I_o",
+        ),
+    ];
+    if let Some(gp) = structure.restitution_paper() {
+        out.push(c(
+            "restitution_paper",
+            gp,
+            "-",
+            "restitution, the paper's Eq. 9 as printed",
+        ));
+    }
+    out
+}
+
+/// An A-frame's static force, overturning moment, uplift acceleration and rocking
+/// frequency parameter, `n0_n` to `p_rad_s`; `g` \[m/s²\] is the structure's.
+fn aframe_rocking_constants(f: &AFrame, g: f64) -> [Constant; 5] {
+    let a_up = f.a_up();
+    [
+        c("n0_n", f.n0(), "N", "static column force at the foot N0"),
+        c(
+            "om_cr_n_m",
+            f.om_cr(),
+            "N m",
+            "critical overturning moment OM_cr = (W + 2P)b",
+        ),
+        c("a_up_m_s2", a_up, "m/s^2", "uplift acceleration a_up = g tan(alpha)"),
+        c("a_up_g", to_g(a_up, g), "g", "uplift acceleration a_up/g"),
+        c(
+            "p_rad_s",
+            f.p(),
+            "rad/s",
+            "rocking frequency parameter p = sqrt(M g R_cm/I_o)",
+        ),
+    ]
+}
+
+/// An A-frame's column constants, those it has: with a column stiffness,
+/// `column_stiffness_n_m` to `fv_hz`; with a capacity, `column_capacity_n`.
+fn aframe_column_constants(f: &AFrame) -> Vec<Constant> {
+    let hz = |w: Option<f64>| w.map(|w| w / (2.0 * PI));
+    let optional = [
+        (
+            f.column_stiffness,
+            "column_stiffness_n_m",
+            "N/m",
+            "axial stiffness of one column k = EA/R",
+        ),
+        (f.k1(), "k1_n_m", "N/m", "horizontal sticking stiffness K1 = 2k s^2"),
+        (f.k2(), "k2_n_m", "N/m", "vertical sticking stiffness K2 = 2k c^2"),
+        (f.u_c(), "u_c_m", "m", "uplift deformation u_c = N0/k"),
+        (f.u_s(), "u_s_m", "m", "apex static shortening u_s"),
+        (
+            f.v_land(),
+            "v_land_m",
+            "m",
+            "elongation of a landed column v_land = Pc/(2k)",
+        ),
+        (hz(f.omega1()), "f1_hz", "Hz", "horizontal sticking frequency f1"),
+        (hz(f.omega2()), "f2_hz", "Hz", "vertical sticking frequency f2"),
+        (
+            hz(f.omega_v()),
+            "fv_hz",
+            "Hz",
+            "axial frequency of the rocking phase fv",
+        ),
+        (
+            f.column_capacity,
+            "column_capacity_n",
+            "N",
+            "axial capacity of one column P_cr",
+        ),
+    ];
+    optional
+        .into_iter()
+        .filter_map(|(v, k, u, d)| v.map(|v| c(k, v, u, d)))
+        .collect()
+}
+
+/// A block's constants, `r_m` to `p_rad_s`; `g` \[m/s²\] is the structure's.
+fn block_constants(b: &Block, structure: &Structure, g: f64) -> [Constant; 10] {
+    let a_up = b.a_up();
+    [
+        c("r_m", b.r(), "m", "half-diagonal R = sqrt(b^2 + h^2)"),
+        c("theta_cr_rad", b.alpha(), "rad", "normalising angle theta_cr = alpha"),
+        c("alpha_rad", b.alpha(), "rad", "slenderness alpha = atan(b/h)"),
+        c("total_mass_kg", b.mass, "kg", "mass m"),
+        c(
+            "i_o_kg_m2",
+            b.i_o(),
+            "kg m^2",
+            "rotational inertia about a corner I_o = (4/3) m R^2",
+        ),
+        c(
+            "restitution_momentum",
+            structure.restitution_momentum(),
+            "-",
+            "restitution, momentum rule gamma = 1 - 1.5 sin^2(alpha)",
+        ),
+        c("om_cr_n_m", b.om_cr(), "N m", "critical overturning moment m g b"),
+        c("a_up_m_s2", a_up, "m/s^2", "uplift acceleration a_up = g tan(alpha)"),
+        c("a_up_g", to_g(a_up, g), "g", "uplift acceleration a_up/g"),
+        c("p_rad_s", b.p(), "rad/s", "frequency parameter p = sqrt(m g R/I_o)"),
+    ]
 }
 
 /// The derived constants of `structure` as one flat JSON object `{key: value}` (keys in
