@@ -350,8 +350,6 @@ pub fn read_bytes(bytes: &[u8], source: &str, opts: &ReadOptions) -> Result<Grou
 }
 
 /// Resolves units, time step and channel against the caller's options and converts to SI.
-// About 80 lines: each of the caller's options (units, dt, channel) meets what the file
-// states in one match with its own message, in the order a reader checks them.
 fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<GroundRecord, RecordError> {
     let Raw {
         mut values,
@@ -364,64 +362,11 @@ fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<
         channel_labels,
     } = raw;
     if channel.is_none() {
-        if let Some(c) = opts.channel.filter(|&c| c != 1) {
-            return Err(RecordError::new(
-                source,
-                format!("channel {c} does not exist: a {} file has 1 channel", format.name()),
-            ));
-        }
+        single_channel(format, source, opts)?;
     }
-    let (units, units_stated_in_file) = match (units, opts.units) {
-        (Some(s), Some(given)) if s.value != given => {
-            return Err(RecordError::at_line(
-                source,
-                s.line,
-                format!("the file states its units as {}, but {} was given", s.value, given),
-            ))
-        }
-        (Some(s), _) => (s.value, true),
-        (None, Some(given)) => (given, false),
-        (None, None) => {
-            return Err(RecordError::new(
-                source,
-                "the file does not state its units: give --units g|m/s2|cm/s2",
-            ))
-        }
-    };
-    let dt = match (dt, opts.dt) {
-        (Some(s), Some(given)) if (s.value - given).abs() > 1e-6 * s.value => {
-            return Err(RecordError::at_line(
-                source,
-                s.line,
-                format!(
-                    "the file states dt = {} s, but {} s was given",
-                    text::short_num(s.value),
-                    given
-                ),
-            ))
-        }
-        (Some(s), _) => s.value,
-        (None, Some(given)) => given,
-        (None, None) => {
-            return Err(RecordError::new(
-                source,
-                "the file does not state its time step: give --dt-record SECONDS",
-            ))
-        }
-    };
-    let factor = match (units, opts.gravity) {
-        (Units::G, Some(g)) => g,
-        _ => units.si_factor(),
-    };
-    for v in &mut values {
-        *v *= factor;
-    }
-    if let Some(i) = values.iter().position(|v| !v.is_finite()) {
-        return Err(RecordError::new(
-            source,
-            format!("value {} overflows when converted from {} to m/s2", i + 1, units),
-        ));
-    }
+    let (units, units_stated_in_file) = resolve_units(units, source, opts)?;
+    let dt = resolve_dt(dt, source, opts)?;
+    to_si(&mut values, units, source, opts)?;
     Ok(GroundRecord {
         dt,
         accel: values,
@@ -434,4 +379,78 @@ fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<
         channels: channels.max(1),
         channel_labels,
     })
+}
+
+/// A file of one channel refuses a channel other than 1.
+fn single_channel(format: Format, source: &str, opts: &ReadOptions) -> Result<(), RecordError> {
+    match opts.channel.filter(|&c| c != 1) {
+        Some(c) => Err(RecordError::new(
+            source,
+            format!("channel {c} does not exist: a {} file has 1 channel", format.name()),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// The record's units, and whether the file states them: the file's, which the caller's
+/// must then agree with, or else the caller's.
+fn resolve_units(
+    stated: Option<Stated<Units>>,
+    source: &str,
+    opts: &ReadOptions,
+) -> Result<(Units, bool), RecordError> {
+    match (stated, opts.units) {
+        (Some(s), Some(given)) if s.value != given => Err(RecordError::at_line(
+            source,
+            s.line,
+            format!("the file states its units as {}, but {} was given", s.value, given),
+        )),
+        (Some(s), _) => Ok((s.value, true)),
+        (None, Some(given)) => Ok((given, false)),
+        (None, None) => Err(RecordError::new(
+            source,
+            "the file does not state its units: give --units g|m/s2|cm/s2",
+        )),
+    }
+}
+
+/// The record's time step \[s\]: the file's, which the caller's must then agree with to
+/// within 1e-6 of it, or else the caller's.
+fn resolve_dt(stated: Option<Stated<f64>>, source: &str, opts: &ReadOptions) -> Result<f64, RecordError> {
+    match (stated, opts.dt) {
+        (Some(s), Some(given)) if (s.value - given).abs() > 1e-6 * s.value => Err(RecordError::at_line(
+            source,
+            s.line,
+            format!(
+                "the file states dt = {} s, but {} s was given",
+                text::short_num(s.value),
+                given
+            ),
+        )),
+        (Some(s), _) => Ok(s.value),
+        (None, Some(given)) => Ok(given),
+        (None, None) => Err(RecordError::new(
+            source,
+            "the file does not state its time step: give --dt-record SECONDS",
+        )),
+    }
+}
+
+/// `values` from `units` to m/s² (g by the caller's `--gravity` when given); a value that
+/// overflows is an error.
+fn to_si(values: &mut [f64], units: Units, source: &str, opts: &ReadOptions) -> Result<(), RecordError> {
+    let factor = match (units, opts.gravity) {
+        (Units::G, Some(g)) => g,
+        _ => units.si_factor(),
+    };
+    for v in values.iter_mut() {
+        *v *= factor;
+    }
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(i) => Err(RecordError::new(
+            source,
+            format!("value {} overflows when converted from {} to m/s2", i + 1, units),
+        )),
+        None => Ok(()),
+    }
 }
