@@ -390,10 +390,14 @@ fn param(e: ModelError) -> &'static str {
     }
 }
 
-// Long (about 150 lines) because it is a table: one bad parameter and its message per case.
+/// A valid synthetic motion, from which each test below changes one parameter.
+fn valid() -> Synthetic {
+    Synthetic::new(1, 1.0, 20.0).unwrap()
+}
+
 #[test]
-fn bad_parameters_are_rejected_with_their_names_and_units() {
-    let ok = Synthetic::new(1, 1.0, 20.0).unwrap();
+fn bad_pga_duration_and_dt_are_rejected_with_their_names_and_units() {
+    let ok = valid();
     for pga in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let e = Synthetic::new(1, pga, 20.0).unwrap_err();
         assert!(e.to_string().contains("[m/s^2]"), "{e}");
@@ -410,6 +414,11 @@ fn bad_parameters_are_rejected_with_their_names_and_units() {
     let e = Synthetic { dt: 0.06, ..ok }.generate().unwrap_err();
     assert!(e.to_string().contains("omega_g * dt <= pi/4"), "{e}");
     assert_eq!(param(e), "dt");
+}
+
+#[test]
+fn bad_filter_parameters_are_rejected_with_their_names() {
+    let ok = valid();
     let filters = [
         (
             "omega_g",
@@ -477,6 +486,11 @@ fn bad_parameters_are_rejected_with_their_names_and_units() {
         .unwrap_err()
         .to_string()
         .contains("omega_f"));
+}
+
+#[test]
+fn bad_envelope_parameters_are_rejected_with_their_names() {
+    let ok = valid();
     let envelopes = [
         (
             "epsilon",
@@ -539,6 +553,11 @@ fn bad_parameters_are_rejected_with_their_names_and_units() {
         assert_eq!(param(envelope.validate().unwrap_err()), name);
         assert_eq!(param(Synthetic { envelope, ..ok }.generate().unwrap_err()), name);
     }
+}
+
+#[test]
+fn too_many_steps_are_rejected() {
+    let ok = valid();
     // Too many steps: a huge duration, or a filter so lightly damped and slow that the
     // warm-up alone exceeds the limit.
     let long = Synthetic::new(1, 1.0, 1e7).unwrap_err();
