@@ -46,3 +46,26 @@ pub fn rocking_ok(args: &[&str]) -> Output {
     assert!(o.status.success(), "rocking {}: {}", args.join(" "), stderr(&o));
     o
 }
+
+/// The path of the record fixture `name` (the reader's fixtures, rocking-io/tests/fixtures/records).
+pub fn fixture(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../rocking-io/tests/fixtures/records")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+/// The standard output of a run, as text.
+pub fn stdout(o: &std::process::Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// The `error:` line of a failed run, which must have exit status 2.
+pub fn refused(args: &[&str]) -> String {
+    let o = rocking(args);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+    let e = stderr(&o);
+    assert!(!e.contains("panicked"), "{args:?}: {e}");
+    e.lines().find(|l| l.starts_with("error:")).unwrap_or("").to_string()
+}
