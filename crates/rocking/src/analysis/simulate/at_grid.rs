@@ -1,0 +1,75 @@
+//! At each grid time t_n = n·dt: the finiteness and bounds checks, the `fall` criterion's
+//! energy test once the ground is at rest for good, the output row, a discontinuity of the
+//! ground on the grid, and coming to rest.
+
+use super::run::Run;
+use super::step::Cursor;
+use crate::analysis::bounds::Bounds;
+use crate::analysis::observer::{EventRecord, Observer};
+use crate::analysis::Outcome;
+use crate::dynamics::{EventKind, Phase, TrigCache};
+use crate::error::SimError;
+use crate::excitation::GroundMotion;
+
+impl<O: Observer + ?Sized> Run<'_, O> {
+    /// At a grid time: the bounds, the `fall` criterion's energy test once the ground is at
+    /// rest for good, the output row, a discontinuity of the ground on the grid, and coming
+    /// to rest. Returns the outcome if the run ends here.
+    #[inline(always)]
+    pub(super) fn at_grid<G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        ground: &G,
+        trig: &TrigCache,
+        bounds: &Bounds,
+    ) -> Result<Option<Outcome>, SimError> {
+        let sys = self.sys;
+        let t = c.t;
+        // 0·x is ±0 for a finite x and NaN for ±∞ or NaN: one comparison for all four.
+        let (q, qd) = (c.st.q, c.st.qd);
+        if 0.0 * q[0] + 0.0 * q[1] + 0.0 * qd[0] + 0.0 * qd[1] != 0.0 {
+            return Err(SimError::NonFinite {
+                t,
+                phase: c.st.phase.name(),
+            });
+        }
+        // A state out of bounds only grows (a blow-up, a missed event that lets |θ| run on):
+        // every 8th grid step is enough, and the run's last state is checked too.
+        if c.checks & 7 == 0 {
+            bounds.check(sys, t, &c.st, c.impulse)?;
+        }
+        c.checks += 1;
+        let quiet = t >= c.quiet_from;
+        if quiet && sys.fall && sys.falls_for_good(&c.st, trig) {
+            let st = c.st;
+            self.transition(t, c.ag, EventKind::Overturn, &st, &c.acc);
+            return Ok(Some(Outcome::Overturned { t }));
+        }
+        self.emit(t, c.ag, &c.st, &c.acc, trig);
+        if c.next_jump <= t {
+            self.cross_jump(c, ground);
+        }
+        if quiet {
+            let still = match c.st.phase {
+                Phase::Rest => true,
+                Phase::Stick => sys.sticking_is_still(&c.st),
+                _ => false,
+            };
+            if still {
+                let t_rest = c.rest_since.unwrap_or(t).max(c.quiet_from).min(t);
+                self.obs.event(&EventRecord {
+                    t: t_rest,
+                    kind: EventKind::Rest,
+                    theta_dot_before: 0.0,
+                    theta_dot_after: 0.0,
+                    outcome: Phase::Rest,
+                });
+                return Ok(Some(Outcome::AtRest { t: t_rest }));
+            }
+        }
+        if c.st.phase != Phase::Rest {
+            c.rest_since = None;
+        }
+        Ok(None)
+    }
+}

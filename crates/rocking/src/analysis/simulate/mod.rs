@@ -1,0 +1,163 @@
+//! The one segmented loop all analyses share (docs/model.md#numerics): integrate the current
+//! phase over a grid step with RKN4, detect events by sign change, locate the earliest
+//! inside the step, apply the transition at the located time, integrate the rest of the
+//! step, go on. The output grid t_n = n·dt is kept. Nothing is allocated per step.
+//!
+//! - this file: how a run starts and [`simulate`], the loop over grid steps;
+//! - `run.rs`: the run's accumulated state (peaks, counters) and the transitions applied to it;
+//! - `segment.rs`: one RKN4 step of the current phase, and the location of events inside it;
+//! - `step.rs`: a grid step as a sequence of segments, split at events and ground jumps;
+//! - `at_grid.rs`: what is checked and recorded at each grid time.
+
+mod at_grid;
+mod run;
+mod segment;
+mod step;
+
+use self::run::Run;
+use self::step::Cursor;
+use super::alpha::AlphaTracker;
+use super::bounds::Bounds;
+use super::observer::Observer;
+use super::summary::{PeakTracker, Stats, Summary};
+use super::Outcome;
+use crate::dynamics::{Phase, State, System, TrigCache};
+use crate::error::{ModelError, SimError};
+use crate::excitation::{GroundMotion, StepMemo};
+use crate::model::Kind;
+
+/// How a run starts.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Initial {
+    /// At rest: sticking with u = 0 (flexible, fixed), or at rest on both feet (rigid).
+    #[default]
+    AtRest,
+    /// Free release from rest at rotation θ0 \[rad\], 0 < |θ0| < θ_ov; θ0 > 0 rocks about the
+    /// right foot O. Not for the fixed-base kind.
+    Free {
+        /// θ0 \[rad\].
+        theta0: f64,
+    },
+}
+
+/// The initial state.
+fn initial_state(sys: &System, initial: Initial) -> Result<State, SimError> {
+    let kind = sys.analysis().kind;
+    match initial {
+        Initial::AtRest => Ok(State {
+            phase: if kind == Kind::Rigid { Phase::Rest } else { Phase::Stick },
+            q: [0.0, 0.0],
+            qd: [0.0, 0.0],
+        }),
+        Initial::Free { theta0 } => {
+            if kind == Kind::Fixed {
+                return Err(ModelError::inconsistent(
+                    "kind",
+                    "free rocking needs kind = \"flexible\" or \"rigid\"; the fixed-base pier cannot rock".into(),
+                )
+                .into());
+            }
+            if !(theta0.is_finite() && theta0 != 0.0 && theta0.abs() < sys.overturn_angle()) {
+                return Err(ModelError::out_of_range(
+                    "theta0",
+                    theta0,
+                    "a rotation with 0 < |theta0| < the overturning angle [rad]",
+                )
+                .into());
+            }
+            Ok(sys.released(theta0))
+        }
+    }
+}
+
+/// Runs `sys` under `ground` from `initial` for `duration` \[s\] of simulated time (finite,
+/// ≥ 0), pushing the history to `observer`. Ends early when the structure overturns, or
+/// when it has come to rest with the ground at rest for good.
+pub fn simulate<G, O>(
+    sys: &System,
+    ground: &G,
+    initial: Initial,
+    duration: f64,
+    observer: &mut O,
+) -> Result<Summary, SimError>
+where
+    G: GroundMotion + ?Sized,
+    O: Observer + ?Sized,
+{
+    if !(duration.is_finite() && duration >= 0.0) {
+        return Err(ModelError::out_of_range("duration", duration, "a finite number >= 0 [s]").into());
+    }
+    let dt = sys.analysis().dt;
+    let mut run = Run {
+        sys,
+        obs: observer,
+        peaks: PeakTracker::new(),
+        stats: Stats::default(),
+        impacts: 0,
+        uplifts: 0,
+        alpha: AlphaTracker::new(sys.alpha()),
+    };
+    let trig = TrigCache::default();
+    let st = initial_state(sys, initial)?;
+    let bounds = Bounds::new(sys, &st, sys.overturn_angle());
+    let ag = ground.accel(0.0);
+    let acc = sys.accel(st.phase, ag, &st.q, &st.qd);
+    run.stats.rhs_evaluations += 1;
+    run.emit(0.0, ag, &st, &acc, &trig);
+    let (st, acc) = run.uplift_at_rest(0.0, ag, st, acc);
+    let mut c = Cursor {
+        st,
+        acc,
+        ag,
+        t: 0.0,
+        fresh: true,
+        cached_v0: None,
+        rock_time: 0.0,
+        rest_since: (st.phase == Phase::Rest).then_some(0.0),
+        impulse: 0.0,
+        next_jump: ground.next_discontinuity(0.0),
+        quiet_from: ground.end_time(),
+        checks: 0,
+    };
+    let mut outcome = Outcome::EndOfExcitation;
+    let mut memo = StepMemo::default();
+    let n_steps = (duration / dt - 1e-9).ceil().max(0.0) as u64;
+    // The step count as a float, exact below 2⁵³: t_n = n·dt without an integer conversion.
+    let mut steps_done = 0.0;
+    for _ in 0..n_steps {
+        steps_done += 1.0;
+        let t_end = steps_done * dt;
+        let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t, &mut memo);
+        let (a0, a1) = (c.ag.abs(), ag_end.abs());
+        c.impulse += if a1 > a0 { a1 } else { a0 } * dt;
+        if let Some(o) = run.step(&mut c, ground, &trig, (t_end, ag_end, ag_mid))? {
+            outcome = o;
+            break;
+        }
+        run.stats.steps += 1;
+        if let Some(o) = run.at_grid(&mut c, ground, &trig, &bounds)? {
+            outcome = o;
+            break;
+        }
+    }
+    bounds.check(sys, c.t, &c.st, c.impulse)?;
+    // Cut short by more than half a step before the excitation's end.
+    if outcome == Outcome::EndOfExcitation && c.t + 0.5 * dt < c.quiet_from {
+        outcome = Outcome::DurationReached;
+    }
+    let simulated = c.t;
+    let peaks = run.peaks.finish(sys);
+    Ok(Summary {
+        outcome,
+        impacts: run.impacts,
+        uplifts: run.uplifts,
+        peaks,
+        rocking_time_fraction: if simulated > 0.0 { c.rock_time / simulated } else { 0.0 },
+        support_tension_flag: run.peaks.support_tension,
+        restitution: sys.restitution(),
+        simulated_time_s: simulated,
+        excitation_end_s: c.quiet_from,
+        alpha: run.alpha.finish(peaks.theta_rad),
+        stats: run.stats,
+    })
+}

@@ -1,0 +1,105 @@
+//! The run's accumulated state (peaks, counters, the α tracker, the observer) and the
+//! transitions applied to it: the rows before and after an event, the event's record, and
+//! the immediate uplift of a rigid structure at rest.
+
+use crate::analysis::alpha::AlphaTracker;
+use crate::analysis::observer::{EventRecord, Observer};
+use crate::analysis::summary::{PeakTracker, Stats};
+use crate::dynamics::{EventKind, Phase, Side, State, System, TrigCache};
+
+/// The loop's running state.
+pub(super) struct Run<'a, O: ?Sized> {
+    pub(super) sys: &'a System,
+    pub(super) obs: &'a mut O,
+    pub(super) peaks: PeakTracker,
+    pub(super) stats: Stats,
+    pub(super) impacts: u64,
+    pub(super) uplifts: u64,
+    pub(super) alpha: AlphaTracker,
+}
+
+impl<O: Observer + ?Sized> Run<'_, O> {
+    #[inline(always)]
+    pub(super) fn emit(&mut self, t: f64, ag: f64, st: &State, acc: &[f64; 2], trig: &TrigCache) {
+        let s = self.sys.sample_cached(t, ag, st, acc, trig);
+        self.peaks.update(&s);
+        self.obs.sample(&s);
+    }
+
+    /// Applies the event `kind` to `before` at time t; emits the rows and the record;
+    /// returns the state after and its accelerations.
+    pub(super) fn transition(
+        &mut self,
+        t: f64,
+        ag: f64,
+        kind: EventKind,
+        before: &State,
+        acc: &[f64; 2],
+    ) -> (State, [f64; 2]) {
+        let sys = self.sys;
+        let sample_before = sys.sample(t, ag, before, acc);
+        self.peaks.update(&sample_before);
+        self.obs.sample(&sample_before);
+        let after = match kind {
+            EventKind::UpliftPlus => {
+                self.uplifts += 1;
+                sys.uplift(before, Side::Plus)
+            }
+            EventKind::UpliftMinus => {
+                self.uplifts += 1;
+                sys.uplift(before, Side::Minus)
+            }
+            EventKind::Impact => {
+                self.impacts += 1;
+                sys.impact(before)
+            }
+            EventKind::Overturn => State {
+                phase: Phase::Overturned,
+                ..*before
+            },
+            // Coming to rest is decided at the grid by the loop, not located in a step.
+            EventKind::Rest => *before,
+        };
+        let theta_dot = |s: &State| {
+            if s.phase.is_rocking() || s.phase == Phase::Overturned {
+                s.qd[0]
+            } else {
+                0.0
+            }
+        };
+        self.obs.event(&EventRecord {
+            t,
+            kind,
+            theta_dot_before: theta_dot(before),
+            theta_dot_after: theta_dot(&after),
+            outcome: after.phase,
+        });
+        if after.phase == Phase::Overturned {
+            let mut s = sample_before;
+            s.phase = Phase::Overturned;
+            self.obs.sample(&s);
+            return (after, *acc);
+        }
+        let acc_after = sys.accel(after.phase, ag, &after.q, &after.qd);
+        self.stats.rhs_evaluations += 1;
+        let s = sys.sample(t, ag, &after, &acc_after);
+        self.peaks.update(&s);
+        self.obs.sample(&s);
+        (after, acc_after)
+    }
+
+    /// At rest (rigid) under a ground acceleration beyond a_up: uplift at once.
+    pub(super) fn uplift_at_rest(&mut self, t: f64, ag: f64, st: State, acc: [f64; 2]) -> (State, [f64; 2]) {
+        if st.phase == Phase::Rest {
+            if let Some(side) = self.sys.immediate_uplift(ag) {
+                let kind = if side == Side::Plus {
+                    EventKind::UpliftPlus
+                } else {
+                    EventKind::UpliftMinus
+                };
+                return self.transition(t, ag, kind, &st, &acc);
+            }
+        }
+        (st, acc)
+    }
+}

@@ -1,0 +1,210 @@
+//! A grid step as a sequence of segments: each ends at the step's end, at the earliest
+//! event inside it (which is applied there), or at a discontinuity of the ground.
+
+use super::run::Run;
+use super::segment::{segment, segment_events, Point, Segment, Stepped};
+use crate::analysis::observer::Observer;
+use crate::analysis::Outcome;
+use crate::dynamics::{EventKind, Phase, State, Still, TrigCache};
+use crate::error::SimError;
+use crate::excitation::GroundMotion;
+use crate::model::Law;
+
+/// The most events allowed inside one step before the run is declared chattering.
+const EVENT_LIMIT: usize = 100_000;
+
+/// Where the loop is: the state, its accelerations q̈, the ground's ẍg \[m/s²\] and the time
+/// \[s\] there, and what the loop carries from step to step.
+pub(super) struct Cursor {
+    pub(super) st: State,
+    pub(super) acc: [f64; 2],
+    pub(super) ag: f64,
+    pub(super) t: f64,
+    /// Just after a transition: event functions starting within 1e-9 of 0 count as ≤ 0.
+    pub(super) fresh: bool,
+    /// The event functions g at the start of a segment are those at the end of the last one.
+    pub(super) cached_v0: Option<[f64; 2]>,
+    pub(super) rock_time: f64,
+    pub(super) rest_since: Option<f64>,
+    /// ∫|ẍg|dt \[m/s\], for the energy bound.
+    pub(super) impulse: f64,
+    /// The ground's next discontinuity \[s\].
+    pub(super) next_jump: f64,
+    /// The time after which the ground is at rest for good \[s\].
+    pub(super) quiet_from: f64,
+    /// Grid steps checked so far.
+    pub(super) checks: u64,
+}
+
+impl<O: Observer + ?Sized> Run<'_, O> {
+    /// Integrates the grid step to `t_end`, where ẍg = `ag_end`, segment by segment: ends a
+    /// segment at each event (and applies it) and at each discontinuity of the ground.
+    /// Returns the outcome if the structure overturned.
+    #[inline(always)]
+    pub(super) fn step<G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        ground: &G,
+        trig: &TrigCache,
+        (t_end, ag_end, ag_mid): (f64, f64, f64),
+    ) -> Result<Option<Outcome>, SimError> {
+        let sys = self.sys;
+        let t_n = c.t;
+        let mut events_here = 0usize;
+        while c.t < t_end {
+            let end = if c.next_jump < t_end {
+                (c.next_jump, ground.accel(c.next_jump))
+            } else {
+                (t_end, ag_end)
+            };
+            // The segment integrator, compiled for the current phase's equations.
+            macro_rules! integrate {
+                ($rhs:expr) => {{
+                    let ctx = (sys, $rhs, ground, trig);
+                    let mid = (c.t == t_n && end.0 == t_end).then_some(ag_mid);
+                    let span = ((c.st, c.acc, c.ag, c.t), end);
+                    let (point, g1, clean) = segment(ctx, (span, mid), c.fresh, c.cached_v0.take(), &mut self.stats);
+                    if clean {
+                        Stepped::Clean(point, g1)
+                    } else {
+                        let span = ((c.st, c.acc, c.ag, c.t), end);
+                        Stepped::Events(segment_events(ctx, span, (c.fresh, point, g1), &mut self.stats)?)
+                    }
+                }};
+            }
+            let seg = match c.st.phase {
+                Phase::Stick => integrate!(&sys.stick_rhs()),
+                // One copy for each law and for the rigid and flexible kinds, the law and the
+                // axial DOF's presence constants: neither is tested per evaluation.
+                Phase::Rock(side) => match (sys.law(), sys.has_axial()) {
+                    (Law::Nonlinear, true) => integrate!(&sys.rock_rhs_as(side, Law::Nonlinear)),
+                    (Law::Nonlinear, false) => integrate!(&sys.rock_rhs_rigid(side, Law::Nonlinear)),
+                    (Law::Linear, true) => integrate!(&sys.rock_rhs_as(side, Law::Linear)),
+                    (Law::Linear, false) => integrate!(&sys.rock_rhs_rigid(side, Law::Linear)),
+                    (Law::Housner, _) => integrate!(&sys.rock_rhs_as(side, Law::Housner)),
+                },
+                Phase::Rest | Phase::Overturned => integrate!(&Still),
+            };
+            match seg {
+                Stepped::Clean(point, g1) => self.advance(c, ground, (point, Some(g1)), (end.0, t_end), None),
+                Stepped::Events(seg) => {
+                    events_here += seg.event.is_some() as usize;
+                    if let Some(o) = self.after_events(c, ground, seg, (end.0, t_end), events_here)? {
+                        return Ok(Some(o));
+                    }
+                }
+            }
+        }
+        Ok(None)
+    }
+
+    /// The segment ended at `seg_end` (the step's end `t_end` or a jump of the ground)
+    /// without an event: move there, with the event values g there and any extremum.
+    #[inline(always)]
+    pub(super) fn advance<G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        ground: &G,
+        (point, g1): (Point, Option<[f64; 2]>),
+        (seg_end, t_end): (f64, f64),
+        extremum: Option<(f64, f64)>,
+    ) {
+        if let Phase::Rock(side) = c.st.phase {
+            c.rock_time += seg_end - c.t;
+            self.alpha
+                .segment(side.sigma(), (c.t, &c.st), (seg_end, &point.0), extremum);
+        }
+        (c.st, c.acc, c.ag) = point;
+        c.cached_v0 = g1;
+        c.t = seg_end;
+        c.fresh = false;
+        if seg_end < t_end {
+            self.cross_jump(c, ground);
+        }
+    }
+
+    /// A segment in which an event or an extremum was located: record the extremum, apply
+    /// the event (the `n`-th in this step) at its time. Returns the outcome if it overturned.
+    #[inline(always)]
+    pub(super) fn after_events<G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        ground: &G,
+        seg: Segment,
+        (seg_end, t_end): (f64, f64),
+        n: usize,
+    ) -> Result<Option<Outcome>, SimError> {
+        if let Some((te, th)) = seg.extremum {
+            self.peaks.theta(th);
+            self.obs.extremum(te, th);
+        }
+        let Some(kind) = seg.event else {
+            self.advance(c, ground, (seg.point, seg.end_values), (seg_end, t_end), seg.extremum);
+            return Ok(None);
+        };
+        let t_seg = if seg.tau >= 1.0 {
+            seg_end
+        } else {
+            c.t + seg.tau * (seg_end - c.t)
+        };
+        if let Phase::Rock(side) = c.st.phase {
+            c.rock_time += t_seg - c.t;
+            // A segment that ends in overturning is recorded at the located event.
+            if kind != EventKind::Overturn {
+                self.alpha
+                    .segment(side.sigma(), (c.t, &c.st), (t_seg, &seg.point.0), seg.extremum);
+            }
+        }
+        if n > EVENT_LIMIT {
+            return Err(SimError::Chatter {
+                t: t_end,
+                phase: c.st.phase.name(),
+                limit: EVENT_LIMIT,
+            });
+        }
+        let (before, acc_before, ag_ev) = seg.point;
+        let (after, acc_after) = self.transition(t_seg, ag_ev, kind, &before, &acc_before);
+        if after.phase == Phase::Overturned {
+            self.alpha.overturned(t_seg, self.sys.overturn_angle());
+            c.t = t_seg;
+            return Ok(Some(Outcome::Overturned { t: t_seg }));
+        }
+        let (after, acc_after) = self.uplift_at_rest(t_seg, ag_ev, after, acc_after);
+        if after.phase == Phase::Rest && c.st.phase != Phase::Rest {
+            c.rest_since = Some(t_seg);
+        }
+        (c.st, c.acc, c.ag, c.t) = (after, acc_after, ag_ev, t_seg);
+        c.fresh = true;
+        Ok(None)
+    }
+
+    /// At a discontinuity of the ground, reached at `c.t`: the value after it, the
+    /// accelerations with it, the next discontinuity; a rigid structure at rest uplifts at
+    /// once if the new ẍg exceeds a_up.
+    #[inline(always)]
+    pub(super) fn cross_jump<G: GroundMotion + ?Sized>(&mut self, c: &mut Cursor, ground: &G) {
+        let (st, acc, ag, fresh) = self.after_jump(c.t, c.st, ground);
+        (c.st, c.acc, c.ag) = (st, acc, ag);
+        c.fresh = fresh;
+        c.cached_v0 = None;
+        c.next_jump = ground.next_discontinuity(c.t);
+    }
+
+    /// The state, q̈ and ẍg just after a jump of the ground at t, and whether a transition
+    /// (uplift from rest) happened there. By value: the loop's state stays in registers.
+    #[cold]
+    #[inline(never)]
+    pub(super) fn after_jump<G: GroundMotion + ?Sized>(
+        &mut self,
+        t: f64,
+        st: State,
+        ground: &G,
+    ) -> (State, [f64; 2], f64, bool) {
+        // The next representable time after t ≥ 0 (f64::next_up is newer than the MSRV).
+        let ag = ground.accel(f64::from_bits(t.to_bits() + 1));
+        let acc = self.sys.accel(st.phase, ag, &st.q, &st.qd);
+        self.stats.rhs_evaluations += 1;
+        let (after, acc) = self.uplift_at_rest(t, ag, st, acc);
+        (after, acc, ag, after.phase != st.phase)
+    }
+}
