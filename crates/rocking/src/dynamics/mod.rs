@@ -17,6 +17,7 @@ pub(crate) use trig::TrigCache;
 pub use phase::{Phase, Side, State};
 pub use response::Sample;
 pub use transitions::EventKind;
+pub(crate) use transitions::StepEvent;
 
 use crate::error::{ModelError, Parameter, Shape};
 use crate::model::aframe::STIFFNESS_GIVEN_BY;

@@ -30,6 +30,32 @@ pub enum EventKind {
     Rest,
 }
 
+/// An event located inside a step and applied there: every [`EventKind`] but coming to
+/// rest, which the loop decides at a grid time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum StepEvent {
+    /// See [`EventKind::UpliftPlus`].
+    UpliftPlus,
+    /// See [`EventKind::UpliftMinus`].
+    UpliftMinus,
+    /// See [`EventKind::Impact`].
+    Impact,
+    /// See [`EventKind::Overturn`].
+    Overturn,
+}
+
+impl StepEvent {
+    /// The kind recorded for it.
+    pub(crate) fn kind(self) -> EventKind {
+        match self {
+            StepEvent::UpliftPlus => EventKind::UpliftPlus,
+            StepEvent::UpliftMinus => EventKind::UpliftMinus,
+            StepEvent::Impact => EventKind::Impact,
+            StepEvent::Overturn => EventKind::Overturn,
+        }
+    }
+}
+
 impl EventKind {
     /// The name used in `events.csv`.
     pub fn name(self) -> &'static str {
@@ -44,7 +70,7 @@ impl EventKind {
 }
 
 /// The values of the event functions of a phase: up to two (kind, g, dg/dt).
-pub(crate) type EventValues = [Option<(EventKind, f64, f64)>; 2];
+pub(crate) type EventValues = [Option<(StepEvent, f64, f64)>; 2];
 
 impl System {
     /// The event functions of `state.phase` at ground acceleration `ag` and accelerations `acc`.
@@ -61,8 +87,8 @@ impl System {
                     let rl = qd[0] * f.sin_theta_cr + qd[1] * f.cos_theta_cr;
                     let rr = -qd[0] * f.sin_theta_cr + qd[1] * f.cos_theta_cr;
                     [
-                        Some((EventKind::UpliftPlus, (dl - f.u_c) * inv, rl * inv)),
-                        Some((EventKind::UpliftMinus, (dr - f.u_c) * inv, rr * inv)),
+                        Some((StepEvent::UpliftPlus, (dl - f.u_c) * inv, rl * inv)),
+                        Some((StepEvent::UpliftMinus, (dr - f.u_c) * inv, rr * inv)),
                     ]
                 }
                 _ => [None, None],
@@ -70,16 +96,16 @@ impl System {
             Phase::Rest => {
                 let (a, inv) = (self.a_up_rigid, self.inv_a_up);
                 [
-                    Some((EventKind::UpliftPlus, (-ag - a) * inv, f64::NAN)),
-                    Some((EventKind::UpliftMinus, (ag - a) * inv, f64::NAN)),
+                    Some((StepEvent::UpliftPlus, (-ag - a) * inv, f64::NAN)),
+                    Some((StepEvent::UpliftMinus, (ag - a) * inv, f64::NAN)),
                 ]
             }
             Phase::Rock(side) => {
                 let (si, s) = (side.sigma() * self.inv_theta_impact, side.sigma() * self.inv_theta_ov);
                 let (th, thd) = (state.q[0], state.qd[0]);
                 [
-                    Some((EventKind::Impact, -si * th, -si * thd)),
-                    Some((EventKind::Overturn, s * th - 1.0, s * thd)),
+                    Some((StepEvent::Impact, -si * th, -si * thd)),
+                    Some((StepEvent::Overturn, s * th - 1.0, s * thd)),
                 ]
             }
             Phase::Overturned => [None, None],

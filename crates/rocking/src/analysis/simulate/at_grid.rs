@@ -7,7 +7,7 @@ use super::step::Cursor;
 use crate::analysis::bounds::Bounds;
 use crate::analysis::observer::{EventRecord, Observer};
 use crate::analysis::Outcome;
-use crate::dynamics::{EventKind, Phase, TrigCache};
+use crate::dynamics::{EventKind, Phase, StepEvent, TrigCache};
 use crate::error::SimError;
 use crate::excitation::GroundMotion;
 
@@ -42,7 +42,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         let quiet = t >= c.quiet_from;
         if quiet && sys.fall && sys.falls_for_good(&c.st, trig) {
             let st = c.st;
-            self.transition(t, c.ag, EventKind::Overturn, &st, &c.acc);
+            self.transition(t, c.ag, StepEvent::Overturn, &st, &c.acc);
             return Ok(Some(Outcome::Overturned { t }));
         }
         self.emit(t, c.ag, &c.st, &c.acc, trig);

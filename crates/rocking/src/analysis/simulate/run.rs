@@ -5,7 +5,7 @@
 use crate::analysis::alpha::AlphaTracker;
 use crate::analysis::observer::{EventRecord, Observer};
 use crate::analysis::summary::{PeakTracker, Stats};
-use crate::dynamics::{EventKind, Phase, Side, State, System, TrigCache};
+use crate::dynamics::{Phase, Side, State, StepEvent, System, TrigCache};
 
 /// The loop's running state.
 pub(super) struct Run<'a, O: ?Sized> {
@@ -26,13 +26,13 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         self.obs.sample(&s);
     }
 
-    /// Applies the event `kind` to `before` at time t; emits the rows and the record;
+    /// Applies `event` to `before` at time t; emits the rows and the record;
     /// returns the state after and its accelerations.
     pub(super) fn transition(
         &mut self,
         t: f64,
         ag: f64,
-        kind: EventKind,
+        event: StepEvent,
         before: &State,
         acc: &[f64; 2],
     ) -> (State, [f64; 2]) {
@@ -40,25 +40,23 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         let sample_before = sys.sample(t, ag, before, acc);
         self.peaks.update(&sample_before);
         self.obs.sample(&sample_before);
-        let after = match kind {
-            EventKind::UpliftPlus => {
+        let after = match event {
+            StepEvent::UpliftPlus => {
                 self.uplifts += 1;
                 sys.uplift(before, Side::Plus)
             }
-            EventKind::UpliftMinus => {
+            StepEvent::UpliftMinus => {
                 self.uplifts += 1;
                 sys.uplift(before, Side::Minus)
             }
-            EventKind::Impact => {
+            StepEvent::Impact => {
                 self.impacts += 1;
                 sys.impact(before)
             }
-            EventKind::Overturn => State {
+            StepEvent::Overturn => State {
                 phase: Phase::Overturned,
                 ..*before
             },
-            // Coming to rest is decided at the grid by the loop, not located in a step.
-            EventKind::Rest => *before,
         };
         let theta_dot = |s: &State| {
             if s.phase.is_rocking() || s.phase == Phase::Overturned {
@@ -69,7 +67,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         };
         self.obs.event(&EventRecord {
             t,
-            kind,
+            kind: event.kind(),
             theta_dot_before: theta_dot(before),
             theta_dot_after: theta_dot(&after),
             outcome: after.phase,
@@ -93,9 +91,9 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         if st.phase == Phase::Rest {
             if let Some(side) = self.sys.immediate_uplift(ag) {
                 let kind = if side == Side::Plus {
-                    EventKind::UpliftPlus
+                    StepEvent::UpliftPlus
                 } else {
-                    EventKind::UpliftMinus
+                    StepEvent::UpliftMinus
                 };
                 return self.transition(t, ag, kind, &st, &acc);
             }

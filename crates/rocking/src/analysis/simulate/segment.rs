@@ -3,7 +3,7 @@
 //! the earliest event and any θ extremum located inside by re-integrated part-steps.
 
 use crate::analysis::summary::Stats;
-use crate::dynamics::{EventKind, Phase, Rhs, State, System, TrigCache};
+use crate::dynamics::{Phase, Rhs, State, StepEvent, System, TrigCache};
 use crate::error::SimError;
 use crate::excitation::GroundMotion;
 use crate::integrator::{locate, rkn4_step_stages};
@@ -23,7 +23,7 @@ pub(super) struct Segment {
     /// The point reached: the segment's end, or the earliest event.
     pub(super) point: Point,
     /// The earliest event, if any.
-    pub(super) event: Option<EventKind>,
+    pub(super) event: Option<StepEvent>,
     /// Without an event: the event functions g at the segment's end, which are the next
     /// segment's start values.
     pub(super) end_values: Option<[f64; 2]>,
@@ -129,7 +129,7 @@ pub(super) fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
         (ns, rhs.accel(a_end, &ns.q, &ns.qd, trig), a_end)
     };
     let tau_tol = TIME_TOLERANCE / h;
-    let mut best: Option<(f64, EventKind, Point)> = None;
+    let mut best: Option<(f64, StepEvent, Point)> = None;
     for i in 0..2 {
         let (Some((kind, g0, r0)), Some((_, g1, r1))) = (v0[i], v1[i]) else {
             continue;
@@ -142,7 +142,10 @@ pub(super) fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
             let (_, g, r) = sys.event_values(&p.0, p.2)[i].expect("same phase, same events");
             (g, r * h, p)
         })
-        .ok_or(SimError::EventLocation { t, event: kind.name() })?;
+        .ok_or(SimError::EventLocation {
+            t,
+            event: kind.kind().name(),
+        })?;
         stats.rhs_evaluations += 4 * located.evaluations as u64;
         stats.events_located += 1;
         if best.as_ref().is_none_or(|b| located.tau < b.0) {

@@ -5,7 +5,7 @@ use super::run::Run;
 use super::segment::{segment, segment_events, Point, Segment, Stepped};
 use crate::analysis::observer::Observer;
 use crate::analysis::Outcome;
-use crate::dynamics::{EventKind, Phase, State, Still, TrigCache};
+use crate::dynamics::{Phase, State, StepEvent, Still, TrigCache};
 use crate::error::SimError;
 use crate::excitation::GroundMotion;
 use crate::model::Law;
@@ -150,7 +150,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         if let Phase::Rock(side) = c.st.phase {
             c.rock_time += t_seg - c.t;
             // A segment that ends in overturning is recorded at the located event.
-            if kind != EventKind::Overturn {
+            if kind != StepEvent::Overturn {
                 self.alpha
                     .segment(side.sigma(), (c.t, &c.st), (t_seg, &seg.point.0), seg.extremum);
             }
