@@ -9,6 +9,8 @@ use rocking::identify::{fit_arx, select_order, ArxOrder};
 use rocking::prelude::*;
 use rocking::samples::paper_model;
 use std::f64::consts::PI;
+// The relative error |a − b|/|b|: the one helper of the test suites.
+use rocking::analysis::convergence::relative_change as rel;
 
 /// The paper's identified damping ratio (1.96 %).
 const ZETA: f64 = 0.0196;
@@ -73,10 +75,6 @@ fn with_noise(x: &[f64], fraction: f64, seed: u64) -> Vec<f64> {
 /// The fixed-base pier's own horizontal frequency f1 = ω1/2π (Eq. 2) [Hz].
 fn f1() -> f64 {
     paper_model().omega1().unwrap() / (2.0 * PI)
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a / b - 1.0).abs()
 }
 
 /// Noise-free, the sampled response of a linear structure to an input linear between

@@ -5,6 +5,8 @@
 use rocking::prelude::*;
 use rocking::samples;
 use std::f64::consts::{FRAC_PI_2, PI};
+// The relative error |a − b|/|b|: the one helper of the test suites.
+use rocking::analysis::convergence::relative_change as rel;
 
 const G: f64 = 9.81;
 const ALPHA: f64 = 0.25;
@@ -52,10 +54,6 @@ fn boundary(mut lo: f64, mut hi: f64, tol: f64, f: impl Fn(f64) -> bool) -> f64 
         }
     }
     0.5 * (lo + hi)
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    ((a - b) / b).abs()
 }
 
 /// Zhang & Makris (2001), J. Eng. Mech. 127(5), Figs. 7–8: Housner's law, one-sine pulse

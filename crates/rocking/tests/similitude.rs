@@ -5,10 +5,8 @@ use rocking::excitation::synthetic::Synthetic;
 use rocking::prelude::*;
 use rocking::samples::paper_prototype;
 use rocking::similitude::{scale_frame, Materials};
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a / b - 1.0).abs()
-}
+// The relative error |a − b|/|b|: the one helper of the test suites.
+use rocking::analysis::convergence::relative_change as rel;
 
 /// λ = 1/50, steel (203 GPa, 7850 kg/m³) for concrete (30.44 GPa, 2400 kg/m³): force
 /// 1/375, stiffness 0.133, area 4e-4, time 1/√50 (docs/model.md#values, Table I).
