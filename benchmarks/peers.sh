@@ -21,9 +21,10 @@ median() {
   local times=()
   for _ in $(seq "$reps"); do
     local t0 t1
-    t0=$(date +%s.%N)
+    # Bash's own clock: no `date` process is started inside the timed span.
+    t0=$EPOCHREALTIME
     "$@" >/dev/null 2>&1
-    t1=$(date +%s.%N)
+    t1=$EPOCHREALTIME
     times+=("$(echo "$t1 - $t0" | bc -l)")
   done
   printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}'
