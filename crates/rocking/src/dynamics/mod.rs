@@ -9,6 +9,8 @@ pub mod phase;
 pub mod response;
 pub mod rocking;
 pub mod sticking;
+#[cfg(test)]
+mod test_frames;
 pub mod transitions;
 mod trig;
 

@@ -126,3 +126,95 @@ impl Axial {
         -(self.cv * vd + self.k * v + self.wv * cp - sigma * self.wv_over_g * ag * sp) * self.inv_mv
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::analysis::convergence::relative_change as rel;
+    use crate::dynamics::test_frames::{system, MODEL, MODEL_WIDE};
+    use crate::prelude::*;
+    use crate::samples;
+    use std::f64::consts::PI;
+
+    /// Corrected Eq. 4b without ground motion: mv v̈ + k v + Wv cos φ = 0, mv = (W + 4P/3)/g,
+    /// Wv = W + 3P/2. Held at θ = 0 (φ = θcr) the supporting leg vibrates about its static
+    /// shortening v_eq = −Wv cos θcr/k at ωv = √(k/mv), fv = 39.1927 Hz (docs/model.md).
+    /// Integrated here with a classical RK4 of the test's own over one period from
+    /// v = v_eq + δ: v(T/4) = v_eq, v(T/2) = v_eq − δ, v(T) = v_eq + δ.
+    #[test]
+    fn eq_4b_axial_dof_vibrates_about_its_static_shortening_at_fv() {
+        let sys = system(Kind::Flexible, Law::Nonlinear, samples::paper_model());
+        let f = MODEL;
+        let (_, c) = f.s_c();
+        let mv = (f.w + 4.0 * f.p / 3.0) / f.g;
+        let wv = f.w + 1.5 * f.p;
+        let v_eq = -wv * c / f.k;
+        let omega_v = (f.k / mv).sqrt();
+        assert!(rel(omega_v / (2.0 * PI), 39.1927) < 2e-6);
+        let vdd = |v: f64, vd: f64| sys.accel(Phase::Rock(Side::Plus), 0.0, &[0.0, v], &[0.0, vd])[1];
+        // Equilibrium, to rounding of the gravity term against the stiffness term.
+        assert!(vdd(v_eq, 0.0).abs() < 1e-9 * omega_v * omega_v * v_eq.abs());
+        let delta = 0.1 * v_eq.abs();
+        let period = 2.0 * PI / omega_v;
+        let steps = 4000;
+        let dt = period / steps as f64;
+        let (mut v, mut vd) = (v_eq + delta, 0.0);
+        let mut at = Vec::new();
+        for i in 1..=steps {
+            let k1 = (vd, vdd(v, vd));
+            let k2 = (vd + 0.5 * dt * k1.1, vdd(v + 0.5 * dt * k1.0, vd + 0.5 * dt * k1.1));
+            let k3 = (vd + 0.5 * dt * k2.1, vdd(v + 0.5 * dt * k2.0, vd + 0.5 * dt * k2.1));
+            let k4 = (vd + dt * k3.1, vdd(v + dt * k3.0, vd + dt * k3.1));
+            v += dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+            vd += dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+            if i % (steps / 4) == 0 {
+                at.push(v);
+            }
+        }
+        // RK4 at ωv·dt = 2π/4000: phase error ~ (ωv dt)⁴/120 per step, ~1e-9·δ over a period.
+        let tol = 1e-8 * delta;
+        assert!((at[0] - v_eq).abs() < tol, "v(T/4) − v_eq = {:e}", at[0] - v_eq);
+        assert!((at[1] - (v_eq - delta)).abs() < tol, "v(T/2) = {:e}", at[1]);
+        assert!((at[2] - v_eq).abs() < tol, "v(3T/4) − v_eq = {:e}", at[2] - v_eq);
+        assert!((at[3] - (v_eq + delta)).abs() < tol, "v(T) = {:e}", at[3]);
+    }
+
+    /// The printed Eq. 4a for θ > 0 (σ = +1, where its b sin θ equals the corrected b sin|θ|):
+    /// I_o θ̈ + [(W + P/2) R sin(θcr − θ) + P(b cos θ + (R/2) sin(θcr − θ))]
+    ///       + [(W + P/2) R cos(θcr − θ) + P(b sin θ + (R/2) cos(θcr − θ))] ẍg/g = 0,
+    /// with the corrected I_o. The library's compact form −M R_cm[g sin(α − θ) + ẍg cos(α − θ)]/I_o
+    /// agrees with it to rounding over 0 < θ < α and ground accelerations of either sign.
+    #[test]
+    fn eq_4a_corrected_agrees_with_the_printed_form_for_positive_theta() {
+        let f = MODEL_WIDE;
+        let sys = system(Kind::Rigid, Law::Nonlinear, samples::paper_model_wide());
+        let tcr = (f.b / f.h).atan();
+        let printed = |theta: f64, ag: f64| {
+            let r = f.r();
+            let gravity =
+                (f.w + f.p / 2.0) * r * (tcr - theta).sin() + f.p * (f.b * theta.cos() + r / 2.0 * (tcr - theta).sin());
+            let ground =
+                (f.w + f.p / 2.0) * r * (tcr - theta).cos() + f.p * (f.b * theta.sin() + r / 2.0 * (tcr - theta).cos());
+            -(gravity + ground * ag / f.g) / f.i_o()
+        };
+        let alpha = samples::paper_model_wide().alpha();
+        let mut worst: f64 = 0.0;
+        for i in 1..20 {
+            let theta = alpha * i as f64 / 20.0;
+            for ag in [-3.0, -0.5, 0.0, 0.7, 2.5] {
+                let lib = sys.accel(Phase::Rock(Side::Plus), ag, &[theta, 0.0], &[0.3, 0.0])[0];
+                let want = printed(theta, ag);
+                // Absolute, against the scale of the terms (they cancel near the
+                // quasi-static balance).
+                let scale = f.w * f.r() * (1.0 + ag.abs() / f.g) / f.i_o();
+                worst = worst.max((lib - want).abs() / scale);
+            }
+        }
+        assert!(worst < 1e-14, "worst difference {worst:e} of the terms' scale");
+        // For θ < 0 the corrected law is the mirror image (about O', with the ground reversed);
+        // the printed b sin θ would not be.
+        let theta = 0.5 * alpha;
+        let plus = sys.accel(Phase::Rock(Side::Plus), 0.7, &[theta, 0.0], &[0.0, 0.0])[0];
+        let minus = sys.accel(Phase::Rock(Side::Minus), -0.7, &[-theta, 0.0], &[0.0, 0.0])[0];
+        assert!(rel(minus, -plus) < 1e-15);
+    }
+}

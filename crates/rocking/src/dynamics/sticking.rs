@@ -30,3 +30,38 @@ impl Sticking {
         ]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::analysis::convergence::relative_change as rel;
+    use crate::dynamics::test_frames::{system, MODEL};
+    use crate::prelude::*;
+    use crate::samples;
+    use std::f64::consts::PI;
+
+    /// Eq. 2: the sticking frame is Ms ü + K u = −Ls ẍg (1, 0) with K = diag(2ks², 2kc²).
+    /// The 2×2 stiffness-over-mass matrix is read from the library's accelerations (they are
+    /// linear in u, so unit displacements give its columns exactly); its eigenvalues, from the
+    /// closed form λ = tr/2 ± √(tr²/4 − det), are ω1² = 2ks²/Ms and ω2² = 2kc²/Ms, i.e.
+    /// f1 = 5.53263 Hz and f2 = 55.3263 Hz (docs/model.md, Values of the presets).
+    #[test]
+    fn eq_2_sticking_frequencies() {
+        let sys = system(Kind::Flexible, Law::Nonlinear, samples::paper_model());
+        let column = |u: [f64; 2]| sys.accel(Phase::Stick, 0.0, &u, &[0.0, 0.0]).map(|a| -a);
+        let (c1, c2) = (column([1.0, 0.0]), column([0.0, 1.0]));
+        let (tr, det) = (c1[0] + c2[1], c1[0] * c2[1] - c2[0] * c1[1]);
+        let disc = (tr * tr / 4.0 - det).sqrt();
+        let (lo, hi) = (tr / 2.0 - disc, tr / 2.0 + disc);
+        let f = MODEL;
+        let (s, c) = f.s_c();
+        let w1_sq = 2.0 * f.k * s * s / f.ms();
+        let w2_sq = 2.0 * f.k * c * c / f.ms();
+        // The eigenvalue formula loses a few digits to the subtraction for the smaller one.
+        assert!(rel(lo, w1_sq) < 1e-12, "ω1² = {lo}, expected {w1_sq}");
+        assert!(rel(hi, w2_sq) < 1e-14, "ω2² = {hi}, expected {w2_sq}");
+        assert!(rel(lo.sqrt() / (2.0 * PI), 5.53263) < 1e-5);
+        assert!(rel(hi.sqrt() / (2.0 * PI), 55.3263) < 1e-5);
+        // No coupling between u1 and u2 (K is diagonal).
+        assert_eq!((c1[1], c2[0]), (0.0, 0.0));
+    }
+}

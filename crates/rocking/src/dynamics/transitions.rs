@@ -267,3 +267,97 @@ impl System {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::analysis::convergence::relative_change as rel;
+    use crate::dynamics::test_frames::{system, MODEL, MODEL_WIDE};
+    use crate::excitation::FnMotion;
+    use crate::prelude::*;
+    use crate::samples;
+
+    /// The impact map from angular momentum about the new pivot (corrected Eqs. 8a, 8b):
+    /// θ̇⁺/θ̇⁻ = γ = [W(h² − b²) + (2P/3)(h² − 2b²)] / [W(h² + b²) + (P/3)(2h² + 8b²)],
+    /// 0.949469 for paper-model-wide (docs/model.md, Coefficient of restitution). The ratio is
+    /// checked at each of the first impacts of a free rocking run of the rigid frame.
+    #[test]
+    fn impact_map_from_angular_momentum() {
+        let f = MODEL_WIDE;
+        let (h2, b2) = (f.h * f.h, f.b * f.b);
+        let gamma = (f.w * (h2 - b2) + 2.0 * f.p / 3.0 * (h2 - 2.0 * b2))
+            / (f.w * (h2 + b2) + f.p / 3.0 * (2.0 * h2 + 8.0 * b2));
+        assert!((gamma - 0.949469).abs() < 5e-7, "γ = {gamma}");
+        let frame = samples::paper_model_wide();
+        let sys = system(Kind::Rigid, Law::Nonlinear, frame.clone());
+        assert!(rel(sys.restitution(), gamma) < 1e-14);
+        let mut history = History::default();
+        let theta0 = 0.32 * frame.theta_cr();
+        simulate(&sys, &Quiet, Initial::Free { theta0 }, 2.5, &mut history).unwrap();
+        let impacts: Vec<_> = history.events.iter().filter(|e| e.kind == EventKind::Impact).collect();
+        assert!(impacts.len() >= 3, "{} impacts", impacts.len());
+        for e in impacts {
+            // The rotation goes on in the same sense about the other foot, slower by γ.
+            assert!(
+                rel(e.theta_dot_after / e.theta_dot_before, gamma) < 1e-14,
+                "at t = {}",
+                e.t
+            );
+            let side = if e.theta_dot_after > 0.0 {
+                Side::Plus
+            } else {
+                Side::Minus
+            };
+            assert_eq!(e.outcome, Phase::Rock(side));
+        }
+    }
+
+    /// The uplift map (sticking to rocking, docs/model.md "State map at uplift"):
+    /// θ̇⁺ = (h u̇1 + σ b u̇2)/R², v⁺ = (−σ s u1 + c u2) − u_s. Under the ramp ẍg = −g t from
+    /// rest, u2 ≡ 0 and Eq. 2 has the closed form u1 = A(t − sin ω1t/ω1), u̇1 = A(1 − cos ω1t),
+    /// A = Ls g/K1; the frame lifts about O when s·u1 = u_c (solved here by Newton). Then
+    /// θ̇⁺ = h u̇1/R² (not u̇1/h, which would create energy) and v⁺ = −(u_c + u_s).
+    #[test]
+    fn uplift_map_from_sticking_to_rocking() {
+        let f = MODEL;
+        let (s, c) = f.s_c();
+        let k1 = 2.0 * f.k * s * s;
+        let ls = (f.w + f.p) / f.g;
+        let w1 = (k1 / f.ms()).sqrt();
+        let amp = ls * f.g / k1;
+        let u_c = (f.w + 2.0 * f.p) / (2.0 * f.k * c);
+        let u_s = (f.w + f.p) / (2.0 * f.k * c);
+        let (u1, u1_dot) = (
+            |t: f64| amp * (t - (w1 * t).sin() / w1),
+            |t: f64| amp * (1.0 - (w1 * t).cos()),
+        );
+        let mut t_up: f64 = 0.1;
+        for _ in 0..50 {
+            t_up -= (s * u1(t_up) - u_c) / (s * u1_dot(t_up));
+        }
+        let theta_dot = f.h * u1_dot(t_up) / f.r().powi(2);
+        let analysis = Analysis {
+            dt: 1e-5,
+            ..Analysis::default()
+        };
+        let sys = System::new(&Structure::AFrame(samples::paper_model()), &analysis).unwrap();
+        let g = f.g;
+        let ground = FnMotion::new(move |t| -g * t, 1.0);
+        let mut history = History::default();
+        simulate(&sys, &ground, Initial::AtRest, 0.1, &mut history).unwrap();
+        let e = &history.events[0];
+        assert_eq!(e.kind, EventKind::UpliftPlus);
+        // RKN4 at ω1·dt = 3.5e-4 and the event located to 1e-13 s: 1e-9 relative.
+        assert!(rel(e.t, t_up) < 1e-9, "t = {}, expected {t_up}", e.t);
+        assert!(
+            rel(e.theta_dot_after, theta_dot) < 1e-9,
+            "θ̇⁺ = {}, expected {theta_dot}",
+            e.theta_dot_after
+        );
+        let after = history
+            .samples
+            .iter()
+            .find(|x| x.t == e.t && x.phase == Phase::Rock(Side::Plus))
+            .unwrap();
+        assert!(rel(after.v.unwrap(), -(u_c + u_s)) < 1e-9, "v⁺ = {:?}", after.v);
+    }
+}
