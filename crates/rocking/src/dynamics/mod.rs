@@ -10,7 +10,7 @@ pub mod response;
 pub mod rocking;
 pub mod sticking;
 #[cfg(test)]
-mod test_frames;
+pub(crate) mod test_frames;
 pub mod transitions;
 mod trig;
 

@@ -1,7 +1,8 @@
 //! For the unit tests named after an equation or state map of the model (at the end of
 //! `sticking.rs`, `rocking.rs` and `transitions.rs`): each is checked against a value
 //! computed in the test from its own formula (docs/model.md gives the formulas and their
-//! derivations), through the library's public API only.
+//! derivations), through the library's public API only. The loop's unit tests
+//! (`analysis/simulate/tests.rs`) use the same constants.
 //!
 //! The constants are those of the presets (docs/model.md, "Values of the presets"):
 //! paper-model h = 2 m, b = 0.20 m, W = 1.789e4 N, P = 171.2 N, k = 1.12e8 N/m,

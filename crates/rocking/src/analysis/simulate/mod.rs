@@ -13,6 +13,8 @@ mod at_grid;
 mod run;
 mod segment;
 mod step;
+#[cfg(test)]
+mod tests;
 
 use self::run::Run;
 use self::step::Cursor;
