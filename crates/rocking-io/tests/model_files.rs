@@ -468,7 +468,7 @@ fn every_preset_round_trips_through_its_toml() {
     assert_eq!(preset_toml("paper-tower"), None);
 }
 
-/// The presets hold Table I as the brief lists it (docs/model.md#values, docs/model.md#closed-forms), with the analysis
+/// The presets hold the paper's Table I (docs/model.md#values, docs/model.md#closed-forms), with the analysis
 /// defaults.
 #[test]
 fn presets_hold_table_i() {

@@ -18,7 +18,7 @@ fn paper_prototype_at_one_fiftieth_reproduces_table_i() {
     };
     let s = scale_frame(&paper_prototype(), 1.0 / 50.0, 1.0, Some(m)).unwrap();
     let f = s.factors;
-    // The notes quote 1/375 and 0.133 (three digits): E_r λ² = 6.6689/2500, E_r λ = 0.13338.
+    // docs/model.md#values quotes 1/375 and 0.133 (three digits): E_r λ² = 6.6689/2500, E_r λ = 0.13338.
     assert!(rel(f.force, 1.0 / 375.0) < 1e-3, "{}", f.force);
     assert!(rel(f.stiffness, 0.1333) < 1e-3, "{}", f.stiffness);
     assert!(rel(f.area, 4e-4) < 1e-14);

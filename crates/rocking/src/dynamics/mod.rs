@@ -264,7 +264,7 @@ impl RigidBody {
         }
     }
 
-    /// The rotation's constants under `law` (docs/model.md#rocking-phase).
+    /// The rotation's constants under `law` (docs/model.md#rocking).
     fn rotation(&self, law: Law, alpha: f64, g: f64) -> Rotation {
         Rotation {
             law,
@@ -325,13 +325,14 @@ impl System {
             Law::Housner => g * alpha,
             _ => g * body.mass_times_half_width / body.mass_times_cm_height,
         };
-        let mut sys = System {
+        let elastic = elastic_constants(structure, analysis, g)?;
+        let sys = System {
             structure: structure.clone(),
             analysis: *analysis,
             g,
             rotation,
-            sticking: None,
-            axial: None,
+            sticking: elastic.map(|e| e.sticking),
+            axial: elastic.and_then(|e| e.axial),
             gamma,
             theta_ov,
             alpha,
@@ -339,7 +340,7 @@ impl System {
             inv_theta_ov: 1.0 / theta_ov,
             inv_theta_impact: 1.0 / if fall { alpha } else { theta_ov },
             inv_a_up: 1.0 / a_up_rigid,
-            inv_u_c: 0.0,
+            inv_u_c: elastic.map_or(0.0, |e| e.inv_u_c),
             a_up_rigid,
             ref_point_distance: body.ref_point_distance,
             ref_point_angle: body.ref_point_angle,
@@ -349,28 +350,8 @@ impl System {
             theta_cr,
             om_cr: body.om_cr,
             mass_times_cm_height: body.mass_times_cm_height,
-            flex: None,
+            flex: elastic.map(|e| e.flex),
         };
-        match (structure, analysis.kind) {
-            (_, Kind::Rigid) => {}
-            (Structure::Block(_), k) => {
-                return Err(ModelError::OnlyValue {
-                    option: Parameter::analysis("kind"),
-                    value: k.name(),
-                    given: Shape::Block,
-                    only: "\"rigid\"",
-                })
-            }
-            (Structure::AFrame(f), kind) => {
-                let k = f.column_stiffness.ok_or_else(|| ModelError::Needs {
-                    option: Parameter::analysis("kind"),
-                    value: kind.name(),
-                    needs: "the column stiffness",
-                    give: STIFFNESS_GIVEN_BY,
-                })?;
-                sys.compile_elastic(f, k, kind == Kind::Flexible);
-            }
-        }
         Ok(sys)
     }
 
@@ -484,14 +465,48 @@ impl System {
     }
 }
 
-impl System {
+/// The elastic A-frame's compiled constants (flexible and fixed kinds).
+#[derive(Debug, Clone, Copy)]
+struct Elastic {
+    sticking: Sticking,
+    /// The supporting leg's axial DOF: the flexible kind only.
+    axial: Option<Axial>,
+    flex: FlexConstants,
+    /// 1/u_c \[1/m\].
+    inv_u_c: f64,
+}
+
+/// The elastic constants `structure` needs for `analysis.kind`: none for the rigid kind;
+/// an A-frame with a column stiffness for the flexible and fixed ones; a block is rigid only.
+fn elastic_constants(structure: &Structure, analysis: &Analysis, g: f64) -> Result<Option<Elastic>, ModelError> {
+    match (structure, analysis.kind) {
+        (_, Kind::Rigid) => Ok(None),
+        (Structure::Block(_), k) => Err(ModelError::OnlyValue {
+            option: Parameter::analysis("kind"),
+            value: k.name(),
+            given: Shape::Block,
+            only: "\"rigid\"",
+        }),
+        (Structure::AFrame(f), kind) => {
+            let k = f.column_stiffness.ok_or_else(|| ModelError::Needs {
+                option: Parameter::analysis("kind"),
+                value: kind.name(),
+                needs: "the column stiffness",
+                give: STIFFNESS_GIVEN_BY,
+            })?;
+            Ok(Some(Elastic::compile(f, k, kind == Kind::Flexible, analysis, g)))
+        }
+    }
+}
+
+impl Elastic {
     /// The elastic A-frame's constants (sticking, Eq. 2; with `flexible`, the axial DOF of
     /// the supporting leg, Eq. 4b), for a column stiffness `k` \[N/m\].
-    fn compile_elastic(&mut self, f: &AFrame, k: f64, flexible: bool) {
+    fn compile(f: &AFrame, k: f64, flexible: bool, analysis: &Analysis, g: f64) -> Self {
         let ms = f.sticking_mass();
         let (w1, w2) = (f.omega1().unwrap_or(0.0), f.omega2().unwrap_or(0.0));
-        let d = self.analysis.damping;
-        self.sticking = Some(Sticking {
+        let d = analysis.damping;
+        let sticking = Sticking {
             ms,
             ls: f.load_mass(),
             k1: f.k1().unwrap_or(0.0),
@@ -499,23 +514,22 @@ impl System {
             c1: 2.0 * d.sticking_horizontal * ms * w1,
             c2: 2.0 * d.sticking_vertical * ms * w2,
             inv_ms: 1.0 / ms,
-        });
-        if flexible {
+        };
+        let axial = flexible.then(|| {
             let mv = f.axial_mass();
-            self.axial = Some(Axial {
+            Axial {
                 mv,
                 cv: 2.0 * d.rocking_axial * mv * f.omega_v().unwrap_or(0.0),
                 k,
                 wv: f.axial_weight(),
                 sin_theta_cr: f.sin_cr(),
                 cos_theta_cr: f.cos_cr(),
-                nonlinear: self.analysis.law == Law::Nonlinear,
+                nonlinear: analysis.law == Law::Nonlinear,
                 inv_mv: 1.0 / mv,
-                wv_over_g: f.axial_weight() / self.g,
-            });
-        }
-        self.inv_u_c = 1.0 / f.u_c().unwrap_or(f64::INFINITY);
-        self.flex = Some(FlexConstants {
+                wv_over_g: f.axial_weight() / g,
+            }
+        });
+        let flex = FlexConstants {
             u_c: f.u_c().unwrap_or(0.0),
             u_s: f.u_s().unwrap_or(0.0),
             k,
@@ -528,6 +542,12 @@ impl System {
             sin_theta_cr: f.sin_cr(),
             cos_theta_cr: f.cos_cr(),
             capacity: f.column_capacity,
-        });
+        };
+        Elastic {
+            sticking,
+            axial,
+            flex,
+            inv_u_c: 1.0 / f.u_c().unwrap_or(f64::INFINITY),
+        }
     }
 }
