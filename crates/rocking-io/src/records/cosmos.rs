@@ -235,9 +235,9 @@ fn data_header<'a>(file: &str, lines: &[&'a str], mut j: usize) -> Result<DataHe
 struct DataHeader<'a> {
     /// 0-based index of the data line.
     line: usize,
-    /// Its text.
+    /// The data line's text, as read.
     text: &'a str,
-    /// NPTS.
+    /// The number of values the block declares (its NPTS).
     npts: usize,
     /// The layout of the values.
     format: FortranFormat,

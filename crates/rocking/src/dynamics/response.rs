@@ -10,7 +10,7 @@ pub struct Sample {
     pub t: f64,
     /// Ground acceleration ẍg \[m/s²\], positive towards +x.
     pub ground_accel: f64,
-    /// Phase.
+    /// The phase the structure is in at t (sticking, rest, rocking on a side, overturned).
     pub phase: Phase,
     /// Rotation θ \[rad\]; 0 when not rocking.
     pub theta: f64,

@@ -40,27 +40,27 @@ impl Scales {
 /// The scale factors of the usual quantities, model over prototype \[-\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ScaleFactors {
-    /// Length.
+    /// Length λ_L = L_m/L_p \[-\], > 0 (e.g. 1/50 for the paper's model).
     pub length: f64,
-    /// Time.
+    /// Time √(λ_L/λ_a) \[-\]: the factor by which a record's time axis is scaled for the model.
     pub time: f64,
-    /// Frequency.
+    /// Frequency √(λ_a/λ_L) \[-\], the inverse of the time factor.
     pub frequency: f64,
-    /// Velocity.
+    /// Velocity √(λ_L λ_a) \[-\].
     pub velocity: f64,
-    /// Acceleration.
+    /// Acceleration λ_a \[-\] (1 when gravity is not scaled).
     pub acceleration: f64,
-    /// Force.
+    /// Force λ_E λ_L² \[-\].
     pub force: f64,
-    /// Mass.
+    /// Mass λ_E λ_L²/λ_a \[-\] (force over acceleration).
     pub mass: f64,
     /// Stiffness (force per length).
     pub stiffness: f64,
-    /// Stress.
+    /// Stress λ_E \[-\]: the ratio of the materials' moduli.
     pub stress: f64,
-    /// Area.
+    /// Area λ_L² \[-\].
     pub area: f64,
-    /// Density.
+    /// Density λ_E/(λ_L λ_a) \[-\] that similitude requires of the model's material.
     pub density: f64,
 }
 
@@ -112,7 +112,7 @@ pub struct Distortion {
 pub struct Scaled {
     /// The chosen scales.
     pub scales: Scales,
-    /// The factors.
+    /// The scale factors of the usual quantities that follow from `scales`.
     pub factors: ScaleFactors,
     /// The model as built (with the model material's column weight when materials are given).
     pub model: AFrame,
