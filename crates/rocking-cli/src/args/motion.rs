@@ -186,16 +186,7 @@ pub(crate) fn parse_harmonic(s: &str) -> Result<HarmonicSpec, String> {
 pub(crate) fn parse_pulse(s: &str) -> Result<PulseSpec, String> {
     use rocking::excitation::PulseShape;
     let (shape, rest) = s.split_once(',').ok_or("expected sine|cosine|ricker,AMP_G,PERIOD_S")?;
-    let shape = match shape.trim() {
-        "sine" => PulseShape::Sine,
-        "cosine" => PulseShape::Cosine,
-        "ricker" => PulseShape::Ricker,
-        other => {
-            return Err(format!(
-                "unknown pulse shape `{other}`: expected sine, cosine or ricker"
-            ))
-        }
-    };
+    let shape = shape.trim().parse::<PulseShape>().map_err(|e| e.to_string())?;
     let v = numbers(rest, "AMP_G,PERIOD_S")?;
     if v.len() != 2 {
         return Err(format!(

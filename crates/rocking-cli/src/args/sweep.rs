@@ -1,7 +1,8 @@
 //! Sweeps, shards, spectra and fragility.
 
 use super::*;
-use clap::{Args, Subcommand, ValueEnum};
+use clap::{Args, Subcommand};
+use rocking::excitation::PulseShape;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -111,18 +112,11 @@ pub struct RockingSpectrumArgs {
     pub model: Option<PathBuf>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum PulseShapeArg {
-    Sine,
-    Cosine,
-    Ricker,
-}
-
 #[derive(Debug, Args)]
 pub struct OverturningSpectrumArgs {
     /// The pulse's shape.
-    #[arg(long, value_enum)]
-    pub pulse: PulseShapeArg,
+    #[arg(long, value_parser = named(&PulseShape::ALL, PulseShape::name))]
+    pub pulse: PulseShape,
     /// The block's frequency parameter p = √(3g/4R) [rad/s].
     #[arg(long, value_name = "P")]
     pub p: f64,

@@ -2,9 +2,7 @@
 //! θ/α against p) and its overturning spectrum under a pulse (every amplitude at which
 //! the outcome flips, against ωp/p). The numerics are in `rocking::analysis::spectrum`.
 
-use crate::args::{
-    BlockArgs, ModelArgs, OverturningSpectrumArgs, PulseShapeArg, RockingSpectrumArgs, SpectrumArgs, SpectrumKind,
-};
+use crate::args::{BlockArgs, ModelArgs, OverturningSpectrumArgs, RockingSpectrumArgs, SpectrumArgs, SpectrumKind};
 use crate::error::bad;
 use crate::model_source;
 use crate::motion;
@@ -14,7 +12,7 @@ use rocking::analysis::spectrum::{
     block, minimum, overturning_boundaries, rocking_spectrum, rocking_spectrum_scaled, BlockOptions, Boundary,
     PulseCase, RockingPoint,
 };
-use rocking::excitation::{GroundMotion, Pulse, PulseShape};
+use rocking::excitation::{GroundMotion, Pulse};
 use rocking::model::Restitution;
 use std::fmt::Write as _;
 use std::io::Write;
@@ -185,16 +183,11 @@ fn overturning(a: &OverturningSpectrumArgs) -> Result<()> {
     }
     let alpha = alpha(&a.block)?;
     block(alpha, a.p, o.gravity).map_err(|e| bad(format!("--p {}: {e}", a.p)))?;
-    let shape = match a.pulse {
-        PulseShapeArg::Sine => PulseShape::Sine,
-        PulseShapeArg::Cosine => PulseShape::Cosine,
-        PulseShapeArg::Ricker => PulseShape::Ricker,
-    };
     let mut csv = String::from("omega_p_over_p,boundary,amplitude_over_g_tan_alpha,direction\n");
     let mut min_csv = String::from("omega_p_over_p,minimum_amplitude_over_g_tan_alpha\n");
     for &ratio in &ratios {
         let case = PulseCase {
-            shape,
+            shape: a.pulse,
             alpha,
             p: a.p,
             ratio,

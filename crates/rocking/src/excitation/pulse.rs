@@ -8,7 +8,9 @@
 
 use super::GroundMotion;
 use crate::error::{non_negative, positive, ModelError};
+use crate::model::UnknownName;
 use std::f64::consts::PI;
+use std::str::FromStr;
 
 /// The shape of a pulse.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -19,6 +21,35 @@ pub enum PulseShape {
     Cosine,
     /// The symmetric Ricker wavelet ("Mexican hat").
     Ricker,
+}
+
+impl PulseShape {
+    /// Every shape, in the documented order.
+    pub const ALL: [PulseShape; 3] = [PulseShape::Sine, PulseShape::Cosine, PulseShape::Ricker];
+
+    /// The name used in sweep files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            PulseShape::Sine => "sine",
+            PulseShape::Cosine => "cosine",
+            PulseShape::Ricker => "ricker",
+        }
+    }
+}
+
+impl FromStr for PulseShape {
+    type Err = UnknownName;
+    /// `sine`, `cosine` or `ricker`; an error names the option `pulse shape`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        PulseShape::ALL
+            .into_iter()
+            .find(|v| v.name() == s)
+            .ok_or_else(|| UnknownName {
+                option: "pulse shape",
+                given: s.to_string(),
+                expected: PulseShape::ALL.map(PulseShape::name).to_vec(),
+            })
+    }
 }
 
 /// A pulse-type ground acceleration.
@@ -90,6 +121,19 @@ mod tests {
         // The Ricker wavelet's zero crossings are at t0 ± T/(π√2).
         let z = 1.0 + 0.5 / (PI * 2f64.sqrt());
         assert!(p.accel(z).abs() < 1e-14);
+    }
+
+    #[test]
+    fn every_shape_parses_back_from_its_name() {
+        for s in PulseShape::ALL {
+            assert_eq!(s.name().parse::<PulseShape>(), Ok(s));
+        }
+        // The message the command line shows for `--pulse bogus,...`.
+        let e = "bogus".parse::<PulseShape>().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "unknown pulse shape `bogus`: expected sine, cosine or ricker"
+        );
     }
 
     #[test]
