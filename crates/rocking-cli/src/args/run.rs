@@ -2,7 +2,8 @@
 //! (plot, report, demo).
 
 use super::*;
-use clap::{Args, ValueEnum};
+use clap::Args;
+use rocking::model::Restitution;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -40,14 +41,6 @@ pub struct SimulateArgs {
     pub plot: bool,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum FormulaArg {
-    /// γ = 1 − 2Mb²/I_o (angular momentum; the corrected Eq. 9).
-    Momentum,
-    /// The paper's Eq. 9 as printed.
-    Paper,
-}
-
 #[derive(Debug, Args)]
 pub struct RestitutionArgs {
     /// Aspect ratios h/b: FROM:TO:STEP (inclusive), e.g. 2:12:0.5.
@@ -57,9 +50,10 @@ pub struct RestitutionArgs {
     /// (`--mass-ratio` is an older name).
     #[arg(long, value_name = "LIST", alias = "mass-ratio")]
     pub weight_ratio: String,
-    /// Which formula.
-    #[arg(long, value_enum, default_value = "momentum")]
-    pub formula: FormulaArg,
+    /// Which formula: momentum (γ = 1 − 2Mb²/I_o, angular momentum; the corrected Eq. 9) or
+    /// paper (the paper's Eq. 9 as printed).
+    #[arg(long, default_value = "momentum", value_parser = named(&Restitution::NAMED, |r| r.name().unwrap_or("")))]
+    pub formula: Restitution,
     /// Also write the table as CSV.
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,

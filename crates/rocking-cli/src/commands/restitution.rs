@@ -1,9 +1,9 @@
 //! `rocking restitution`: γ against the aspect ratio h/b for several W/P (the paper's Fig. 4).
 
-use crate::args::{FormulaArg, RestitutionArgs};
+use crate::args::RestitutionArgs;
 use crate::error::bad;
 use anyhow::{Context, Result};
-use rocking::model::{AFrame, Structure};
+use rocking::model::{AFrame, Restitution, Structure};
 use std::io::Write;
 
 /// Parses FROM:TO:STEP into the inclusive list of values.
@@ -46,6 +46,8 @@ fn ratios(list: &str) -> Result<Vec<f64>> {
         .collect()
 }
 
+/// Prints γ for every h/b of `--aspect` (rows) and W/P of `--weight-ratio` (columns) by the
+/// chosen formula; with `--out`, also writes the table as CSV.
 pub fn run(a: &RestitutionArgs) -> Result<()> {
     let aspects = range(&a.aspect)?;
     let ratios = ratios(&a.weight_ratio)?;
@@ -53,8 +55,10 @@ pub fn run(a: &RestitutionArgs) -> Result<()> {
     let gamma = |hb: f64, wp: f64| -> Result<f64> {
         let s = Structure::AFrame(AFrame::new(hb, 1.0, wp, 1.0).context("restitution")?);
         Ok(match a.formula {
-            FormulaArg::Momentum => s.restitution_momentum(),
-            FormulaArg::Paper => s.restitution_paper().expect("an A-frame has Eq. 9"),
+            Restitution::Momentum => s.restitution_momentum(),
+            Restitution::Paper => s.restitution_paper().expect("an A-frame has Eq. 9"),
+            // `--formula` takes the named rules only; a value is γ itself.
+            Restitution::Value(v) => v,
         })
     };
     let mut header = vec!["h_over_b".to_string()];
@@ -77,8 +81,9 @@ pub fn run(a: &RestitutionArgs) -> Result<()> {
         crate::outdir::write_atomically(path, |w| w.write_all(text.as_bytes()))?;
     }
     let formula = match a.formula {
-        FormulaArg::Momentum => "γ = 1 − 2Mb²/I_o (angular momentum)",
-        FormulaArg::Paper => "γ by the paper's Eq. 9 as printed",
+        Restitution::Momentum => "γ = 1 − 2Mb²/I_o (angular momentum)",
+        Restitution::Paper => "γ by the paper's Eq. 9 as printed",
+        Restitution::Value(_) => "γ as given",
     };
     println!("{formula}");
     println!(
