@@ -14,10 +14,12 @@ use rocking::analysis::spectrum::{
 };
 use rocking::excitation::{GroundMotion, Pulse};
 use rocking::model::Restitution;
+use rocking::units::from_g;
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
 
+/// Computes, prints and writes the rocking or the overturning spectrum of the block.
 pub fn run(a: &SpectrumArgs) -> Result<()> {
     match &a.which {
         SpectrumKind::Rocking(r) => rocking(r),
@@ -114,7 +116,7 @@ fn spectrum_motion(a: &RockingSpectrumArgs, g: f64) -> Result<(Box<dyn GroundMot
     match (&a.motion.record, &a.motion.pulse) {
         (Some(path), _) => {
             let (_, rec, _) = motion::record(path, &a.record, g)?;
-            let played = motion::play(rec, &a.record, None, a.pga.map(|p| p * g))?;
+            let played = motion::play(rec, &a.record, None, a.pga.map(|p| from_g(p, g)))?;
             let t = 10.0 * played.dt();
             Ok((Box::new(played), t))
         }
@@ -124,7 +126,7 @@ fn spectrum_motion(a: &RockingSpectrumArgs, g: f64) -> Result<(Box<dyn GroundMot
                     "--pga and --time-scale apply to --record; a pulse's amplitude is in --pulse",
                 ));
             }
-            let pulse = Pulse::new(p.shape, p.amp_g * g, p.period_s).context("--pulse")?;
+            let pulse = Pulse::new(p.shape, from_g(p.amp_g, g), p.period_s).context("--pulse")?;
             Ok((Box::new(pulse), p.period_s))
         }
         (None, None) => Err(bad("give --record FILE or --pulse SHAPE,AMP_G,PERIOD_S")),
