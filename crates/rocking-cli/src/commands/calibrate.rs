@@ -15,6 +15,8 @@ use std::f64::consts::PI;
 use std::io::Write;
 use std::path::Path;
 
+/// Writes the model with the identified Eq. 2 frequency, sticking damping and/or restitution
+/// (to `--out` or stdout) after checking it compiles; refuses a call that changes nothing.
 pub fn run(a: &CalibrateArgs) -> Result<()> {
     let (mut m, name) = model_source::load(&a.model)?;
     if a.frequency.is_none() && a.damping.is_none() && a.restitution.is_none() {

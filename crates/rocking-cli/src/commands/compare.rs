@@ -147,6 +147,8 @@ fn warn_capacities(sys: &System, conventional: &System, results: &[Level<Option<
     }
 }
 
+/// Runs the pier and its fixed-base twin at every PGA level, writes the outputs and prints
+/// the Table II comparison.
 pub fn run(a: &CompareArgs) -> Result<()> {
     execute(a, true)
 }

@@ -324,6 +324,8 @@ fn say(line: &str) {
     let _ = writeln!(std::io::stdout(), "{line}");
 }
 
+/// Runs the six studies into their sub-folders of `--out`, then draws the figures and writes
+/// the report, printing the time each step took.
 pub fn run(a: &DemoArgs) -> Result<()> {
     let out = &a.out;
     fs::create_dir_all(out).with_context(|| format!("cannot create the output folder {}", out.display()))?;

@@ -104,6 +104,8 @@ fn exceeds(limit: Limit, (_, edp, overturned): &Obs) -> bool {
     }
 }
 
+/// Reads the sweep's results, counts the exceedances of each limit at each intensity level,
+/// fits a lognormal fragility to each limit, prints the fits and writes both tables.
 pub fn run(a: &FragilityArgs) -> Result<()> {
     let limits = limits(&a.limits)?;
     let obs = observations(a)?;

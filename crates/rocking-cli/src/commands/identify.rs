@@ -19,6 +19,8 @@ use std::fs::File;
 use std::io::{BufReader, Write};
 use std::path::Path;
 
+/// Runs `identify arx` (an ARX model from input and output signals) or `identify
+/// restitution` (γ from the impacts of a free-rocking record).
 pub fn run(a: &IdentifyArgs) -> Result<()> {
     match &a.what {
         IdentifyCommand::Arx(x) => arx(x),

@@ -37,6 +37,8 @@ fn read_shard(dir: &Path) -> Result<(Value, Vec<u8>)> {
     Ok((m, bytes))
 }
 
+/// Merges the shards' `results.csv` into `--out` with an unsharded `sweep.json`; refuses
+/// folders of another sweep and a set of shards that misses or repeats a case.
 pub fn run(a: &MergeArgs) -> Result<()> {
     let mut shards = Vec::new();
     let mut first: Option<Value> = None;

@@ -58,6 +58,8 @@ pub fn plot_after_run(dir: &Path) -> Result<()> {
     failures(&drawn)
 }
 
+/// Draws every figure that DIR's outputs support into DIR/figures/ with its index.json; an
+/// error if a figure could not be drawn.
 pub fn run(a: &PlotArgs) -> Result<()> {
     let drawn = draw_and_write(&a.dir)?;
     println!(

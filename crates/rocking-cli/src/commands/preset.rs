@@ -5,6 +5,8 @@ use crate::error::bad;
 use anyhow::Result;
 use rocking_io::presets;
 
+/// Prints the named preset as a model file, or every preset's name when none is given; an
+/// unknown name is an error listing the names.
 pub fn run(a: &PresetArgs) -> Result<()> {
     match &a.name {
         None => {

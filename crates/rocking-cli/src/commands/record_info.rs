@@ -7,6 +7,8 @@ use anyhow::Result;
 use rocking::units::{to_g, DEFAULT_GRAVITY};
 use rocking_io::record_info::record_info_json;
 
+/// Prints what the record file holds (format, units, steps, intensity measures in g of the
+/// default gravity) as text or JSON; refuses options of playing a record.
 pub fn run(a: &RecordInfoArgs) -> Result<()> {
     for (name, given) in [
         ("--time-scale", a.record.time_scale.is_some()),

@@ -21,6 +21,8 @@ pub fn write(dir: &Path, drawn: &Drawn) -> Result<PathBuf> {
     Ok(path)
 }
 
+/// Draws DIR's figures and writes DIR/index.html, printing its size; an error if a figure
+/// could not be drawn.
 pub fn run(a: &ReportArgs) -> Result<()> {
     let drawn = plot::draw_and_write(&a.dir)?;
     let path = write(&a.dir, &drawn)?;

@@ -12,6 +12,8 @@ use rocking_io::model_file::ModelFile;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 
+/// Prints the similitude factors, the scaled A-frame and its distortions (text or JSON), and
+/// writes the scaled model to `--out`, its time step scaled by the time factor.
 pub fn run(a: &ScaleArgs) -> Result<()> {
     let (m, name) = model_source::load(&a.model)?;
     let Structure::AFrame(frame) = &m.structure else {

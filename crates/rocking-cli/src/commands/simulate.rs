@@ -26,9 +26,14 @@ const FREE_ROCKING_LIMIT: f64 = 60.0;
 
 /// A ground motion, how the run starts, its default length and a description.
 pub struct Excitation {
+    /// The ground acceleration \[m/s²\] against time.
     pub ground: Box<dyn GroundMotion + Sync>,
+    /// At rest, or released from a rotation (free rocking).
     pub initial: Initial,
+    /// The run's length without `--duration` \[s\]: the motion plus its tail, or the
+    /// free-rocking limit.
     pub default_duration: f64,
+    /// What the excitation is, in one line of the printed summary.
     pub description: String,
     /// What the excitation is, for summary.json.
     pub details: Value,
@@ -185,6 +190,9 @@ fn pulse_excitation(p: &PulseSpec, tail: f64, g: f64) -> Result<Excitation> {
     })
 }
 
+/// The excitation `args` chose, built for `sys` (amplitudes in g are multiples of its
+/// gravity): after refusing the options that do not apply to it, and, for a synthetic
+/// motion, a run over the size budget before the motion is generated.
 pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
     check_options(args)?;
     let a = &args.excitation;
@@ -316,6 +324,8 @@ pub fn run_and_write(sys: &System, ex: &Excitation, duration: f64, plan: Plan) -
     result
 }
 
+/// Runs one analysis of the model under the excitation and prints its peaks; with `--out`
+/// writes history.csv, events.csv and summary.json (and the figures with `--plot`).
 pub fn run(a: &SimulateArgs) -> Result<()> {
     let (mut m, name) = model_source::load(&a.model)?;
     model_source::apply(&mut m, &a.analysis)?;

@@ -24,6 +24,8 @@ use std::path::{Path, PathBuf};
 /// The program's version, recorded in sweep.json.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
+/// Runs the spec's cases (this shard's, those not yet done with `--resume`) in parallel into
+/// `DIR/results.csv`, or lists them with `--list`.
 pub fn run(a: &SweepArgs) -> Result<()> {
     let plan = Plan::load(&a.spec)?;
     let shard = a.shard.unwrap_or(Shard::ALL);
