@@ -2,9 +2,7 @@
 //! θ/α against p) and its overturning spectrum under a pulse (every amplitude at which
 //! the outcome flips, against ωp/p). The numerics are in `rocking::analysis::spectrum`.
 
-use crate::args::{
-    BlockArgs, ModelArgs, OverturningSpectrumArgs, PulseShapeArg, RockingSpectrumArgs, SpectrumArgs, SpectrumKind,
-};
+use crate::args::{BlockArgs, ModelArgs, OverturningSpectrumArgs, RockingSpectrumArgs, SpectrumArgs, SpectrumKind};
 use crate::error::bad;
 use crate::model_source;
 use crate::motion;
@@ -14,12 +12,14 @@ use rocking::analysis::spectrum::{
     block, minimum, overturning_boundaries, rocking_spectrum, rocking_spectrum_scaled, BlockOptions, Boundary,
     PulseCase, RockingPoint,
 };
-use rocking::excitation::{GroundMotion, Pulse, PulseShape};
+use rocking::excitation::{GroundMotion, Pulse};
 use rocking::model::Restitution;
+use rocking::units::from_g;
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
 
+/// Computes, prints and writes the rocking or the overturning spectrum of the block.
 pub fn run(a: &SpectrumArgs) -> Result<()> {
     match &a.which {
         SpectrumKind::Rocking(r) => rocking(r),
@@ -116,7 +116,7 @@ fn spectrum_motion(a: &RockingSpectrumArgs, g: f64) -> Result<(Box<dyn GroundMot
     match (&a.motion.record, &a.motion.pulse) {
         (Some(path), _) => {
             let (_, rec, _) = motion::record(path, &a.record, g)?;
-            let played = motion::play(rec, &a.record, None, a.pga.map(|p| p * g))?;
+            let played = motion::play(rec, &a.record, None, a.pga.map(|p| from_g(p, g)))?;
             let t = 10.0 * played.dt();
             Ok((Box::new(played), t))
         }
@@ -126,7 +126,7 @@ fn spectrum_motion(a: &RockingSpectrumArgs, g: f64) -> Result<(Box<dyn GroundMot
                     "--pga and --time-scale apply to --record; a pulse's amplitude is in --pulse",
                 ));
             }
-            let pulse = Pulse::new(p.shape, p.amp_g * g, p.period_s).context("--pulse")?;
+            let pulse = Pulse::new(p.shape, from_g(p.amp_g, g), p.period_s).context("--pulse")?;
             Ok((Box::new(pulse), p.period_s))
         }
         (None, None) => Err(bad("give --record FILE or --pulse SHAPE,AMP_G,PERIOD_S")),
@@ -185,16 +185,11 @@ fn overturning(a: &OverturningSpectrumArgs) -> Result<()> {
     }
     let alpha = alpha(&a.block)?;
     block(alpha, a.p, o.gravity).map_err(|e| bad(format!("--p {}: {e}", a.p)))?;
-    let shape = match a.pulse {
-        PulseShapeArg::Sine => PulseShape::Sine,
-        PulseShapeArg::Cosine => PulseShape::Cosine,
-        PulseShapeArg::Ricker => PulseShape::Ricker,
-    };
     let mut csv = String::from("omega_p_over_p,boundary,amplitude_over_g_tan_alpha,direction\n");
     let mut min_csv = String::from("omega_p_over_p,minimum_amplitude_over_g_tan_alpha\n");
     for &ratio in &ratios {
         let case = PulseCase {
-            shape,
+            shape: a.pulse,
             alpha,
             p: a.p,
             ratio,
