@@ -1,7 +1,8 @@
 //! Identification from measurements, calibration and similitude.
 
 use super::*;
-use clap::{Args, Subcommand, ValueEnum};
+use clap::{Args, Subcommand};
+use rocking::identify::Signal;
 use std::path::PathBuf;
 
 #[derive(Debug, Args)]
@@ -69,15 +70,6 @@ pub struct ArxArgs {
     pub json: bool,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum QuantityArg {
-    /// Angular velocity [rad/s].
-    #[value(name = "theta-dot")]
-    ThetaDot,
-    /// Rotation [rad].
-    Theta,
-}
-
 #[derive(Debug, Args)]
 pub struct RestitutionIdArgs {
     /// The free-rocking record: a CSV file with named columns (e.g. history.csv).
@@ -86,10 +78,10 @@ pub struct RestitutionIdArgs {
     /// The time and value columns (default t_s,theta_dot_rad_s, as in history.csv).
     #[arg(long, value_name = "TIME,VALUE", default_value = "t_s,theta_dot_rad_s")]
     pub columns: String,
-    /// What the value column holds (default: theta-dot, or theta for a column named theta…
-    /// without `dot`).
-    #[arg(long, value_enum)]
-    pub quantity: Option<QuantityArg>,
+    /// What the value column holds: theta-dot (angular velocity [rad/s]) or theta
+    /// (rotation [rad]); default theta-dot, or theta for a column named theta… without `dot`.
+    #[arg(long, value_parser = named(&Signal::ALL, Signal::name))]
+    pub quantity: Option<Signal>,
     /// A model whose γ is shown for comparison.
     #[arg(long, value_name = "NAME", conflicts_with = "model")]
     pub preset: Option<String>,

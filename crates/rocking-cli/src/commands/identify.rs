@@ -1,6 +1,6 @@
 //! `rocking identify arx` and `rocking identify restitution`.
 
-use crate::args::{ArxArgs, IdentifyArgs, IdentifyCommand, QuantityArg, RestitutionIdArgs};
+use crate::args::{ArxArgs, IdentifyArgs, IdentifyCommand, RestitutionIdArgs};
 use crate::error::bad;
 use crate::model_source;
 use crate::outdir::write_atomically;
@@ -418,17 +418,13 @@ fn restitution(a: &RestitutionIdArgs) -> Result<()> {
     if names.len() != 2 {
         return Err(bad(format!("--columns `{}`: expected TIME,VALUE", a.columns)));
     }
-    let quantity = a
+    let signal = a
         .quantity
         .unwrap_or(if names[1].starts_with("theta") && !names[1].contains("dot") {
-            QuantityArg::Theta
+            Signal::Theta
         } else {
-            QuantityArg::ThetaDot
+            Signal::ThetaDot
         });
-    let signal = match quantity {
-        QuantityArg::ThetaDot => Signal::ThetaDot,
-        QuantityArg::Theta => Signal::Theta,
-    };
     let f = File::open(&a.input).map_err(|e| bad(format!("{shown}: cannot open: {e}")))?;
     let cols = read_columns(BufReader::new(f), &shown, &names).map_err(|e| bad(e.to_string()))?;
     let (t, x, repeated) = drop_repeated_times(&cols[0], &cols[1]);

@@ -32,6 +32,8 @@ use super::halfcycle::odd_fit;
 use super::polyfit::{polyfit, Poly};
 use super::signal::check_signal;
 use super::IdentifyError;
+use crate::model::UnknownName;
+use std::str::FromStr;
 
 /// Which quantity the record holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,6 +42,34 @@ pub enum Signal {
     ThetaDot,
     /// Rotation θ \[rad\].
     Theta,
+}
+
+impl Signal {
+    /// Both quantities, in the documented order.
+    pub const ALL: [Signal; 2] = [Signal::ThetaDot, Signal::Theta];
+
+    /// The name used on the command line: `theta-dot` or `theta`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Signal::ThetaDot => "theta-dot",
+            Signal::Theta => "theta",
+        }
+    }
+}
+
+impl FromStr for Signal {
+    type Err = UnknownName;
+    /// `theta-dot` or `theta`; an error names the option `quantity`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Signal::ALL
+            .into_iter()
+            .find(|v| v.name() == s)
+            .ok_or_else(|| UnknownName {
+                option: "quantity",
+                given: s.to_string(),
+                expected: Signal::ALL.map(Signal::name).to_vec(),
+            })
+    }
 }
 
 /// One impact.
