@@ -74,15 +74,10 @@ fn positive(name: &str, v: f64, unit: &str) -> PyResult<f64> {
     }
 }
 
-fn shape(name: &str) -> PyResult<(PulseShape, &'static str)> {
-    match name {
-        "sine" => Ok((PulseShape::Sine, "one-sine")),
-        "cosine" => Ok((PulseShape::Cosine, "one-cosine")),
-        "ricker" => Ok((PulseShape::Ricker, "Ricker")),
-        _ => Err(bad(format!(
-            "unknown pulse shape `{name}`: expected sine, cosine or ricker"
-        ))),
-    }
+/// The library's pulse shape of that name (`sine`, `cosine`, `ricker`).
+fn shape(name: &str) -> PyResult<PulseShape> {
+    name.parse()
+        .map_err(|e: rocking::model::UnknownName| bad(e.to_string()))
 }
 
 impl Motion {
@@ -318,7 +313,7 @@ pub fn harmonic(amp_g: f64, freq_hz: f64, duration_s: f64, phase: f64) -> PyResu
 /// `Pulse(shape, amp_g, period_s)`: one sine, cosine or Ricker pulse.
 #[pyfunction]
 pub fn pulse(shape_name: &str, amp_g: f64, period_s: f64) -> PyResult<Motion> {
-    let (s, _) = shape(shape_name)?;
+    let s = shape(shape_name)?;
     let m = Motion::of(Kind::Pulse {
         shape: s,
         amp_g,

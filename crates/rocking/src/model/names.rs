@@ -11,7 +11,8 @@ use crate::error::ModelError;
 /// A name that is none of an option's values.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct UnknownName {
-    /// The option, as files name it (`kind`, `law`, `overturn_angle`, `restitution`).
+    /// The option, as files name it (`kind`, `law`, `overturn_angle`, `restitution`), or the
+    /// quantity named (`pulse shape`, `quantity`).
     pub option: &'static str,
     /// The name given.
     pub given: String,
