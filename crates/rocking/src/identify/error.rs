@@ -1,10 +1,17 @@
 //! What can be wrong with the signals given to an identification.
 
+use crate::error::{ErrorKind, Kinded};
 use thiserror::Error;
 
 /// An identification that cannot be done with the signals given. Each variant names the
 /// signal (`"input"`, `"output"`, or the caller's name for it) and what was expected.
+///
+/// Its [`ErrorKind`] (see [`IdentifyError::kind`]) is [`ErrorKind::Input`] for signals or
+/// parameters that cannot be used (non-finite, constant, too short, mismatched, out of
+/// range, no impact in the record) and [`ErrorKind::Computation`] for a least-squares fit
+/// that is singular ([`IdentifyError::RankDeficient`]).
 #[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
 pub enum IdentifyError {
     /// A sample is NaN or infinite.
     #[error("{signal}: sample {index} is not a finite number")]
@@ -73,11 +80,54 @@ pub enum IdentifyError {
 }
 
 impl IdentifyError {
+    /// Bad input, except a singular fit ([`IdentifyError::RankDeficient`]): a computation
+    /// that could not be done with signals that passed every check.
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            IdentifyError::RankDeficient { .. } => ErrorKind::Computation,
+            IdentifyError::NonFinite { .. }
+            | IdentifyError::Constant { .. }
+            | IdentifyError::LengthMismatch { .. }
+            | IdentifyError::TooFewSamples { .. }
+            | IdentifyError::OutOfRange { .. }
+            | IdentifyError::NoImpacts { .. } => ErrorKind::Input,
+        }
+    }
+
     pub(crate) fn range(parameter: &'static str, value: impl ToString, expected: &'static str) -> Self {
         IdentifyError::OutOfRange {
             parameter,
             value: value.to_string(),
             expected,
         }
+    }
+}
+
+impl Kinded for IdentifyError {
+    fn kind(&self) -> ErrorKind {
+        IdentifyError::kind(self)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A record too short is the input's fault; a singular fit is the computation's.
+    #[test]
+    fn a_short_record_is_input_and_a_singular_fit_is_computation() {
+        let short = IdentifyError::TooFewSamples {
+            got: 3,
+            needed: 10,
+            what: "an ARX(2,2) model".into(),
+        };
+        assert_eq!(Kinded::kind(&short), ErrorKind::Input);
+        assert_eq!(IdentifyError::range("na", 0, "an order in 1..=60").kind(), ErrorKind::Input);
+        let singular = IdentifyError::RankDeficient {
+            condition_number: 1e20,
+            na: 2,
+            nb: 2,
+        };
+        assert_eq!(Kinded::kind(&singular), ErrorKind::Computation);
     }
 }
