@@ -48,6 +48,10 @@ fn kind(cause: &(dyn std::error::Error + 'static)) -> Option<ErrorKind> {
         .or_else(|| of::<rocking_io::model_file::ModelFileError>(cause))
         .or_else(|| of::<rocking_io::records::RecordError>(cause))
         .or_else(|| of::<rocking_io::results::ResultsError>(cause))
+        .or_else(|| of::<rocking_io::sweep_results::ResultsError>(cause))
+        .or_else(|| of::<rocking_io::sweep_spec::SpecError>(cause))
+        .or_else(|| of::<rocking_io::table::TableError>(cause))
+        .or_else(|| of::<rocking::identify::IdentifyError>(cause))
 }
 
 /// The error and its causes on one line.

@@ -54,14 +54,12 @@ pub fn key_path(key: &str) -> Option<Vec<&str>> {
 pub fn check_keys(spec: &SweepSpec) -> Result<(), SpecError> {
     for v in &spec.vary {
         if key_path(&v.key).is_none() {
-            return Err(SpecError(format!(
-                "{}:{}: [vary] {}: not a numeric key of the model (expected one of: {}, {})",
-                spec.source,
-                v.line,
-                v.key,
-                STRUCTURE_KEYS.join(", "),
-                ANALYSIS_KEYS.join(", ")
-            )));
+            return Err(SpecError::NotVaried {
+                file: spec.source.clone(),
+                line: v.line,
+                key: v.key.clone(),
+                allowed: STRUCTURE_KEYS.iter().chain(&ANALYSIS_KEYS).map(|k| (*k).to_string()).collect(),
+            });
         }
     }
     Ok(())
@@ -79,7 +77,11 @@ pub fn variant(
     check_keys(spec)?;
     let mut doc: DocumentMut = model_text
         .parse()
-        .map_err(|e| SpecError(format!("{model_name}: TOML syntax error: {e}")))?;
+        .map_err(|e: toml_edit::TomlError| SpecError::Syntax {
+            file: model_name.into(),
+            line: None,
+            message: e.to_string(),
+        })?;
     for (v, &x) in spec.vary.iter().zip(values) {
         let path = key_path(&v.key).expect("checked");
         let mut item = doc.as_item_mut();
@@ -115,7 +117,11 @@ pub fn variant(
                     .find(|v| key_path(&v.key).is_some_and(|p| p.join(".") == k))
             })
             .map_or(spec.vary.first().map_or(1, |v| v.line), |v| v.line);
-        SpecError(format!("{}:{line}: [vary]: {e}", spec.source))
+        SpecError::Variant {
+            file: spec.source.clone(),
+            line,
+            message: e.to_string(),
+        }
     })
 }
 
@@ -155,13 +161,13 @@ mod tests {
         let s = spec("half_width = [-0.3]");
         let e = variant(&s, &preset_toml("paper-model").unwrap(), "paper-model", &[-0.3], None)
             .unwrap_err()
-            .0;
+            .to_string();
         assert!(
             e.starts_with("s.toml:4: [vary]: ") && e.contains("structure.half_width = -0.3 is out of range"),
             "{e}"
         );
         let s = spec("width = [0.3]");
-        let e = check_keys(&s).unwrap_err().0;
+        let e = check_keys(&s).unwrap_err().to_string();
         assert!(e.starts_with("s.toml:4: [vary] width: not a numeric key"), "{e}");
     }
 }

@@ -202,10 +202,96 @@ pub fn row(spec: &SweepSpec, case: &Case, played: Played, result: Result<&Summar
     String::from_utf8(w.into_inner().expect("writing to memory")).expect("UTF-8 fields")
 }
 
-/// What is wrong with a results file, for the user.
+/// What is wrong with a sweep's results file (or the shards to merge), for the user.
+/// Always bad input ([`rocking::ErrorKind::Input`]): the files given are not the ones of
+/// this sweep, or not results files.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{0}")]
-pub struct ResultsError(pub String);
+#[non_exhaustive]
+pub enum ResultsError {
+    /// The file's header is not the one expected.
+    #[error("{file}: its header is not the one of {expected}")]
+    Header {
+        /// The file, as named by the caller.
+        file: String,
+        /// Whose header was expected (`this sweep's columns`, `this sweep`).
+        expected: &'static str,
+    },
+    /// A complete row that is not the one of the case expected at its place.
+    #[error(
+        "{file}: row {row} is not the complete row of case {} (the file was changed by hand?)",
+        .case.map_or("(none: more rows than cases)".to_string(), |c| c.to_string())
+    )]
+    UnexpectedRow {
+        /// The file, as named by the caller.
+        file: String,
+        /// The 1-based row, after the header.
+        row: usize,
+        /// The case expected there; `None` when there are more rows than cases.
+        case: Option<usize>,
+    },
+    /// A shard's row that is torn (no newline) or not a row of this sweep.
+    #[error("{file}: a row is torn or not a row of this sweep")]
+    Torn {
+        /// The shard, as named by the caller.
+        file: String,
+    },
+    /// A case found in two shards.
+    #[error("case {case} is in both {first} and {second}")]
+    Duplicate {
+        /// The case.
+        case: usize,
+        /// The shard where it was found first.
+        first: String,
+        /// The shard where it was found again.
+        second: String,
+    },
+    /// Cases that no shard holds.
+    #[error(
+        "{missing} of {total} cases are missing (the first is case {first}): a shard is missing or incomplete"
+    )]
+    Missing {
+        /// How many cases are missing.
+        missing: usize,
+        /// The sweep's number of cases.
+        total: usize,
+        /// The first case missing.
+        first: usize,
+    },
+    /// A header that the CSV reader cannot read.
+    #[error("{file}: not a results file: {message}")]
+    NotResults {
+        /// The file, as named by the caller.
+        file: String,
+        /// The CSV reader's message.
+        message: String,
+    },
+    /// A column asked for that the header does not have.
+    #[error("{file}: no column `{column}` (the columns are: {})", .columns.join(", "))]
+    NoColumn {
+        /// The file, as named by the caller.
+        file: String,
+        /// The column asked for.
+        column: String,
+        /// The columns of the header.
+        columns: Vec<String>,
+    },
+    /// A row that the CSV reader cannot read.
+    #[error("{file}: row {row}: {message}")]
+    BadRow {
+        /// The file, as named by the caller.
+        file: String,
+        /// The 1-based row, after the header.
+        row: usize,
+        /// The CSV reader's message.
+        message: String,
+    },
+}
+
+impl rocking::Kinded for ResultsError {
+    fn kind(&self) -> rocking::ErrorKind {
+        rocking::ErrorKind::Input
+    }
+}
 
 /// The good part of a results file.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -243,9 +329,10 @@ pub fn read_prefix(
                 torn: !bytes.is_empty(),
             });
         }
-        return Err(ResultsError(format!(
-            "{name}: its header is not the one of this sweep's columns"
-        )));
+        return Err(ResultsError::Header {
+            file: name.into(),
+            expected: "this sweep's columns",
+        });
     }
     let ncols = header.trim_end().split(',').count();
     let mut pos = header.len();
@@ -263,11 +350,11 @@ pub fn read_prefix(
         match parse_line(line) {
             Some((case, n)) if Some(case) == want && n == ncols => {}
             _ => {
-                return Err(ResultsError(format!(
-                    "{name}: row {} is not the complete row of case {} (the file was changed by hand?)",
-                    rows + 1,
-                    want.map_or("(none: more rows than cases)".to_string(), |c| c.to_string())
-                )))
+                return Err(ResultsError::UnexpectedRow {
+                    file: name.into(),
+                    row: rows + 1,
+                    case: want,
+                })
             }
         }
         rows += 1;
@@ -287,28 +374,34 @@ pub fn merge(shards: &[(String, Vec<u8>)], header: &str, total: usize) -> Result
     let mut rows: Vec<Option<(&[u8], &str)>> = vec![None; total];
     for (name, bytes) in shards {
         if !bytes.starts_with(header.as_bytes()) {
-            return Err(ResultsError(format!("{name}: its header is not the one of this sweep")));
+            return Err(ResultsError::Header {
+                file: name.clone(),
+                expected: "this sweep",
+            });
         }
         for line in bytes[header.len()..].split_inclusive(|&b| b == b'\n') {
             let case = match (line.last(), parse_line(line)) {
                 (Some(b'\n'), Some((c, _))) if c < total => c,
                 _ => {
-                    return Err(ResultsError(format!(
-                        "{name}: a row is torn or not a row of this sweep"
-                    )))
+                return Err(ResultsError::Torn { file: name.clone() })
                 }
             };
             if let Some((_, other)) = rows[case].replace((line, name)) {
-                return Err(ResultsError(format!("case {case} is in both {other} and {name}")));
+                return Err(ResultsError::Duplicate {
+                    case,
+                    first: other.into(),
+                    second: name.clone(),
+                });
             }
         }
     }
     let missing: Vec<usize> = (0..total).filter(|&c| rows[c].is_none()).collect();
     if let Some(first) = missing.first() {
-        return Err(ResultsError(format!(
-            "{} of {total} cases are missing (the first is case {first}): a shard is missing or incomplete",
-            missing.len()
-        )));
+        return Err(ResultsError::Missing {
+            missing: missing.len(),
+            total,
+            first: *first,
+        });
     }
     let mut out = header.as_bytes().to_vec();
     for (line, _) in rows.into_iter().flatten() {
@@ -322,22 +415,28 @@ pub fn read_columns(bytes: &[u8], name: &str, wanted: &[&str]) -> Result<Vec<Vec
     let mut r = csv::ReaderBuilder::new().from_reader(bytes);
     let header = r
         .headers()
-        .map_err(|e| ResultsError(format!("{name}: not a results file: {e}")))?
+        .map_err(|e| ResultsError::NotResults {
+            file: name.into(),
+            message: e.to_string(),
+        })?
         .clone();
     let idx: Vec<usize> = wanted
         .iter()
         .map(|w| {
-            header.iter().position(|h| h == *w).ok_or_else(|| {
-                ResultsError(format!(
-                    "{name}: no column `{w}` (the columns are: {})",
-                    header.iter().collect::<Vec<_>>().join(", ")
-                ))
+            header.iter().position(|h| h == *w).ok_or_else(|| ResultsError::NoColumn {
+                file: name.into(),
+                column: (*w).into(),
+                columns: header.iter().map(str::to_string).collect(),
             })
         })
         .collect::<Result<_, _>>()?;
     let mut rows = Vec::new();
     for (i, rec) in r.records().enumerate() {
-        let rec = rec.map_err(|e| ResultsError(format!("{name}: row {}: {e}", i + 1)))?;
+        let rec = rec.map_err(|e| ResultsError::BadRow {
+            file: name.into(),
+            row: i + 1,
+            message: e.to_string(),
+        })?;
         rows.push(idx.iter().map(|&k| rec.get(k).unwrap_or("").to_string()).collect());
     }
     Ok(rows)
@@ -453,11 +552,11 @@ mod tests {
         assert_eq!(m, b"case,kind,x\n0,r,\"1,5\"\n1,r,2\n2,r,3\n");
         assert!(merge(std::slice::from_ref(&a), H, 3)
             .unwrap_err()
-            .0
+            .to_string()
             .contains("1 of 3 cases are missing"));
         assert!(merge(&[a.clone(), b, a], H, 3)
             .unwrap_err()
-            .0
+            .to_string()
             .contains("case 0 is in both a and a"));
     }
 }

@@ -9,9 +9,57 @@
 use std::io::BufRead;
 
 /// What is wrong with a CSV table: one line, `FILE:LINE: message` or `FILE: message`.
+/// Always bad input ([`rocking::ErrorKind::Input`]): the file given cannot be used.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{0}")]
-pub struct TableError(String);
+#[non_exhaustive]
+pub enum TableError {
+    /// A line could not be read (an I/O error, or text that is not UTF-8).
+    #[error("{file}:{line}: cannot read: {message}")]
+    Read {
+        /// The file, as named by the caller.
+        file: String,
+        /// The 1-based line.
+        line: usize,
+        /// The reader's message.
+        message: String,
+    },
+    /// The file holds no header line.
+    #[error("{file}: empty file: expected a header line with column names")]
+    Empty {
+        /// The file, as named by the caller.
+        file: String,
+    },
+    /// A column asked for is not in the header.
+    #[error("{file}:{line}: no column `{column}`; the columns are {}", .columns.join(", "))]
+    NoColumn {
+        /// The file, as named by the caller.
+        file: String,
+        /// The 1-based line of the header.
+        line: usize,
+        /// The column asked for.
+        column: String,
+        /// The columns of the header.
+        columns: Vec<String>,
+    },
+    /// A field of an asked column that is not a finite number.
+    #[error("{file}:{line}: column `{column}` = `{field}`: expected a finite number")]
+    NotANumber {
+        /// The file, as named by the caller.
+        file: String,
+        /// The 1-based line.
+        line: usize,
+        /// The column.
+        column: String,
+        /// The field as written.
+        field: String,
+    },
+}
+
+impl rocking::Kinded for TableError {
+    fn kind(&self) -> rocking::ErrorKind {
+        rocking::ErrorKind::Input
+    }
+}
 
 /// The columns `names` of the CSV table read from `reader`; `source` names the file in
 /// errors. Each returned vector holds one column, rows in file order.
@@ -22,28 +70,24 @@ pub fn read_columns<R: BufRead>(reader: R, source: &str, names: &[&str]) -> Resu
     });
     let (hline, header) = match lines.next() {
         Some((n, Ok(h))) => (n, h),
-        Some((n, Err(e))) => return Err(TableError(format!("{source}:{n}: cannot read: {e}"))),
-        None => {
-            return Err(TableError(format!(
-                "{source}: empty file: expected a header line with column names"
-            )))
-        }
+        Some((n, Err(e))) => return Err(read_error(source, n, &e)),
+        None => return Err(TableError::Empty { file: source.into() }),
     };
     let fields: Vec<&str> = header.split(',').map(str::trim).collect();
     let index: Vec<usize> = names
         .iter()
         .map(|n| {
-            fields.iter().position(|f| f == n).ok_or_else(|| {
-                TableError(format!(
-                    "{source}:{hline}: no column `{n}`; the columns are {}",
-                    fields.join(", ")
-                ))
+            fields.iter().position(|f| f == n).ok_or_else(|| TableError::NoColumn {
+                file: source.into(),
+                line: hline,
+                column: (*n).into(),
+                columns: fields.iter().map(|f| (*f).to_string()).collect(),
             })
         })
         .collect::<Result<_, _>>()?;
     let mut out = vec![Vec::new(); names.len()];
     for (n, line) in lines {
-        let line = line.map_err(|e| TableError(format!("{source}:{n}: cannot read: {e}")))?;
+        let line = line.map_err(|e| read_error(source, n, &e))?;
         let row: Vec<&str> = line.split(',').map(str::trim).collect();
         let mut values = Vec::with_capacity(index.len());
         for (&i, name) in index.iter().zip(names) {
@@ -54,9 +98,12 @@ pub fn read_columns<R: BufRead>(reader: R, source: &str, names: &[&str]) -> Resu
             match f.parse::<f64>() {
                 Ok(v) if v.is_finite() => values.push(v),
                 _ => {
-                    return Err(TableError(format!(
-                        "{source}:{n}: column `{name}` = `{f}`: expected a finite number"
-                    )))
+                    return Err(TableError::NotANumber {
+                        file: source.into(),
+                        line: n,
+                        column: (*name).into(),
+                        field: f.into(),
+                    })
                 }
             }
         }
@@ -67,6 +114,15 @@ pub fn read_columns<R: BufRead>(reader: R, source: &str, names: &[&str]) -> Resu
         }
     }
     Ok(out)
+}
+
+/// [`TableError::Read`] of line `line` of `file`.
+fn read_error(file: &str, line: usize, e: &std::io::Error) -> TableError {
+    TableError::Read {
+        file: file.into(),
+        line,
+        message: e.to_string(),
+    }
 }
 
 #[cfg(test)]

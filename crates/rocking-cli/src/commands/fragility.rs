@@ -62,7 +62,7 @@ fn observations(a: &FragilityArgs) -> Result<Vec<Obs>> {
         };
         bad(format!("{name}: cannot read: {e}{hint}"))
     })?;
-    let rows = read_columns(&bytes, &name, &[&a.im, &a.edp, "outcome"]).map_err(|e| bad(e.0))?;
+    let rows = read_columns(&bytes, &name, &[&a.im, &a.edp, "outcome"])?;
     let (mut out, mut errors) = (Vec::new(), 0);
     for (i, r) in rows.iter().enumerate() {
         if r[2] == "error" {

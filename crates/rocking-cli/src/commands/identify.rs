@@ -203,7 +203,7 @@ fn from_columns(spec: &str) -> Result<Signals> {
         )));
     }
     let f = File::open(file).map_err(|e| bad(format!("{file}: cannot open: {e}")))?;
-    let cols = read_columns(BufReader::new(f), file, &names).map_err(|e| bad(e.to_string()))?;
+    let cols = read_columns(BufReader::new(f), file, &names)?;
     let (cols, dropped) = on_grid(cols);
     let dt = uniform_dt(&cols[0], file, names[0])?;
     let mut notes = Vec::new();
@@ -428,9 +428,9 @@ fn restitution(a: &RestitutionIdArgs) -> Result<()> {
         QuantityArg::Theta => Signal::Theta,
     };
     let f = File::open(&a.input).map_err(|e| bad(format!("{shown}: cannot open: {e}")))?;
-    let cols = read_columns(BufReader::new(f), &shown, &names).map_err(|e| bad(e.to_string()))?;
+    let cols = read_columns(BufReader::new(f), &shown, &names)?;
     let (t, x, repeated) = drop_repeated_times(&cols[0], &cols[1]);
-    let est = identify_restitution(&t, &x, signal, &shown).map_err(|e| bad(e.to_string()))?;
+    let est = identify_restitution(&t, &x, signal, &shown)?;
     let gamma = model_gamma(a)?;
     if a.json {
         let impacts: Vec<Value> = est

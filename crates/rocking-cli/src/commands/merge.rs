@@ -64,7 +64,7 @@ pub fn run(a: &MergeArgs) -> Result<()> {
         .filter_map(Value::as_str)
         .collect();
     let header = format!("{}\n", cols.join(","));
-    let merged = merge(&shards, &header, total).map_err(|e| bad(e.0))?;
+    let merged = merge(&shards, &header, total)?;
     m["shard"] = json!("0/1");
     fs::create_dir_all(&a.out).map_err(|e| anyhow::anyhow!("cannot create {}: {e}", a.out.display()))?;
     let text = serde_json::to_string_pretty(&m)?;

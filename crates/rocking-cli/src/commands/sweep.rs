@@ -174,7 +174,7 @@ fn prepare(out: &Path, manifest: &Value, plan: &Plan, shard: Shard, resume: bool
     let bytes = fs::read(&partial).with_context(|| format!("cannot read {}", partial.display()))?;
     let total = plan.spec.count();
     let name = partial.display().to_string();
-    let prefix = read_prefix(&bytes, &name, &head, shard.cases(total)).map_err(|e| bad(e.0))?;
+    let prefix = read_prefix(&bytes, &name, &head, shard.cases(total))?;
     // Cut the file after its last complete row (a torn line, or a torn header, goes).
     let keep = prefix.len;
     let mut file = OpenOptions::new()

@@ -50,8 +50,8 @@ impl Plan {
         let bytes = read(path, "sweep spec")?;
         let text = String::from_utf8(bytes).map_err(|_| bad(format!("{shown}: the sweep spec is not UTF-8 text")))?;
         let base = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-        let mut spec = parse_spec(&text, &shown, &base).map_err(|e| bad(e.0))?;
-        check_keys(&spec).map_err(|e| bad(e.0))?;
+        let mut spec = parse_spec(&text, &shown, &base)?;
+        check_keys(&spec)?;
         let mut inputs = vec![("spec".to_string(), sha256_hex(text.as_bytes()))];
         let (model_text, model_name) = model_text(&spec)?;
         inputs.push((model_name.clone(), sha256_hex(model_text.as_bytes())));
@@ -289,7 +289,7 @@ impl Variants {
 
     fn compile(&self, spec: &SweepSpec, i: usize) -> Result<System> {
         let (values, kind) = spec.variant(i);
-        let m = variant(spec, &self.model_text, &self.model_name, &values, Some(kind)).map_err(|e| bad(e.0))?;
+        let m = variant(spec, &self.model_text, &self.model_name, &values, Some(kind))?;
         System::new(&m.structure, &m.analysis).map_err(|e| {
             bad(format!(
                 "{}: {} with kind = {}: {e}",

@@ -56,7 +56,7 @@ pub fn read(dir: &Path) -> Result<Vec<Curve>, ResultsError> {
 /// The figure of the curves, drawn as `file`.
 pub fn figure(file: &str, curves: &[Curve]) -> Result<(Figure, String), PlotError> {
     let x = range(curves.iter().flat_map(|c| c.observed.iter().map(|p| p.0)))
-        .ok_or_else(|| PlotError("the fragility table has no level".into()))?;
+        .ok_or_else(|| PlotError::nothing("the fragility table has no level"))?;
     let x = (0.0_f64.min(x.0), x.1);
     let svg = style::svg(480, |root| {
         let mut ch = style::chart(

@@ -103,8 +103,8 @@ impl Drawn {
             Ok(f) => self.figures.push(f),
             Err(e) => self.failures.push(Failure {
                 figure: file,
-                error: e.0,
-                bad_input: false,
+                error: e.to_string(),
+                bad_input: rocking::Kinded::kind(&e) == rocking::ErrorKind::Input,
             }),
         }
     }

@@ -36,7 +36,7 @@ pub fn read(path: &Path) -> Result<Windows, ResultsError> {
 /// The two-panel figure (frequency, damping ratio), drawn as `file`.
 pub fn figure(file: &str, w: &Windows) -> Result<(Figure, String), PlotError> {
     let all = || w.0.iter().flatten();
-    let x = range(all().map(|p| p.0)).ok_or_else(|| PlotError("no window gave a mode".into()))?;
+    let x = range(all().map(|p| p.0)).ok_or_else(|| PlotError::nothing("no window gave a mode"))?;
     let fr = range(all().map(|p| p.1)).unwrap_or((0.0, 1.0));
     let zr = range(all().map(|p| p.2)).unwrap_or((0.0, 1.0));
     // At least 2 % of the frequency, 0.02 of ζ: a mode that does not change is a flat line,

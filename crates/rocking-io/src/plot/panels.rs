@@ -51,7 +51,7 @@ pub fn drawable(traces: &[Trace], wanted: &[Quantity]) -> Vec<Quantity> {
 pub fn stacked(title: &str, traces: &[Trace], quantities: &[Quantity]) -> Result<String, PlotError> {
     let qs = drawable(traces, quantities);
     if qs.is_empty() || traces.is_empty() {
-        return Err(PlotError("none of the quantities is defined for these runs".into()));
+        return Err(PlotError::nothing("none of the quantities is defined for these runs"));
     }
     let x = time_span(traces);
     style::svg(height(qs.len()), |root| {

@@ -31,7 +31,7 @@ pub fn read_rocking(path: &Path) -> Result<RockingSpectrum, ResultsError> {
 
 /// The figure of a rocking spectrum, drawn as `file`.
 pub fn rocking_figure(file: &str, s: &RockingSpectrum) -> Result<(Figure, String), PlotError> {
-    let x = range(s.0.iter().map(|p| p.0)).ok_or_else(|| PlotError("the spectrum has no point".into()))?;
+    let x = range(s.0.iter().map(|p| p.0)).ok_or_else(|| PlotError::nothing("the spectrum has no point"))?;
     let top = s.0.iter().filter_map(|p| p.1).fold(1.0_f64, f64::max) * 1.08;
     let svg = style::svg(480, |root| {
         let mut ch = style::chart(
@@ -102,7 +102,7 @@ pub fn read_overturning(dir: &Path) -> Result<OverturningSpectrum, ResultsError>
 /// The figure of an overturning spectrum, drawn as `file`.
 pub fn overturning_figure(file: &str, s: &OverturningSpectrum) -> Result<(Figure, String), PlotError> {
     let x = range(s.minimum.iter().map(|m| m.0).chain(s.boundaries.iter().map(|b| b.0)))
-        .ok_or_else(|| PlotError("the spectrum has no point".into()))?;
+        .ok_or_else(|| PlotError::nothing("the spectrum has no point"))?;
     let y = range(s.boundaries.iter().map(|b| b.1)).unwrap_or((0.0, 1.0));
     let svg = style::svg(480, |root| {
         let mut ch = style::chart(

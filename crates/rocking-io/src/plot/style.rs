@@ -37,21 +37,42 @@ pub fn series_color(i: usize) -> RGBColor {
 /// A chart of f64 against f64.
 pub type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
-/// An error while drawing a figure.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PlotError(pub String);
+/// A figure that could not be drawn from outputs that were read. Always a failed
+/// computation ([`rocking::ErrorKind::Computation`]): the outputs are the program's own, read
+/// without error (an output that cannot be read is a [`crate::results::ResultsError`]).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlotError {
+    /// The outputs hold nothing the figure can show (no point, no level, no mode).
+    #[error("{reason}")]
+    NothingToDraw {
+        /// What is missing, as a sentence (`the spectrum has no point`).
+        reason: String,
+    },
+    /// The drawing backend failed.
+    #[error("{message}")]
+    Drawing {
+        /// The backend's message.
+        message: String,
+    },
+}
 
-impl std::fmt::Display for PlotError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
+impl PlotError {
+    /// [`PlotError::NothingToDraw`] with `reason`.
+    pub fn nothing(reason: impl Into<String>) -> Self {
+        PlotError::NothingToDraw { reason: reason.into() }
     }
 }
 
-impl std::error::Error for PlotError {}
+impl rocking::Kinded for PlotError {
+    fn kind(&self) -> rocking::ErrorKind {
+        rocking::ErrorKind::Computation
+    }
+}
 
 impl<E: std::error::Error + Send + Sync> From<DrawingAreaErrorKind<E>> for PlotError {
     fn from(e: DrawingAreaErrorKind<E>) -> Self {
-        PlotError(e.to_string())
+        PlotError::Drawing { message: e.to_string() }
     }
 }
 

@@ -24,13 +24,13 @@ fn rows(table: &Value) -> Result<Vec<LevelRow>, PlotError> {
     let levels = table
         .as_array()
         .filter(|a| !a.is_empty())
-        .ok_or_else(|| PlotError("table.json holds no levels".into()))?;
+        .ok_or_else(|| PlotError::nothing("table.json holds no levels"))?;
     levels
         .iter()
         .map(|l| {
             let pga = l["pga_g"]
                 .as_f64()
-                .ok_or_else(|| PlotError("a level has no pga_g".into()))?;
+                .ok_or_else(|| PlotError::nothing("a level has no pga_g"))?;
             let cells = PANELS
                 .iter()
                 .map(|(k, r, _)| {

@@ -54,10 +54,94 @@ use rocking::analysis::Grid;
 use rocking::excitation::PulseShape;
 use rocking::model::Kind;
 
-/// What is wrong with a sweep specification: `FILE:LINE: message`.
+/// What is wrong with a sweep specification (or a model variant it asks for): one line,
+/// `FILE:LINE: message`. Always bad input ([`rocking::ErrorKind::Input`]): fixing the spec
+/// or its model fixes it.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{0}")]
-pub struct SpecError(pub String);
+#[non_exhaustive]
+pub enum SpecError {
+    /// Text that is not TOML: the spec (with its line) or the model file (without).
+    #[error("{}: TOML syntax error: {message}", at(.file, *.line))]
+    Syntax {
+        /// The file, as named by the caller.
+        file: String,
+        /// The 1-based line, when known.
+        line: Option<usize>,
+        /// The TOML parser's message.
+        message: String,
+    },
+    /// A key whose value has the wrong type or is out of range.
+    #[error("{file}:{line}: {key}: expected {expected}")]
+    Expected {
+        /// The spec, as named by the caller.
+        file: String,
+        /// The 1-based line of the key.
+        line: usize,
+        /// The key with its value as written (`height.count = 0`), or the key alone.
+        key: String,
+        /// What was expected (`a whole number >= 1`).
+        expected: String,
+    },
+    /// A key that the table does not have.
+    #[error("{file}:{line}: unknown key `{key}` (expected one of: {})", .allowed.join(", "))]
+    UnknownKey {
+        /// The spec, as named by the caller.
+        file: String,
+        /// The 1-based line of the key.
+        line: usize,
+        /// The key, with its table (`motion.scale`).
+        key: String,
+        /// The keys the table has.
+        allowed: Vec<String>,
+    },
+    /// A `[vary]` key that is not a numeric key of the model file.
+    #[error("{file}:{line}: [vary] {key}: not a numeric key of the model (expected one of: {})", .allowed.join(", "))]
+    NotVaried {
+        /// The spec, as named by the caller.
+        file: String,
+        /// The 1-based line of the key.
+        line: usize,
+        /// The key as written.
+        key: String,
+        /// The numeric keys of the model file.
+        allowed: Vec<String>,
+    },
+    /// A model variant that the model-file reader refuses (a varied value out of range).
+    #[error("{file}:{line}: [vary]: {message}")]
+    Variant {
+        /// The spec, as named by the caller.
+        file: String,
+        /// The 1-based line of the `[vary]` key at fault (the first one when none is).
+        line: usize,
+        /// The model-file reader's message, naming the variant and the key.
+        message: String,
+    },
+    /// Anything else at a line of the spec: a key missing, two keys that exclude each
+    /// other, a value given twice, a record that cannot be read.
+    #[error("{file}:{line}: {message}")]
+    Invalid {
+        /// The spec, as named by the caller.
+        file: String,
+        /// The 1-based line.
+        line: usize,
+        /// What is wrong and what was expected.
+        message: String,
+    },
+}
+
+/// `FILE:LINE`, or `FILE` when the line is not known.
+fn at(file: &str, line: Option<usize>) -> String {
+    match line {
+        Some(l) => format!("{file}:{l}"),
+        None => file.to_string(),
+    }
+}
+
+impl rocking::Kinded for SpecError {
+    fn kind(&self) -> rocking::ErrorKind {
+        rocking::ErrorKind::Input
+    }
+}
 
 /// Where the model comes from.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -455,20 +539,20 @@ synthetic = { seeds = { from = 1, to = 100 }, pga = [0.3], duration = 20 }
     #[test]
     fn errors_name_the_line_and_the_key() {
         let bad = SPEC.replace("count = 4", "count = 0");
-        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().to_string();
         assert!(e.starts_with("s.toml:8: height.count = 0"), "{e}");
         let bad = SPEC.replace("amplitude = [0.1, 0.2]", "amplitude = [0.1, -0.2]");
-        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().to_string();
         assert!(
             e.starts_with("s.toml:17: motion.amplitude = [0.1, -0.2]: -0.2 is out of range"),
             "{e}"
         );
         let bad = SPEC.replace("kinds = [\"flexible\", \"fixed\"]", "kinds = [\"flexible\", \"stiff\"]");
-        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().to_string();
         assert!(e.contains("s.toml:4:") && e.contains("flexible, rigid, fixed"), "{e}");
         let e = parse_spec("[model]\npreset = \"x\"\n", "s.toml", Path::new("."))
             .unwrap_err()
-            .0;
+            .to_string();
         assert!(e.contains("missing [[motion]]"), "{e}");
     }
 }

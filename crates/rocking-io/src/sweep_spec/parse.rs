@@ -11,10 +11,11 @@ use toml_edit::{ImDocument, Item, TableLike, Value};
 pub fn parse_spec(text: &str, source: &str, base: &Path) -> Result<SweepSpec, SpecError> {
     let doc = ImDocument::parse(text).map_err(|e| {
         let line = e.span().map_or(1, |s| line_of(text, s.start));
-        SpecError(format!(
-            "{source}:{line}: TOML syntax error: {}",
-            e.message().trim().replace('\n', "; ")
-        ))
+        SpecError::Syntax {
+            file: source.into(),
+            line: Some(line),
+            message: e.message().trim().replace('\n', "; "),
+        }
     })?;
     let p = P { text, source, base };
     p.spec(doc.as_table())
@@ -45,7 +46,11 @@ const SHAPES: [&str; 3] = ["sine", "cosine", "ricker"];
 
 impl<'a> P<'a> {
     fn err(&self, line: usize, msg: String) -> SpecError {
-        SpecError(format!("{}:{line}: {msg}", self.source))
+        SpecError::Invalid {
+            file: self.source.into(),
+            line,
+            message: msg,
+        }
     }
 
     fn keys(&self, prefix: &str, t: &'a dyn TableLike, line: usize) -> Vec<Key<'a>> {
@@ -72,14 +77,21 @@ impl<'a> P<'a> {
     }
 
     fn expected(&self, k: &Key, what: &str) -> SpecError {
-        self.err(k.line, format!("{}: expected {what}", self.shown(k)))
+        SpecError::Expected {
+            file: self.source.into(),
+            line: k.line,
+            key: self.shown(k),
+            expected: what.into(),
+        }
     }
 
     fn unknown(&self, k: &Key, allowed: &[&str]) -> SpecError {
-        self.err(
-            k.line,
-            format!("unknown key `{}` (expected one of: {})", k.full, allowed.join(", ")),
-        )
+        SpecError::UnknownKey {
+            file: self.source.into(),
+            line: k.line,
+            key: k.full.clone(),
+            allowed: allowed.iter().map(|a| (*a).to_string()).collect(),
+        }
     }
 
     fn table(&self, k: &Key<'a>) -> Result<&'a dyn TableLike, SpecError> {
