@@ -544,6 +544,32 @@ mod tests {
         assert!(read_prefix(b"case,kind,x\n0,rigid\n", "r.csv", H, 0..3).is_err());
     }
 
+    /// Each refusal names the file, the row and the case it expected there, and is bad input
+    /// (exit status 2 in the binary).
+    #[test]
+    fn a_refused_row_names_its_row_and_case_and_is_bad_input() {
+        let e = read_prefix(b"case,kind,x\n0,rigid,1\n2,rigid,1\n", "r.csv", H, 0..3).unwrap_err();
+        assert_eq!(
+            e,
+            ResultsError::UnexpectedRow {
+                file: "r.csv".into(),
+                row: 2,
+                case: Some(1)
+            }
+        );
+        assert_eq!(
+            e.to_string(),
+            "r.csv: row 2 is not the complete row of case 1 (the file was changed by hand?)"
+        );
+        assert_eq!(rocking::Kinded::kind(&e), rocking::ErrorKind::Input);
+        let e = read_prefix(b"case,kind,x\n0,rigid,1\n", "r.csv", H, 0..0).unwrap_err();
+        assert!(e.to_string().ends_with("case (none: more rows than cases) (the file was changed by hand?)"));
+        let e = read_prefix(b"id,kind,x\n", "r.csv", H, 0..3).unwrap_err();
+        assert_eq!(e.to_string(), "r.csv: its header is not the one of this sweep's columns");
+        let e = read_columns(b"case,kind\n0,r\n", "r.csv", &["x"]).unwrap_err();
+        assert_eq!(e.to_string(), "r.csv: no column `x` (the columns are: case, kind)");
+    }
+
     #[test]
     fn merging_interleaves_the_shards_and_checks_every_case() {
         let a = ("a".to_string(), b"case,kind,x\n0,r,\"1,5\"\n2,r,3\n".to_vec());

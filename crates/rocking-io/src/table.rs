@@ -140,5 +140,9 @@ mod tests {
         assert_eq!(e.to_string(), "x.csv:3: column `a` = `nan`: expected a finite number");
         let e = read_columns("t,a\n".as_bytes(), "x.csv", &["t", "z"]).unwrap_err();
         assert_eq!(e.to_string(), "x.csv:1: no column `z`; the columns are t, a");
+        assert!(matches!(e, TableError::NoColumn { line: 1, ref column, .. } if column == "z"));
+        let e = read_columns("# only a comment\n".as_bytes(), "x.csv", &["t"]).unwrap_err();
+        assert_eq!(e, TableError::Empty { file: "x.csv".into() });
+        assert_eq!(rocking::Kinded::kind(&e), rocking::ErrorKind::Input);
     }
 }
