@@ -17,6 +17,7 @@ use rocking::dynamics::System;
 use rocking::excitation::synthetic::{Synthetic, DEFAULT_DT as SYNTHETIC_DT};
 use rocking::excitation::{GroundMotion, Harmonic, Pulse, Record};
 use rocking::model::Kind;
+use rocking::units::{from_g, to_g};
 use rocking_io::model_file::parse_model;
 use rocking_io::presets;
 use rocking_io::records::{read_bytes, ReadOptions};
@@ -84,7 +85,7 @@ impl Plan {
     fn pga_g(&self, case: &Case, g: f64) -> f64 {
         match case.motion {
             CaseMotion::Record { file, pga_g, scale } => {
-                pga_g.unwrap_or_else(|| self.records[case.block][file].pga() * scale.unwrap_or(1.0) / g)
+                pga_g.unwrap_or_else(|| to_g(self.records[case.block][file].pga() * scale.unwrap_or(1.0), g))
             }
             CaseMotion::Pulse { amplitude_g, .. } | CaseMotion::Harmonic { amplitude_g, .. } => amplitude_g,
             CaseMotion::Synthetic { pga_g, .. } => pga_g,
@@ -129,7 +130,7 @@ impl Plan {
                     r = r.scaled(f)?;
                 }
                 if let Some(p) = pga_g {
-                    r = r.scaled_to_pga(p * g)?;
+                    r = r.scaled_to_pga(from_g(p, g))?;
                 }
                 Box::new(r)
             }
@@ -137,17 +138,17 @@ impl Plan {
                 shape,
                 amplitude_g,
                 period_s,
-            } => Box::new(Pulse::new(shape, amplitude_g * g, period_s)?),
+            } => Box::new(Pulse::new(shape, from_g(amplitude_g, g), period_s)?),
             CaseMotion::Harmonic {
                 amplitude_g,
                 frequency_hz,
                 duration_s,
-            } => Box::new(Harmonic::new(amplitude_g * g, frequency_hz, duration_s, 0.0)?),
+            } => Box::new(Harmonic::new(from_g(amplitude_g, g), frequency_hz, duration_s, 0.0)?),
             CaseMotion::Synthetic {
                 seed,
                 pga_g,
                 duration_s,
-            } => Box::new(Synthetic::new(seed, pga_g * g, duration_s)?.generate()?),
+            } => Box::new(Synthetic::new(seed, from_g(pga_g, g), duration_s)?.generate()?),
         })
     }
 
