@@ -152,7 +152,8 @@ pub enum ModelSource {
     File {
         /// As written in the spec.
         written: String,
-        /// Resolved.
+        /// The path to read: `written` joined to the spec's folder when relative, as is
+        /// when absolute.
         path: PathBuf,
     },
 }
@@ -184,7 +185,7 @@ pub enum Level {
     Pga(Vec<f64>),
     /// By each factor \[-\].
     Scale(Vec<f64>),
-    /// As recorded.
+    /// Neither `pga` nor `scale` given: each record played at its own amplitude (factor 1).
     AsRecorded,
 }
 
@@ -208,7 +209,8 @@ pub enum Motions {
         dir: Option<PathBuf>,
         /// Every time multiplied by this \[-\], > 0.
         time_scale: f64,
-        /// The scaling.
+        /// How each record is scaled: to the PGAs of `pga`, by the factors of `scale`, or not
+        /// at all; one case per value.
         level: Level,
         /// The records' format (default: detected).
         format: Option<Format>,
@@ -217,7 +219,8 @@ pub enum Motions {
     },
     /// Single pulses.
     Pulse {
-        /// Shapes.
+        /// The pulse shapes (`sine`, `cosine`, `ricker`), each given once, in spec order; one
+        /// case per shape.
         shapes: Vec<PulseShape>,
         /// Amplitudes \[g\], ≥ 0.
         amplitude_g: Vec<f64>,
@@ -235,7 +238,8 @@ pub enum Motions {
     },
     /// Clough-Penzien synthetic motions.
     Synthetic {
-        /// Seeds.
+        /// The seeds of the synthetic generator's random stream, any whole numbers ≥ 0 in
+        /// spec order; each seed gives one motion, the same on every run.
         seeds: Vec<u64>,
         /// PGAs \[g\], > 0.
         pga_g: Vec<f64>,
@@ -249,7 +253,8 @@ pub enum Motions {
 pub struct MotionBlock {
     /// Its line in the spec.
     pub line: usize,
-    /// The motions.
+    /// The motions of the block: their kind (records, pulses, harmonics, synthetic) and
+    /// the lists whose product gives the block's cases.
     pub motions: Motions,
     /// Free vibration after each motion \[s\], ≥ 0; default 5.
     pub tail_s: f64,
@@ -331,31 +336,33 @@ pub enum CaseMotion {
         /// Scale factor \[-\].
         scale: Option<f64>,
     },
-    /// A pulse.
+    /// A single pulse ([`rocking::excitation::Pulse`]).
     Pulse {
-        /// Shape.
+        /// The pulse's shape: sine, cosine or Ricker wavelet.
         shape: PulseShape,
-        /// Amplitude \[g\].
+        /// Amplitude, the peak ground acceleration \[g\], finite, ≥ 0.
         amplitude_g: f64,
-        /// Period \[s\].
+        /// Period of the pulse \[s\], finite, > 0.
         period_s: f64,
     },
-    /// A harmonic motion.
+    /// A harmonic ground acceleration A·g·sin(2πft) ([`rocking::excitation::Harmonic`]).
     Harmonic {
-        /// Amplitude \[g\].
+        /// Amplitude A \[g\], finite, ≥ 0.
         amplitude_g: f64,
-        /// Frequency \[Hz\].
+        /// Frequency f \[Hz\], finite, > 0.
         frequency_hz: f64,
-        /// Duration \[s\].
+        /// How long the ground shakes \[s\], finite, > 0.
         duration_s: f64,
     },
-    /// A synthetic motion.
+    /// A Clough-Penzien synthetic motion ([`rocking::excitation::synthetic::Synthetic`]).
     Synthetic {
-        /// Seed.
+        /// The seed of the generator's random stream, any whole number ≥ 0: the same seed
+        /// gives the same motion.
         seed: u64,
-        /// PGA \[g\].
+        /// Peak ground acceleration the motion is scaled to \[g\], finite, > 0.
         pga_g: f64,
-        /// Duration \[s\].
+        /// Duration of the motion \[s\], finite, > 0 (the generator refuses less than one
+        /// step of 0.005 s).
         duration_s: f64,
     },
 }
@@ -367,14 +374,15 @@ pub struct Case {
     pub number: usize,
     /// Its motion block.
     pub block: usize,
-    /// Its motion.
+    /// The ground motion the case plays (one element of its block's lists).
     pub motion: CaseMotion,
     /// The value of each `[vary]` key, in file order.
     pub vary: Vec<f64>,
     /// The model variant: (combination of `[vary]` values) · kinds + kind, an index into
     /// [`SweepSpec::variants`].
     pub variant: usize,
-    /// Its kind.
+    /// The kind of analysis the case runs (flexible, rigid or fixed base), one of the
+    /// spec's `kinds`.
     pub kind: Kind,
 }
 
@@ -385,7 +393,7 @@ pub struct SweepSpec {
     pub source: String,
     /// The spec's text as read.
     pub text: String,
-    /// The model.
+    /// Where the model every variant starts from comes from: a preset or a model file.
     pub model: ModelSource,
     /// The kinds; empty: the model's own (the caller fills it in).
     pub kinds: Vec<Kind>,
