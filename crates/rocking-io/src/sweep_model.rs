@@ -58,7 +58,11 @@ pub fn check_keys(spec: &SweepSpec) -> Result<(), SpecError> {
                 file: spec.source.clone(),
                 line: v.line,
                 key: v.key.clone(),
-                allowed: STRUCTURE_KEYS.iter().chain(&ANALYSIS_KEYS).map(|k| (*k).to_string()).collect(),
+                allowed: STRUCTURE_KEYS
+                    .iter()
+                    .chain(&ANALYSIS_KEYS)
+                    .map(|k| (*k).to_string())
+                    .collect(),
             });
         }
     }

@@ -246,9 +246,7 @@ pub enum ResultsError {
         second: String,
     },
     /// Cases that no shard holds.
-    #[error(
-        "{missing} of {total} cases are missing (the first is case {first}): a shard is missing or incomplete"
-    )]
+    #[error("{missing} of {total} cases are missing (the first is case {first}): a shard is missing or incomplete")]
     Missing {
         /// How many cases are missing.
         missing: usize,
@@ -382,9 +380,7 @@ pub fn merge(shards: &[(String, Vec<u8>)], header: &str, total: usize) -> Result
         for line in bytes[header.len()..].split_inclusive(|&b| b == b'\n') {
             let case = match (line.last(), parse_line(line)) {
                 (Some(b'\n'), Some((c, _))) if c < total => c,
-                _ => {
-                return Err(ResultsError::Torn { file: name.clone() })
-                }
+                _ => return Err(ResultsError::Torn { file: name.clone() }),
             };
             if let Some((_, other)) = rows[case].replace((line, name)) {
                 return Err(ResultsError::Duplicate {
@@ -423,11 +419,14 @@ pub fn read_columns(bytes: &[u8], name: &str, wanted: &[&str]) -> Result<Vec<Vec
     let idx: Vec<usize> = wanted
         .iter()
         .map(|w| {
-            header.iter().position(|h| h == *w).ok_or_else(|| ResultsError::NoColumn {
-                file: name.into(),
-                column: (*w).into(),
-                columns: header.iter().map(str::to_string).collect(),
-            })
+            header
+                .iter()
+                .position(|h| h == *w)
+                .ok_or_else(|| ResultsError::NoColumn {
+                    file: name.into(),
+                    column: (*w).into(),
+                    columns: header.iter().map(str::to_string).collect(),
+                })
         })
         .collect::<Result<_, _>>()?;
     let mut rows = Vec::new();
@@ -563,9 +562,14 @@ mod tests {
         );
         assert_eq!(rocking::Kinded::kind(&e), rocking::ErrorKind::Input);
         let e = read_prefix(b"case,kind,x\n0,rigid,1\n", "r.csv", H, 0..0).unwrap_err();
-        assert!(e.to_string().ends_with("case (none: more rows than cases) (the file was changed by hand?)"));
+        assert!(e
+            .to_string()
+            .ends_with("case (none: more rows than cases) (the file was changed by hand?)"));
         let e = read_prefix(b"id,kind,x\n", "r.csv", H, 0..3).unwrap_err();
-        assert_eq!(e.to_string(), "r.csv: its header is not the one of this sweep's columns");
+        assert_eq!(
+            e.to_string(),
+            "r.csv: its header is not the one of this sweep's columns"
+        );
         let e = read_columns(b"case,kind\n0,r\n", "r.csv", &["x"]).unwrap_err();
         assert_eq!(e.to_string(), "r.csv: no column `x` (the columns are: case, kind)");
     }

@@ -15,7 +15,9 @@ pub fn figure(file: &str, tables: &[(PathBuf, RestitutionTable)]) -> Result<(Fig
         .flat_map(|(_, t)| t.aspect.iter().copied())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
     if !x.0.is_finite() || x.1 <= x.0 {
-        return Err(PlotError::nothing("the restitution tables have fewer than two aspect ratios"));
+        return Err(PlotError::nothing(
+            "the restitution tables have fewer than two aspect ratios",
+        ));
     }
     let svg = style::svg(520, |root| {
         let mut ch = style::chart(

@@ -122,7 +122,10 @@ mod tests {
             what: "an ARX(2,2) model".into(),
         };
         assert_eq!(Kinded::kind(&short), ErrorKind::Input);
-        assert_eq!(IdentifyError::range("na", 0, "an order in 1..=60").kind(), ErrorKind::Input);
+        assert_eq!(
+            IdentifyError::range("na", 0, "an order in 1..=60").kind(),
+            ErrorKind::Input
+        );
         let singular = IdentifyError::RankDeficient {
             condition_number: 1e20,
             na: 2,
