@@ -17,6 +17,7 @@ use rocking::dynamics::System;
 use rocking::excitation::synthetic::{Synthetic, DEFAULT_DT as SYNTHETIC_DT};
 use rocking::excitation::{GroundMotion, Harmonic, Pulse, Record};
 use rocking::model::Kind;
+use rocking::units::{from_g, to_g};
 use rocking_io::model_file::parse_model;
 use rocking_io::presets;
 use rocking_io::records::{read_bytes, ReadOptions};
@@ -50,8 +51,8 @@ impl Plan {
         let bytes = read(path, "sweep spec")?;
         let text = String::from_utf8(bytes).map_err(|_| bad(format!("{shown}: the sweep spec is not UTF-8 text")))?;
         let base = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-        let mut spec = parse_spec(&text, &shown, &base).map_err(|e| bad(e.0))?;
-        check_keys(&spec).map_err(|e| bad(e.0))?;
+        let mut spec = parse_spec(&text, &shown, &base)?;
+        check_keys(&spec)?;
         let mut inputs = vec![("spec".to_string(), sha256_hex(text.as_bytes()))];
         let (model_text, model_name) = model_text(&spec)?;
         inputs.push((model_name.clone(), sha256_hex(model_text.as_bytes())));
@@ -84,7 +85,7 @@ impl Plan {
     fn pga_g(&self, case: &Case, g: f64) -> f64 {
         match case.motion {
             CaseMotion::Record { file, pga_g, scale } => {
-                pga_g.unwrap_or_else(|| self.records[case.block][file].pga() * scale.unwrap_or(1.0) / g)
+                pga_g.unwrap_or_else(|| to_g(self.records[case.block][file].pga() * scale.unwrap_or(1.0), g))
             }
             CaseMotion::Pulse { amplitude_g, .. } | CaseMotion::Harmonic { amplitude_g, .. } => amplitude_g,
             CaseMotion::Synthetic { pga_g, .. } => pga_g,
@@ -129,7 +130,7 @@ impl Plan {
                     r = r.scaled(f)?;
                 }
                 if let Some(p) = pga_g {
-                    r = r.scaled_to_pga(p * g)?;
+                    r = r.scaled_to_pga(from_g(p, g))?;
                 }
                 Box::new(r)
             }
@@ -137,17 +138,17 @@ impl Plan {
                 shape,
                 amplitude_g,
                 period_s,
-            } => Box::new(Pulse::new(shape, amplitude_g * g, period_s)?),
+            } => Box::new(Pulse::new(shape, from_g(amplitude_g, g), period_s)?),
             CaseMotion::Harmonic {
                 amplitude_g,
                 frequency_hz,
                 duration_s,
-            } => Box::new(Harmonic::new(amplitude_g * g, frequency_hz, duration_s, 0.0)?),
+            } => Box::new(Harmonic::new(from_g(amplitude_g, g), frequency_hz, duration_s, 0.0)?),
             CaseMotion::Synthetic {
                 seed,
                 pga_g,
                 duration_s,
-            } => Box::new(Synthetic::new(seed, pga_g * g, duration_s)?.generate()?),
+            } => Box::new(Synthetic::new(seed, from_g(pga_g, g), duration_s)?.generate()?),
         })
     }
 
@@ -289,7 +290,7 @@ impl Variants {
 
     fn compile(&self, spec: &SweepSpec, i: usize) -> Result<System> {
         let (values, kind) = spec.variant(i);
-        let m = variant(spec, &self.model_text, &self.model_name, &values, Some(kind)).map_err(|e| bad(e.0))?;
+        let m = variant(spec, &self.model_text, &self.model_name, &values, Some(kind))?;
         System::new(&m.structure, &m.analysis).map_err(|e| {
             bad(format!(
                 "{}: {} with kind = {}: {e}",

@@ -54,10 +54,94 @@ use rocking::analysis::Grid;
 use rocking::excitation::PulseShape;
 use rocking::model::Kind;
 
-/// What is wrong with a sweep specification: `FILE:LINE: message`.
+/// What is wrong with a sweep specification (or a model variant it asks for): one line,
+/// `FILE:LINE: message`. Always bad input ([`rocking::ErrorKind::Input`]): fixing the spec
+/// or its model fixes it.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{0}")]
-pub struct SpecError(pub String);
+#[non_exhaustive]
+pub enum SpecError {
+    /// Text that is not TOML: the spec (with its line) or the model file (without).
+    #[error("{}: TOML syntax error: {message}", at(.file, *.line))]
+    Syntax {
+        /// The file, as named by the caller.
+        file: String,
+        /// The 1-based line, when known.
+        line: Option<usize>,
+        /// The TOML parser's message.
+        message: String,
+    },
+    /// A key whose value has the wrong type or is out of range.
+    #[error("{file}:{line}: {key}: expected {expected}")]
+    Expected {
+        /// The spec, as named by the caller.
+        file: String,
+        /// The 1-based line of the key.
+        line: usize,
+        /// The key with its value as written (`height.count = 0`), or the key alone.
+        key: String,
+        /// What was expected (`a whole number >= 1`).
+        expected: String,
+    },
+    /// A key that the table does not have.
+    #[error("{file}:{line}: unknown key `{key}` (expected one of: {})", .allowed.join(", "))]
+    UnknownKey {
+        /// The spec, as named by the caller.
+        file: String,
+        /// The 1-based line of the key.
+        line: usize,
+        /// The key, with its table (`motion.scale`).
+        key: String,
+        /// The keys the table has.
+        allowed: Vec<String>,
+    },
+    /// A `[vary]` key that is not a numeric key of the model file.
+    #[error("{file}:{line}: [vary] {key}: not a numeric key of the model (expected one of: {})", .allowed.join(", "))]
+    NotVaried {
+        /// The spec, as named by the caller.
+        file: String,
+        /// The 1-based line of the key.
+        line: usize,
+        /// The key as written.
+        key: String,
+        /// The numeric keys of the model file.
+        allowed: Vec<String>,
+    },
+    /// A model variant that the model-file reader refuses (a varied value out of range).
+    #[error("{file}:{line}: [vary]: {message}")]
+    Variant {
+        /// The spec, as named by the caller.
+        file: String,
+        /// The 1-based line of the `[vary]` key at fault (the first one when none is).
+        line: usize,
+        /// The model-file reader's message, naming the variant and the key.
+        message: String,
+    },
+    /// Anything else at a line of the spec: a key missing, two keys that exclude each
+    /// other, a value given twice, a record that cannot be read.
+    #[error("{file}:{line}: {message}")]
+    Invalid {
+        /// The spec, as named by the caller.
+        file: String,
+        /// The 1-based line.
+        line: usize,
+        /// What is wrong and what was expected.
+        message: String,
+    },
+}
+
+/// `FILE:LINE`, or `FILE` when the line is not known.
+fn at(file: &str, line: Option<usize>) -> String {
+    match line {
+        Some(l) => format!("{file}:{l}"),
+        None => file.to_string(),
+    }
+}
+
+impl rocking::Kinded for SpecError {
+    fn kind(&self) -> rocking::ErrorKind {
+        rocking::ErrorKind::Input
+    }
+}
 
 /// Where the model comes from.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -68,7 +152,8 @@ pub enum ModelSource {
     File {
         /// As written in the spec.
         written: String,
-        /// Resolved.
+        /// The path to read: `written` joined to the spec's folder when relative, as is
+        /// when absolute.
         path: PathBuf,
     },
 }
@@ -100,7 +185,7 @@ pub enum Level {
     Pga(Vec<f64>),
     /// By each factor \[-\].
     Scale(Vec<f64>),
-    /// As recorded.
+    /// Neither `pga` nor `scale` given: each record played at its own amplitude (factor 1).
     AsRecorded,
 }
 
@@ -124,7 +209,8 @@ pub enum Motions {
         dir: Option<PathBuf>,
         /// Every time multiplied by this \[-\], > 0.
         time_scale: f64,
-        /// The scaling.
+        /// How each record is scaled: to the PGAs of `pga`, by the factors of `scale`, or not
+        /// at all; one case per value.
         level: Level,
         /// The records' format (default: detected).
         format: Option<Format>,
@@ -133,7 +219,8 @@ pub enum Motions {
     },
     /// Single pulses.
     Pulse {
-        /// Shapes.
+        /// The pulse shapes (`sine`, `cosine`, `ricker`), each given once, in spec order; one
+        /// case per shape.
         shapes: Vec<PulseShape>,
         /// Amplitudes \[g\], ≥ 0.
         amplitude_g: Vec<f64>,
@@ -151,7 +238,8 @@ pub enum Motions {
     },
     /// Clough-Penzien synthetic motions.
     Synthetic {
-        /// Seeds.
+        /// The seeds of the synthetic generator's random stream, any whole numbers ≥ 0 in
+        /// spec order; each seed gives one motion, the same on every run.
         seeds: Vec<u64>,
         /// PGAs \[g\], > 0.
         pga_g: Vec<f64>,
@@ -165,7 +253,8 @@ pub enum Motions {
 pub struct MotionBlock {
     /// Its line in the spec.
     pub line: usize,
-    /// The motions.
+    /// The motions of the block: their kind (records, pulses, harmonics, synthetic) and
+    /// the lists whose product gives the block's cases.
     pub motions: Motions,
     /// Free vibration after each motion \[s\], ≥ 0; default 5.
     pub tail_s: f64,
@@ -247,31 +336,33 @@ pub enum CaseMotion {
         /// Scale factor \[-\].
         scale: Option<f64>,
     },
-    /// A pulse.
+    /// A single pulse ([`rocking::excitation::Pulse`]).
     Pulse {
-        /// Shape.
+        /// The pulse's shape: sine, cosine or Ricker wavelet.
         shape: PulseShape,
-        /// Amplitude \[g\].
+        /// Amplitude, the peak ground acceleration \[g\], finite, ≥ 0.
         amplitude_g: f64,
-        /// Period \[s\].
+        /// Period of the pulse \[s\], finite, > 0.
         period_s: f64,
     },
-    /// A harmonic motion.
+    /// A harmonic ground acceleration A·g·sin(2πft) ([`rocking::excitation::Harmonic`]).
     Harmonic {
-        /// Amplitude \[g\].
+        /// Amplitude A \[g\], finite, ≥ 0.
         amplitude_g: f64,
-        /// Frequency \[Hz\].
+        /// Frequency f \[Hz\], finite, > 0.
         frequency_hz: f64,
-        /// Duration \[s\].
+        /// How long the ground shakes \[s\], finite, > 0.
         duration_s: f64,
     },
-    /// A synthetic motion.
+    /// A Clough-Penzien synthetic motion ([`rocking::excitation::synthetic::Synthetic`]).
     Synthetic {
-        /// Seed.
+        /// The seed of the generator's random stream, any whole number ≥ 0: the same seed
+        /// gives the same motion.
         seed: u64,
-        /// PGA \[g\].
+        /// Peak ground acceleration the motion is scaled to \[g\], finite, > 0.
         pga_g: f64,
-        /// Duration \[s\].
+        /// Duration of the motion \[s\], finite, > 0 (the generator refuses less than one
+        /// step of 0.005 s).
         duration_s: f64,
     },
 }
@@ -283,14 +374,15 @@ pub struct Case {
     pub number: usize,
     /// Its motion block.
     pub block: usize,
-    /// Its motion.
+    /// The ground motion the case plays (one element of its block's lists).
     pub motion: CaseMotion,
     /// The value of each `[vary]` key, in file order.
     pub vary: Vec<f64>,
     /// The model variant: (combination of `[vary]` values) · kinds + kind, an index into
     /// [`SweepSpec::variants`].
     pub variant: usize,
-    /// Its kind.
+    /// The kind of analysis the case runs (flexible, rigid or fixed base), one of the
+    /// spec's `kinds`.
     pub kind: Kind,
 }
 
@@ -301,7 +393,7 @@ pub struct SweepSpec {
     pub source: String,
     /// The spec's text as read.
     pub text: String,
-    /// The model.
+    /// Where the model every variant starts from comes from: a preset or a model file.
     pub model: ModelSource,
     /// The kinds; empty: the model's own (the caller fills it in).
     pub kinds: Vec<Kind>,
@@ -455,20 +547,20 @@ synthetic = { seeds = { from = 1, to = 100 }, pga = [0.3], duration = 20 }
     #[test]
     fn errors_name_the_line_and_the_key() {
         let bad = SPEC.replace("count = 4", "count = 0");
-        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().to_string();
         assert!(e.starts_with("s.toml:8: height.count = 0"), "{e}");
         let bad = SPEC.replace("amplitude = [0.1, 0.2]", "amplitude = [0.1, -0.2]");
-        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().to_string();
         assert!(
             e.starts_with("s.toml:17: motion.amplitude = [0.1, -0.2]: -0.2 is out of range"),
             "{e}"
         );
         let bad = SPEC.replace("kinds = [\"flexible\", \"fixed\"]", "kinds = [\"flexible\", \"stiff\"]");
-        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().0;
+        let e = parse_spec(&bad, "s.toml", Path::new(".")).unwrap_err().to_string();
         assert!(e.contains("s.toml:4:") && e.contains("flexible, rigid, fixed"), "{e}");
         let e = parse_spec("[model]\npreset = \"x\"\n", "s.toml", Path::new("."))
             .unwrap_err()
-            .0;
+            .to_string();
         assert!(e.contains("missing [[motion]]"), "{e}");
     }
 }
