@@ -6,10 +6,11 @@ use thiserror::Error;
 /// An identification that cannot be done with the signals given. Each variant names the
 /// signal (`"input"`, `"output"`, or the caller's name for it) and what was expected.
 ///
-/// Its [`ErrorKind`] (see [`IdentifyError::kind`]) is [`ErrorKind::Input`] for signals or
-/// parameters that cannot be used (non-finite, constant, too short, mismatched, out of
-/// range, no impact in the record) and [`ErrorKind::Computation`] for a least-squares fit
-/// that is singular ([`IdentifyError::RankDeficient`]).
+/// Its [`ErrorKind`] (see [`IdentifyError::kind`]) is [`ErrorKind::Input`] for every
+/// variant: signals or parameters that cannot be used (non-finite, constant, too short,
+/// mismatched, out of range, no impact in the record), and a least-squares fit that is
+/// singular ([`IdentifyError::RankDeficient`]) because the signals given do not excite the
+/// model, which is a property of the data, not a failed computation.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum IdentifyError {
@@ -80,12 +81,12 @@ pub enum IdentifyError {
 }
 
 impl IdentifyError {
-    /// Bad input, except a singular fit ([`IdentifyError::RankDeficient`]): a computation
-    /// that could not be done with signals that passed every check.
+    /// Bad input, a singular fit ([`IdentifyError::RankDeficient`]) included: the signals
+    /// given do not excite the model.
     pub fn kind(&self) -> ErrorKind {
         match self {
-            IdentifyError::RankDeficient { .. } => ErrorKind::Computation,
-            IdentifyError::NonFinite { .. }
+            IdentifyError::RankDeficient { .. }
+            | IdentifyError::NonFinite { .. }
             | IdentifyError::Constant { .. }
             | IdentifyError::LengthMismatch { .. }
             | IdentifyError::TooFewSamples { .. }
@@ -113,9 +114,10 @@ impl Kinded for IdentifyError {
 mod tests {
     use super::*;
 
-    /// A record too short is the input's fault; a singular fit is the computation's.
+    /// A record too short and a singular fit are both the input's fault: the signals given
+    /// cannot identify the model (so the command line exits with 2 for both).
     #[test]
-    fn a_short_record_is_input_and_a_singular_fit_is_computation() {
+    fn a_short_record_and_a_singular_fit_are_input() {
         let short = IdentifyError::TooFewSamples {
             got: 3,
             needed: 10,
@@ -131,6 +133,6 @@ mod tests {
             na: 2,
             nb: 2,
         };
-        assert_eq!(Kinded::kind(&singular), ErrorKind::Computation);
+        assert_eq!(Kinded::kind(&singular), ErrorKind::Input);
     }
 }
