@@ -23,7 +23,7 @@
 //! a torn line without its newline; [`read_prefix`] finds how much of it is good.
 
 use crate::output::push_f64;
-use crate::sweep_spec::{pulse_name, Case, CaseMotion, SweepSpec};
+use crate::sweep_spec::{Case, CaseMotion, SweepSpec};
 use rocking::analysis::Summary;
 use serde_json::{json, Value};
 use sha2::{Digest, Sha256};
@@ -114,7 +114,7 @@ fn motion_fields(spec: &SweepSpec, case: &Case, pga_g: Option<f64>) -> [String; 
             amplitude_g,
             period_s,
         } => [
-            pulse_name(shape).into(),
+            shape.name().into(),
             num(pga_g),
             e(),
             num(Some(amplitude_g)),

@@ -403,15 +403,6 @@ pub struct SweepSpec {
     pub motions: Vec<MotionBlock>,
 }
 
-/// The name of a pulse shape: `sine`, `cosine`, `ricker`.
-pub fn pulse_name(shape: PulseShape) -> &'static str {
-    match shape {
-        PulseShape::Sine => "sine",
-        PulseShape::Cosine => "cosine",
-        PulseShape::Ricker => "ricker",
-    }
-}
-
 impl SweepSpec {
     fn block_grid(&self, b: &MotionBlock) -> Grid {
         let mut axes = b.axes();

@@ -42,7 +42,6 @@ struct Key<'a> {
 }
 
 const KINDS: [&str; 3] = ["flexible", "rigid", "fixed"];
-const SHAPES: [&str; 3] = ["sine", "cosine", "ricker"];
 
 impl<'a> P<'a> {
     fn err(&self, line: usize, msg: String) -> SpecError {
@@ -477,13 +476,10 @@ impl<'a> P<'a> {
             match k.full.as_str() {
                 "motion.pulse" => {
                     shapes = self
-                        .strings(k, &SHAPES)?
+                        .strings(k, &PulseShape::ALL.map(PulseShape::name))?
                         .into_iter()
-                        .map(|s| match s {
-                            "sine" => PulseShape::Sine,
-                            "cosine" => PulseShape::Cosine,
-                            _ => PulseShape::Ricker,
-                        })
+                        // Each name is one of ALL's (checked by `strings`).
+                        .filter_map(|s| s.parse().ok())
                         .collect()
                 }
                 "motion.amplitude" => amplitude_g = Some(self.checked(k, "amplitudes >= 0 [g]", |x| x >= 0.0)?),
