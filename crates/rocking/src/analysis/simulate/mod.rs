@@ -7,17 +7,20 @@
 //! - `run.rs`: the run's accumulated state (peaks, counters) and the transitions applied to it;
 //! - `segment.rs`: one RKN4 step of the current phase, and the location of events inside it;
 //! - `step.rs`: a grid step as a sequence of segments, split at events and ground jumps;
+//! - `stretch.rs`: runs of clean steps in one phase, the hot path;
 //! - `at_grid.rs`: what is checked and recorded at each grid time.
 
 mod at_grid;
 mod run;
 mod segment;
 mod step;
+mod stretch;
 #[cfg(test)]
 mod tests;
 
 use self::run::Run;
 use self::step::Cursor;
+use self::stretch::{Clock, StretchEnd};
 use super::alpha::AlphaTracker;
 use super::bounds::Bounds;
 use super::observer::Observer;
@@ -121,27 +124,13 @@ where
         quiet_from: ground.end_time(),
         checks: 0,
     };
-    let mut outcome = Outcome::EndOfExcitation;
-    let mut memo = StepMemo::default();
-    let n_steps = (duration / dt - 1e-9).ceil().max(0.0) as u64;
-    // The step count as a float, exact below 2⁵³: t_n = n·dt without an integer conversion.
-    let mut steps_done = 0.0;
-    for _ in 0..n_steps {
-        steps_done += 1.0;
-        let t_end = steps_done * dt;
-        let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t, &mut memo);
-        let (a0, a1) = (c.ag.abs(), ag_end.abs());
-        c.impulse += if a1 > a0 { a1 } else { a0 } * dt;
-        if let Some(o) = run.step(&mut c, ground, &trig, (t_end, ag_end, ag_mid))? {
-            outcome = o;
-            break;
-        }
-        run.stats.steps += 1;
-        if let Some(o) = run.at_grid(&mut c, ground, &trig, &bounds)? {
-            outcome = o;
-            break;
-        }
-    }
+    let mut clock = Clock {
+        dt,
+        n_steps: (duration / dt - 1e-9).ceil().max(0.0) as u64,
+        done: 0,
+        done_f: 0.0,
+    };
+    let mut outcome = run_steps(&mut run, &mut c, (ground, &trig, &bounds), &mut clock)?;
     bounds.check(sys, c.t, &c.st, c.impulse)?;
     // Cut short by more than half a step before the excitation's end.
     if outcome == Outcome::EndOfExcitation && c.t + 0.5 * dt < c.quiet_from {
@@ -162,4 +151,50 @@ where
         alpha: run.alpha.finish(peaks.theta_rad),
         stats: run.stats,
     })
+}
+
+/// Steps the cursor over the grid to the clock's last step: stretches of clean steps in
+/// one phase, and the general step for each step that is not clean. Returns how the run
+/// ended, [`Outcome::EndOfExcitation`] when the steps ran out.
+fn run_steps<G, O>(
+    run: &mut Run<'_, O>,
+    c: &mut Cursor,
+    (ground, trig, bounds): (&G, &TrigCache, &Bounds),
+    clock: &mut Clock,
+) -> Result<Outcome, SimError>
+where
+    G: GroundMotion + ?Sized,
+    O: Observer + ?Sized,
+{
+    let mut memo = StepMemo::default();
+    let dt = clock.dt;
+    while clock.done < clock.n_steps {
+        // Clean steps of one phase, then the step that is not, by the general step.
+        let begun = match run.stretch_any(c, (ground, trig, bounds), &mut memo, clock)? {
+            StretchEnd::Outcome(o) => return Ok(o),
+            StretchEnd::General(begun) => begun,
+        };
+        if clock.done >= clock.n_steps {
+            break;
+        }
+        let t_end = clock.next_end();
+        let (ag_mid, ag_end, first) = match begun {
+            Some((ag_mid, ag_end, point, g1)) => (ag_mid, ag_end, Some((point, g1))),
+            None => {
+                let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t, &mut memo);
+                let (a0, a1) = (c.ag.abs(), ag_end.abs());
+                c.impulse += if a1 > a0 { a1 } else { a0 } * dt;
+                (ag_mid, ag_end, None)
+            }
+        };
+        if let Some(o) = run.step(c, ground, trig, (t_end, ag_end, ag_mid), first)? {
+            return Ok(o);
+        }
+        run.stats.steps += 1;
+        clock.tick();
+        if let Some(o) = run.at_grid(c, ground, trig, bounds)? {
+            return Ok(o);
+        }
+    }
+    Ok(Outcome::EndOfExcitation)
 }

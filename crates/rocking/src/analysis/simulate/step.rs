@@ -39,7 +39,9 @@ pub(super) struct Cursor {
 impl<O: Observer + ?Sized> Run<'_, O> {
     /// Integrates the grid step to `t_end`, where ẍg = `ag_end`, segment by segment: ends a
     /// segment at each event (and applies it) and at each discontinuity of the ground.
-    /// Returns the outcome if the structure overturned.
+    /// `first` is the step's first segment when a stretch has integrated it already (its end
+    /// point and event functions; it was not clean). Returns the outcome if the structure
+    /// overturned.
     #[inline(always)]
     pub(super) fn step<G: GroundMotion + ?Sized>(
         &mut self,
@@ -47,6 +49,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         ground: &G,
         trig: &TrigCache,
         (t_end, ag_end, ag_mid): (f64, f64, f64),
+        mut first: Option<(Point, [f64; 2])>,
     ) -> Result<Option<Outcome>, SimError> {
         let sys = self.sys;
         let t_n = c.t;
@@ -63,7 +66,14 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                     let ctx = (sys, $rhs, ground, trig);
                     let mid = (c.t == t_n && end.0 == t_end).then_some(ag_mid);
                     let span = ((c.st, c.acc, c.ag, c.t), end);
-                    let (point, g1, clean) = segment(ctx, (span, mid), c.fresh, c.cached_v0.take(), &mut self.stats);
+                    // The step's first segment, integrated already by a stretch that found it not clean.
+                    let (point, g1, clean) = match first.take() {
+                        Some((point, g1)) => {
+                            c.cached_v0 = None;
+                            (point, g1, false)
+                        }
+                        None => segment(ctx, (span, mid), c.fresh, c.cached_v0.take(), &mut self.stats),
+                    };
                     if clean {
                         Stepped::Clean(point, g1)
                     } else {

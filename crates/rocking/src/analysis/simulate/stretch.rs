@@ -1,0 +1,129 @@
+//! Runs of clean grid steps in one phase: the hot path of the loop.
+//!
+//! While the phase stays the same, no event function crosses zero, θ̇ keeps its sign and
+//! the ground has no jump inside the step, a grid step is one RKN4 segment, an advance and
+//! the grid-time checks. [`Run::stretch`] does exactly that, step after step, compiled
+//! once for each phase's equations, so that the dispatch on the phase and the law happens
+//! once a stretch instead of once a step and the loop's state stays in registers. It
+//! computes what the general step would: the same calls in the same order, so a run's
+//! results do not depend on where stretches begin and end. The first step it cannot
+//! finish goes to the general step ([`Run::step`]) with what was already computed.
+
+use super::run::Run;
+use super::segment::{segment, Point};
+use super::step::Cursor;
+use crate::analysis::bounds::Bounds;
+use crate::analysis::observer::Observer;
+use crate::analysis::Outcome;
+use crate::dynamics::{Phase, Rhs, Still, TrigCache};
+use crate::error::SimError;
+use crate::excitation::{GroundMotion, StepMemo};
+use crate::model::Law;
+
+/// The output grid t_n = n·dt: the step \[s\] and how many steps are done of how many.
+pub(super) struct Clock {
+    /// dt \[s\].
+    pub(super) dt: f64,
+    /// Steps to take.
+    pub(super) n_steps: u64,
+    /// Steps done.
+    pub(super) done: u64,
+    /// Steps done as a float, exact below 2⁵³: t_n = n·dt without an integer conversion.
+    pub(super) done_f: f64,
+}
+
+impl Clock {
+    /// The end of the next step \[s\].
+    #[inline(always)]
+    pub(super) fn next_end(&self) -> f64 {
+        (self.done_f + 1.0) * self.dt
+    }
+    /// One more step done.
+    #[inline(always)]
+    pub(super) fn tick(&mut self) {
+        self.done += 1;
+        self.done_f += 1.0;
+    }
+}
+
+/// A grid step begun by a stretch and left to the general step: ẍg at its middle and end
+/// \[m/s²\], and its one segment integrated (the end point and the event functions there),
+/// which was not clean.
+pub(super) type Begun = (f64, f64, Point, [f64; 2]);
+
+/// How a stretch ended.
+pub(super) enum StretchEnd {
+    /// The run ends here.
+    Outcome(Outcome),
+    /// The next step is for the general step: begun, or not begun (a jump of the ground
+    /// inside it, a new phase, or no step left).
+    General(Option<Begun>),
+}
+
+impl<O: Observer + ?Sized> Run<'_, O> {
+    /// Clean grid steps of the cursor's phase, compiled for that phase's equations.
+    #[inline(always)]
+    pub(super) fn stretch_any<G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        (ground, trig, bounds): (&G, &TrigCache, &Bounds),
+        memo: &mut StepMemo,
+        clock: &mut Clock,
+    ) -> Result<StretchEnd, SimError> {
+        let sys = self.sys;
+        let env = (ground, trig, bounds);
+        match c.st.phase {
+            Phase::Stick => self.stretch(c, env, &sys.stick_rhs(), memo, clock),
+            Phase::Rock(side) => match (sys.law(), sys.has_axial()) {
+                (Law::Nonlinear, true) => self.stretch(c, env, &sys.rock_rhs_as(side, Law::Nonlinear), memo, clock),
+                (Law::Nonlinear, false) => self.stretch(c, env, &sys.rock_rhs_rigid(side, Law::Nonlinear), memo, clock),
+                (Law::Linear, true) => self.stretch(c, env, &sys.rock_rhs_as(side, Law::Linear), memo, clock),
+                (Law::Linear, false) => self.stretch(c, env, &sys.rock_rhs_rigid(side, Law::Linear), memo, clock),
+                (Law::Housner, _) => self.stretch(c, env, &sys.rock_rhs_as(side, Law::Housner), memo, clock),
+            },
+            Phase::Rest | Phase::Overturned => self.stretch(c, env, &Still, memo, clock),
+        }
+    }
+
+    /// Clean grid steps of the current phase, whose equations are `rhs`, until a step is
+    /// not clean, the ground jumps inside the next step, the phase changes at a grid time,
+    /// the run ends, or no step is left.
+    #[inline(never)]
+    fn stretch<R: Rhs, G: GroundMotion + ?Sized>(
+        &mut self,
+        c: &mut Cursor,
+        (ground, trig, bounds): (&G, &TrigCache, &Bounds),
+        rhs: &R,
+        memo: &mut StepMemo,
+        clock: &mut Clock,
+    ) -> Result<StretchEnd, SimError> {
+        let sys = self.sys;
+        let phase = c.st.phase;
+        let dt = clock.dt;
+        while clock.done < clock.n_steps {
+            let t_end = clock.next_end();
+            if c.next_jump < t_end {
+                return Ok(StretchEnd::General(None));
+            }
+            let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t, memo);
+            let (a0, a1) = (c.ag.abs(), ag_end.abs());
+            c.impulse += if a1 > a0 { a1 } else { a0 } * dt;
+            let span = ((c.st, c.acc, c.ag, c.t), (t_end, ag_end));
+            let ctx = (sys, rhs, ground, trig);
+            let (point, g1, clean) = segment(ctx, (span, Some(ag_mid)), c.fresh, c.cached_v0, &mut self.stats);
+            if !clean {
+                return Ok(StretchEnd::General(Some((ag_mid, ag_end, point, g1))));
+            }
+            self.advance(c, ground, (point, Some(g1)), (t_end, t_end), None);
+            self.stats.steps += 1;
+            clock.tick();
+            if let Some(o) = self.at_grid(c, ground, trig, bounds)? {
+                return Ok(StretchEnd::Outcome(o));
+            }
+            if c.st.phase != phase {
+                break;
+            }
+        }
+        Ok(StretchEnd::General(None))
+    }
+}
