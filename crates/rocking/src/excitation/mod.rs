@@ -31,7 +31,7 @@ pub trait GroundMotion {
     /// RKN4 grid step, which a motion may evaluate together and from the step before, kept
     /// in `memo` (a harmonic rotates its phase). Equal to two calls of `accel` to within the
     /// rounding of the times themselves.
-    #[inline]
+    #[inline(always)]
     fn accel_step(&self, t: f64, h: f64, _memo: &mut StepMemo) -> (f64, f64) {
         (self.accel(t + 0.5 * h), self.accel(t + h))
     }
@@ -71,6 +71,7 @@ impl<T: GroundMotion + ?Sized> GroundMotion for &T {
     fn next_discontinuity(&self, t: f64) -> f64 {
         (**self).next_discontinuity(t)
     }
+    #[inline]
     fn accel_step(&self, t: f64, h: f64, memo: &mut StepMemo) -> (f64, f64) {
         (**self).accel_step(t, h, memo)
     }
@@ -86,6 +87,7 @@ impl<T: GroundMotion + ?Sized> GroundMotion for Box<T> {
     fn next_discontinuity(&self, t: f64) -> f64 {
         (**self).next_discontinuity(t)
     }
+    #[inline]
     fn accel_step(&self, t: f64, h: f64, memo: &mut StepMemo) -> (f64, f64) {
         (**self).accel_step(t, h, memo)
     }

@@ -61,8 +61,9 @@ pub(super) enum StretchEnd {
 }
 
 impl<O: Observer + ?Sized> Run<'_, O> {
-    /// Clean grid steps of the cursor's phase, compiled for that phase's equations.
-    #[inline(always)]
+    /// Clean grid steps of the cursor's phase, compiled for that phase's equations: one loop
+    /// for each, in which the law and the axial DOF's presence are constants.
+    #[inline(never)]
     pub(super) fn stretch_any<G: GroundMotion + ?Sized>(
         &mut self,
         c: &mut Cursor,
@@ -88,7 +89,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// Clean grid steps of the current phase, whose equations are `rhs`, until a step is
     /// not clean, the ground jumps inside the next step, the phase changes at a grid time,
     /// the run ends, or no step is left.
-    #[inline(never)]
+    #[inline(always)]
     fn stretch<R: Rhs, G: GroundMotion + ?Sized>(
         &mut self,
         c: &mut Cursor,
