@@ -131,6 +131,35 @@ pub(crate) trait Rhs {
     fn velocity_free(&self) -> bool;
 }
 
+/// How a loop compiled for one phase computes its output sample (docs/model.md#outputs):
+/// by default [`System::sample_cached`], which tests the phase and the structure's parts.
+pub(crate) trait Sampler {
+    /// The output sample of `state` at t \[s\] under ẍg = `ag` \[m/s²\], with q̈ = `acc`.
+    #[inline(always)]
+    fn sample(&self, sys: &System, (t, ag): (f64, f64), state: &State, acc: &[f64; 2], trig: &TrigCache) -> Sample {
+        sys.sample_cached(t, ag, state, acc, trig)
+    }
+}
+
+/// Any phase: the sample of [`System::sample_cached`].
+pub(crate) struct AnyPhase;
+
+impl Sampler for AnyPhase {}
+impl Sampler for StickRhs<'_> {}
+impl Sampler for Still {}
+
+impl Sampler for RockRhs<'_> {
+    /// A rigid frame or block rocking (no axial DOF, a constant in the rigid kind's loop):
+    /// the exact-geometry sample without the terms in v, v̇ and v̈, which are zero there.
+    #[inline(always)]
+    fn sample(&self, sys: &System, (t, ag): (f64, f64), state: &State, acc: &[f64; 2], trig: &TrigCache) -> Sample {
+        match self.axial {
+            None => sys.rigid_rocking_sample(self.sigma, (t, ag), state, acc, trig),
+            Some(_) => sys.sample_cached(t, ag, state, acc, trig),
+        }
+    }
+}
+
 /// Sticking (Eq. 2), or nothing for a rigid structure.
 pub(crate) struct StickRhs<'a>(Option<&'a Sticking>);
 

@@ -118,4 +118,40 @@ impl System {
         }
         out
     }
+
+    /// The sample of a structure without an axial DOF rocking on side σ = `sigma`
+    /// (docs/model.md#outputs): L = R, so the deck acceleration is
+    /// `ẍg + R(θ̈ cos φ + σθ̇² sin φ)` and the displacement `u1 = σ(b − R sin φ)`,
+    /// `u2 = R cos φ − h`, with φ = φ0 − σθ. The same values as [`System::sample_cached`],
+    /// whose terms in v, v̇ and v̈ are zero here.
+    #[inline(always)]
+    pub(crate) fn rigid_rocking_sample(
+        &self,
+        sigma: f64,
+        (t, ag): (f64, f64),
+        state: &State,
+        acc: &[f64; 2],
+        trig: &TrigCache,
+    ) -> Sample {
+        let (th, thd, thdd) = (state.q[0], state.qd[0], acc[0]);
+        let (sq, cq) = trig.sin_cos(sigma * th);
+        let (s0, c0) = self.ref_point_angle_sin_cos;
+        let sp = s0 * cq - c0 * sq;
+        let cp = c0 * cq + s0 * sq;
+        let l = self.ref_point_distance;
+        Sample {
+            t,
+            ground_accel: ag,
+            phase: state.phase,
+            theta: th,
+            theta_dot: thd,
+            u1: sigma * (self.half_width - l * sp),
+            u2: l * cp - self.ref_point_height,
+            v: None,
+            deck_accel: ag + l * (thdd * cp + sigma * thd * thd * sp),
+            axial_force_left: None,
+            axial_force_right: None,
+            overturning_moment: sigma * self.om_cr,
+        }
+    }
 }

@@ -7,7 +7,7 @@ use super::step::Cursor;
 use crate::analysis::bounds::Bounds;
 use crate::analysis::observer::{EventRecord, Observer};
 use crate::analysis::Outcome;
-use crate::dynamics::{EventKind, Phase, StepEvent, TrigCache};
+use crate::dynamics::{EventKind, Phase, Sampler, StepEvent, TrigCache};
 use crate::error::SimError;
 use crate::excitation::GroundMotion;
 
@@ -16,10 +16,10 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// rest for good, the output row, a discontinuity of the ground on the grid, and coming
     /// to rest. Returns the outcome if the run ends here.
     #[inline(always)]
-    pub(super) fn at_grid<G: GroundMotion + ?Sized>(
+    pub(super) fn at_grid<G: GroundMotion + ?Sized, S: Sampler>(
         &mut self,
         c: &mut Cursor,
-        ground: &G,
+        (ground, sampler): (&G, &S),
         trig: &TrigCache,
         bounds: &Bounds,
     ) -> Result<Option<Outcome>, SimError> {
@@ -45,7 +45,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             self.transition(t, c.ag, StepEvent::Overturn, &st, &c.acc);
             return Ok(Some(Outcome::Overturned { t }));
         }
-        self.emit(t, c.ag, &c.st, &c.acc, trig);
+        self.emit(sampler, (t, c.ag), &c.st, &c.acc, trig);
         if c.next_jump <= t {
             self.cross_jump(c, ground);
         }

@@ -26,7 +26,7 @@ use super::bounds::Bounds;
 use super::observer::Observer;
 use super::summary::{PeakTracker, Stats, Summary};
 use super::Outcome;
-use crate::dynamics::{Phase, State, System, TrigCache};
+use crate::dynamics::{AnyPhase, Phase, State, System, TrigCache};
 use crate::error::{ModelError, SimError};
 use crate::excitation::{GroundMotion, StepMemo};
 use crate::model::Kind;
@@ -108,7 +108,7 @@ where
     let ag = ground.accel(0.0);
     let acc = sys.accel(st.phase, ag, &st.q, &st.qd);
     run.stats.rhs_evaluations += 1;
-    run.emit(0.0, ag, &st, &acc, &trig);
+    run.emit(&AnyPhase, (0.0, ag), &st, &acc, &trig);
     let (st, acc) = run.uplift_at_rest(0.0, ag, st, acc);
     let mut c = Cursor {
         st,
@@ -192,7 +192,7 @@ where
         }
         run.stats.steps += 1;
         clock.tick();
-        if let Some(o) = run.at_grid(c, ground, trig, bounds)? {
+        if let Some(o) = run.at_grid(c, (ground, &AnyPhase), trig, bounds)? {
             return Ok(o);
         }
     }

@@ -5,7 +5,7 @@
 use crate::analysis::alpha::AlphaTracker;
 use crate::analysis::observer::{EventRecord, Observer};
 use crate::analysis::summary::{PeakTracker, Stats};
-use crate::dynamics::{Phase, Side, State, StepEvent, System, TrigCache};
+use crate::dynamics::{Phase, Sampler, Side, State, StepEvent, System, TrigCache};
 
 /// The loop's running state.
 pub(super) struct Run<'a, O: ?Sized> {
@@ -20,8 +20,15 @@ pub(super) struct Run<'a, O: ?Sized> {
 
 impl<O: Observer + ?Sized> Run<'_, O> {
     #[inline(always)]
-    pub(super) fn emit(&mut self, t: f64, ag: f64, st: &State, acc: &[f64; 2], trig: &TrigCache) {
-        let s = self.sys.sample_cached(t, ag, st, acc, trig);
+    pub(super) fn emit<S: Sampler>(
+        &mut self,
+        sampler: &S,
+        (t, ag): (f64, f64),
+        st: &State,
+        acc: &[f64; 2],
+        trig: &TrigCache,
+    ) {
+        let s = sampler.sample(self.sys, (t, ag), st, acc, trig);
         self.peaks.update(&s);
         self.obs.sample(&s);
     }

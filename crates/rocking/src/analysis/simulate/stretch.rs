@@ -15,7 +15,7 @@ use super::step::Cursor;
 use crate::analysis::bounds::Bounds;
 use crate::analysis::observer::Observer;
 use crate::analysis::Outcome;
-use crate::dynamics::{Phase, Rhs, Still, TrigCache};
+use crate::dynamics::{Phase, Rhs, Sampler, Still, TrigCache};
 use crate::error::SimError;
 use crate::excitation::{GroundMotion, StepMemo};
 use crate::model::Law;
@@ -90,7 +90,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// not clean, the ground jumps inside the next step, the phase changes at a grid time,
     /// the run ends, or no step is left.
     #[inline(always)]
-    fn stretch<R: Rhs, G: GroundMotion + ?Sized>(
+    fn stretch<R: Rhs + Sampler, G: GroundMotion + ?Sized>(
         &mut self,
         c: &mut Cursor,
         (ground, trig, bounds): (&G, &TrigCache, &Bounds),
@@ -118,7 +118,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             self.advance(c, ground, (point, Some(g1)), (t_end, t_end), None);
             self.stats.steps += 1;
             clock.tick();
-            if let Some(o) = self.at_grid(c, ground, trig, bounds)? {
+            if let Some(o) = self.at_grid(c, (ground, rhs), trig, bounds)? {
                 return Ok(StretchEnd::Outcome(o));
             }
             if c.st.phase != phase {
