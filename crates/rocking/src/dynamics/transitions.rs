@@ -227,7 +227,7 @@ impl System {
         }
     }
 
-    /// The state released from rest at θ0 [rad] (docs/model.md#free-release): `θ = θ0`, `θ̇ = 0`, and
+    /// The state released from rest at θ0 \[rad\] (docs/model.md#free-release): `θ = θ0`, `θ̇ = 0`, and
     /// for the flexible frame the supporting leg in static equilibrium,
     /// `v = −Wv cos φ/k` (φ = θcr − |θ0| for the nonlinear law, θcr for the linear one).
     pub(crate) fn released(&self, theta0: f64) -> State {
