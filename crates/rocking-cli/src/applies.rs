@@ -64,9 +64,9 @@ pub fn record_options(r: &RecordArgs) -> Vec<&'static str> {
     [
         ("--time-scale", r.time_scale.is_some()),
         ("--tail", r.tail.is_some()),
-        ("--format", r.format.is_some()),
-        ("--units", r.units.is_some()),
-        ("--dt-record", r.dt_record.is_some()),
+        ("--format", r.file.format.is_some()),
+        ("--units", r.file.units.is_some()),
+        ("--dt-record", r.file.dt_record.is_some()),
         ("--channel", r.channel.is_some()),
         ("--column", r.column.is_some()),
     ]

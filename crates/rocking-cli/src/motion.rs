@@ -21,12 +21,10 @@ pub fn read(path: &Path, a: &RecordArgs, gravity: f64) -> Result<GroundRecord> {
     let shown = path.display().to_string();
     let file = File::open(path).map_err(|e| bad(format!("{shown}: cannot open the record: {e}")))?;
     let opts = ReadOptions {
-        format: a.format,
-        units: a.units,
-        dt: a.dt_record,
         channel: a.channel,
         column: a.column,
         gravity: Some(gravity),
+        ..a.file.read_options()
     };
     let gr = read_record(BufReader::new(file), &shown, &opts)?;
     state_channel(&gr, &shown, a.channel.is_none());

@@ -40,15 +40,9 @@ pub struct ArxArgs {
     /// The input delay NK [samples].
     #[arg(long, value_name = "NK", default_value_t = 0)]
     pub delay: usize,
-    /// The records' format (default: detected from the content).
-    #[arg(long, value_name = "F", value_parser = parse_format)]
-    pub format: Option<rocking_io::records::Format>,
-    /// The records' units when the files do not state them: g, m/s2 or cm/s2.
-    #[arg(long, value_name = "U", value_parser = parse_units)]
-    pub units: Option<rocking_io::records::Units>,
-    /// The records' time step [s], for files of values without a time column.
-    #[arg(long, value_name = "S")]
-    pub dt_record: Option<f64>,
+    /// How the two record files are read where they do not say.
+    #[command(flatten)]
+    pub file: RecordFileArgs,
     /// Bring signals of different time steps or lengths to the finer step over their
     /// common duration (linear interpolation).
     #[arg(long)]

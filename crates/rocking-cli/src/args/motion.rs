@@ -28,9 +28,10 @@ pub struct ExcitationArgs {
     pub synthetic: Option<SyntheticSpec>,
 }
 
-/// Where a record comes from and how it is played.
+/// What a record file may not state itself: its format, units and time step (the options
+/// every command that reads records takes).
 #[derive(Debug, Args)]
-pub struct RecordArgs {
+pub struct RecordFileArgs {
     /// The record's format (default: detected from the content).
     #[arg(long, value_name = "F", value_parser = parse_format)]
     pub format: Option<rocking_io::records::Format>,
@@ -40,6 +41,25 @@ pub struct RecordArgs {
     /// The record's time step [s], for files of values without a time column.
     #[arg(long, value_name = "S")]
     pub dt_record: Option<f64>,
+}
+
+impl RecordFileArgs {
+    /// The reader's options these give (the rest at their defaults).
+    pub fn read_options(&self) -> rocking_io::records::ReadOptions {
+        rocking_io::records::ReadOptions {
+            format: self.format,
+            units: self.units,
+            dt: self.dt_record,
+            ..rocking_io::records::ReadOptions::default()
+        }
+    }
+}
+
+/// Where a record comes from and how it is played.
+#[derive(Debug, Args)]
+pub struct RecordArgs {
+    #[command(flatten)]
+    pub file: RecordFileArgs,
     /// The channel of a multi-channel file (COSMOS, CSMIP), from 1.
     #[arg(long, value_name = "N")]
     pub channel: Option<usize>,

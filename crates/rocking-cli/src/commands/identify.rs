@@ -122,12 +122,7 @@ fn load_signals(a: &ArxArgs) -> Result<Signals> {
         return from_columns(spec);
     }
     let (ip, op) = (a.input.as_ref().expect("clap"), a.output.as_ref().expect("clap"));
-    let opts = ReadOptions {
-        format: a.format,
-        units: a.units,
-        dt: a.dt_record,
-        ..ReadOptions::default()
-    };
+    let opts = a.file.read_options();
     let (u, du) = read_signal(ip, &opts)?;
     let (y, dy) = read_signal(op, &opts)?;
     let source = format!("{} → {}", ip.display(), op.display());

@@ -10,6 +10,49 @@
 //! - `stretch.rs`: runs of clean steps in one phase, the hot path;
 //! - `at_grid.rs`: what is checked and recorded at each grid time.
 
+/// Evaluates `$body` with `$rhs` bound to the equations of `$sys` in `$phase`: one copy of
+/// `$body` for each phase, law and presence of the axial DOF, in which the law and the
+/// presence are constants, so that neither is tested per evaluation.
+macro_rules! with_phase_rhs {
+    ($sys:expr, $phase:expr, |$rhs:ident| $body:expr) => {{
+        use crate::dynamics::{Phase, Still};
+        use crate::model::Law;
+        let sys = $sys;
+        match $phase {
+            Phase::Stick => {
+                let $rhs = &sys.stick_rhs();
+                $body
+            }
+            Phase::Rock(side) => match (sys.law(), sys.has_axial()) {
+                (Law::Nonlinear, true) => {
+                    let $rhs = &sys.rock_rhs_as(side, Law::Nonlinear);
+                    $body
+                }
+                (Law::Nonlinear, false) => {
+                    let $rhs = &sys.rock_rhs_rigid(side, Law::Nonlinear);
+                    $body
+                }
+                (Law::Linear, true) => {
+                    let $rhs = &sys.rock_rhs_as(side, Law::Linear);
+                    $body
+                }
+                (Law::Linear, false) => {
+                    let $rhs = &sys.rock_rhs_rigid(side, Law::Linear);
+                    $body
+                }
+                (Law::Housner, _) => {
+                    let $rhs = &sys.rock_rhs_as(side, Law::Housner);
+                    $body
+                }
+            },
+            Phase::Rest | Phase::Overturned => {
+                let $rhs = &Still;
+                $body
+            }
+        }
+    }};
+}
+
 mod at_grid;
 mod run;
 mod segment;
@@ -181,9 +224,7 @@ where
         let (ag_mid, ag_end, first) = match begun {
             Some((ag_mid, ag_end, point, g1)) => (ag_mid, ag_end, Some((point, g1))),
             None => {
-                let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t, &mut memo);
-                let (a0, a1) = (c.ag.abs(), ag_end.abs());
-                c.impulse += if a1 > a0 { a1 } else { a0 } * dt;
+                let (ag_mid, ag_end) = c.ground_step(ground, &mut memo, (t_end, dt));
                 (ag_mid, ag_end, None)
             }
         };

@@ -5,10 +5,9 @@ use super::run::Run;
 use super::segment::{segment, segment_events, Point, Segment, Stepped};
 use crate::analysis::observer::Observer;
 use crate::analysis::Outcome;
-use crate::dynamics::{Phase, State, StepEvent, Still, TrigCache};
+use crate::dynamics::{Phase, State, StepEvent, TrigCache};
 use crate::error::SimError;
-use crate::excitation::GroundMotion;
-use crate::model::Law;
+use crate::excitation::{GroundMotion, StepMemo};
 
 /// The most events allowed inside one step before the run is declared chattering.
 const EVENT_LIMIT: usize = 100_000;
@@ -36,6 +35,23 @@ pub(super) struct Cursor {
     pub(super) checks: u64,
 }
 
+impl Cursor {
+    /// The ground's ẍg at the middle and the end of the grid step from the cursor to
+    /// `t_end` \[s\], each `dt` \[s\] long, with the impulse ∫|ẍg|dt brought up to its end.
+    #[inline(always)]
+    pub(super) fn ground_step<G: GroundMotion + ?Sized>(
+        &mut self,
+        ground: &G,
+        memo: &mut StepMemo,
+        (t_end, dt): (f64, f64),
+    ) -> (f64, f64) {
+        let (ag_mid, ag_end) = ground.accel_step(self.t, t_end - self.t, memo);
+        let (a0, a1) = (self.ag.abs(), ag_end.abs());
+        self.impulse += if a1 > a0 { a1 } else { a0 } * dt;
+        (ag_mid, ag_end)
+    }
+}
+
 impl<O: Observer + ?Sized> Run<'_, O> {
     /// Integrates the grid step to `t_end`, where ẍg = `ag_end`, segment by segment: ends a
     /// segment at each event (and applies it) and at each discontinuity of the ground.
@@ -61,40 +77,25 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                 (t_end, ag_end)
             };
             // The segment integrator, compiled for the current phase's equations.
-            macro_rules! integrate {
-                ($rhs:expr) => {{
-                    let ctx = (sys, $rhs, ground, trig);
-                    let mid = (c.t == t_n && end.0 == t_end).then_some(ag_mid);
-                    let span = ((c.st, c.acc, c.ag, c.t), end);
-                    // The step's first segment, integrated already by a stretch that found it not clean.
-                    let (point, g1, clean) = match first.take() {
-                        Some((point, g1)) => {
-                            c.cached_v0 = None;
-                            (point, g1, false)
-                        }
-                        None => segment(ctx, (span, mid), c.fresh, c.cached_v0.take(), &mut self.stats),
-                    };
-                    if clean {
-                        Stepped::Clean(point, g1)
-                    } else {
-                        let span = ((c.st, c.acc, c.ag, c.t), end);
-                        Stepped::Events(segment_events(ctx, span, (c.fresh, point, g1), &mut self.stats)?)
+            let seg = with_phase_rhs!(sys, c.st.phase, |rhs| {
+                let ctx = (sys, rhs, ground, trig);
+                let mid = (c.t == t_n && end.0 == t_end).then_some(ag_mid);
+                let span = ((c.st, c.acc, c.ag, c.t), end);
+                // The step's first segment, integrated already by a stretch that found it not clean.
+                let (point, g1, clean) = match first.take() {
+                    Some((point, g1)) => {
+                        c.cached_v0 = None;
+                        (point, g1, false)
                     }
-                }};
-            }
-            let seg = match c.st.phase {
-                Phase::Stick => integrate!(&sys.stick_rhs()),
-                // One copy for each law and for the rigid and flexible kinds, the law and the
-                // axial DOF's presence constants: neither is tested per evaluation.
-                Phase::Rock(side) => match (sys.law(), sys.has_axial()) {
-                    (Law::Nonlinear, true) => integrate!(&sys.rock_rhs_as(side, Law::Nonlinear)),
-                    (Law::Nonlinear, false) => integrate!(&sys.rock_rhs_rigid(side, Law::Nonlinear)),
-                    (Law::Linear, true) => integrate!(&sys.rock_rhs_as(side, Law::Linear)),
-                    (Law::Linear, false) => integrate!(&sys.rock_rhs_rigid(side, Law::Linear)),
-                    (Law::Housner, _) => integrate!(&sys.rock_rhs_as(side, Law::Housner)),
-                },
-                Phase::Rest | Phase::Overturned => integrate!(&Still),
-            };
+                    None => segment(ctx, (span, mid), c.fresh, c.cached_v0.take(), &mut self.stats),
+                };
+                if clean {
+                    Stepped::Clean(point, g1)
+                } else {
+                    let span = ((c.st, c.acc, c.ag, c.t), end);
+                    Stepped::Events(segment_events(ctx, span, (c.fresh, point, g1), &mut self.stats)?)
+                }
+            });
             match seg {
                 Stepped::Clean(point, g1) => self.advance(c, ground, (point, Some(g1)), (end.0, t_end), None),
                 Stepped::Events(seg) => {

@@ -15,10 +15,9 @@ use super::step::Cursor;
 use crate::analysis::bounds::Bounds;
 use crate::analysis::observer::Observer;
 use crate::analysis::Outcome;
-use crate::dynamics::{Phase, Rhs, Sampler, Still, TrigCache};
+use crate::dynamics::{Rhs, Sampler, TrigCache};
 use crate::error::SimError;
 use crate::excitation::{GroundMotion, StepMemo};
-use crate::model::Law;
 
 /// The output grid t_n = n·dt: the step \[s\] and how many steps are done of how many.
 pub(super) struct Clock {
@@ -71,19 +70,8 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         memo: &mut StepMemo,
         clock: &mut Clock,
     ) -> Result<StretchEnd, SimError> {
-        let sys = self.sys;
         let env = (ground, trig, bounds);
-        match c.st.phase {
-            Phase::Stick => self.stretch(c, env, &sys.stick_rhs(), memo, clock),
-            Phase::Rock(side) => match (sys.law(), sys.has_axial()) {
-                (Law::Nonlinear, true) => self.stretch(c, env, &sys.rock_rhs_as(side, Law::Nonlinear), memo, clock),
-                (Law::Nonlinear, false) => self.stretch(c, env, &sys.rock_rhs_rigid(side, Law::Nonlinear), memo, clock),
-                (Law::Linear, true) => self.stretch(c, env, &sys.rock_rhs_as(side, Law::Linear), memo, clock),
-                (Law::Linear, false) => self.stretch(c, env, &sys.rock_rhs_rigid(side, Law::Linear), memo, clock),
-                (Law::Housner, _) => self.stretch(c, env, &sys.rock_rhs_as(side, Law::Housner), memo, clock),
-            },
-            Phase::Rest | Phase::Overturned => self.stretch(c, env, &Still, memo, clock),
-        }
+        with_phase_rhs!(self.sys, c.st.phase, |rhs| self.stretch(c, env, rhs, memo, clock))
     }
 
     /// Clean grid steps of the current phase, whose equations are `rhs`, until a step is
@@ -106,9 +94,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             if c.next_jump < t_end {
                 return Ok(StretchEnd::General(None));
             }
-            let (ag_mid, ag_end) = ground.accel_step(c.t, t_end - c.t, memo);
-            let (a0, a1) = (c.ag.abs(), ag_end.abs());
-            c.impulse += if a1 > a0 { a1 } else { a0 } * dt;
+            let (ag_mid, ag_end) = c.ground_step(ground, memo, (t_end, dt));
             let span = ((c.st, c.acc, c.ag, c.t), (t_end, ag_end));
             let ctx = (sys, rhs, ground, trig);
             let (point, g1, clean) = segment(ctx, (span, Some(ag_mid)), c.fresh, c.cached_v0, &mut self.stats);
