@@ -84,6 +84,9 @@ impl System {
                     Phase::Rock(side) => side.sigma(),
                     _ => Side::of(q[0]).sigma(),
                 };
+                if self.axial.is_none() {
+                    return self.rigid_rocking_sample(sigma, (t, ag), state, acc, trig);
+                }
                 let (th, thd, thdd) = (q[0], qd[0], acc[0]);
                 let (v, vd, vdd) = match &self.axial {
                     Some(_) => (q[1], qd[1], acc[1]),
@@ -122,8 +125,8 @@ impl System {
     /// The sample of a structure without an axial DOF rocking on side σ = `sigma`
     /// (docs/model.md#outputs): L = R, so the deck acceleration is
     /// `ẍg + R(θ̈ cos φ + σθ̇² sin φ)` and the displacement `u1 = σ(b − R sin φ)`,
-    /// `u2 = R cos φ − h`, with φ = φ0 − σθ. The same values as [`System::sample_cached`],
-    /// whose terms in v, v̇ and v̈ are zero here.
+    /// `u2 = R cos φ − h`, with φ = φ0 − σθ: [`System::sample_cached`] of a structure without
+    /// an axial DOF, and of a stretch of its rocking, whose loop knows that at compile time.
     #[inline(always)]
     pub(crate) fn rigid_rocking_sample(
         &self,
