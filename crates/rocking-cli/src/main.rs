@@ -32,7 +32,6 @@ fn default_sigpipe() {
 
 fn main() -> ExitCode {
     default_sigpipe();
-    outdir::catch_signals();
     let cli = args::Cli::parse();
     match commands::run(cli) {
         Ok(()) => ExitCode::SUCCESS,

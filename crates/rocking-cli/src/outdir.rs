@@ -2,15 +2,15 @@
 //! the program is stopped by SIGINT or SIGTERM, stale ones removed by the next run, and the
 //! files of an earlier run replaced.
 //!
-//! Every partial file in the making is registered here. A signal handler removes them all
-//! and ends the program with status 130; renaming a partial file takes the same lock, so a
-//! file is either complete under its final name or gone.
+//! Every partial file in the making is registered here. A signal handler, installed with
+//! the first, removes them all and ends the program with status 130; renaming a partial
+//! file takes the same lock, so a file is either complete under its final name or gone.
 
 use anyhow::{Context, Result};
 use std::fs::{self, File};
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
+use std::sync::{Mutex, Once};
 
 /// The files a run of `simulate` or `compare` writes into its folder.
 pub const RUN_FILES: [&str; 5] = ["history.csv", "events.csv", "summary.json", "table.csv", "table.json"];
@@ -23,8 +23,15 @@ static PARTIALS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 /// Exit status after SIGINT or SIGTERM (128 + SIGINT, as shells report an interrupt).
 const INTERRUPTED: i32 = 130;
 
-/// Installs the handler of SIGINT and SIGTERM: remove the partial files, then exit 130.
-pub fn catch_signals() {
+/// Installs the handler of SIGINT and SIGTERM, once, when the first partial file is made:
+/// remove the partial files, then exit 130. A run that writes no file keeps the default
+/// handling (and starts no thread for the handler).
+fn catch_signals() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(install_handler);
+}
+
+fn install_handler() {
     let _ = ctrlc::set_handler(|| {
         let mut list = PARTIALS.lock().unwrap_or_else(|e| e.into_inner());
         let n = list.len();
@@ -53,6 +60,7 @@ fn lock() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
 
 /// Creates `path.partial` and registers it.
 pub fn create_partial(path: &Path) -> Result<File> {
+    catch_signals();
     let p = partial_name(path);
     let mut list = lock();
     let f = File::create(&p).with_context(|| format!("cannot write {}", p.display()))?;

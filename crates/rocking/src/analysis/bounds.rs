@@ -79,11 +79,19 @@ impl Bounds {
         }
     }
 
-    /// Checks `st` at time `t` \[s\], after `impulse` = ∫|ẍg|dt \[m/s\] of ground motion.
+    /// Checks `st` at time `t` \[s\], after `impulse` = ∫|ẍg|dt \[m/s\] of ground motion: that
+    /// it is finite, and within the bounds.
     #[inline(always)]
     pub fn check(&self, sys: &System, t: f64, st: &State, impulse: f64) -> Result<(), SimError> {
-        let speed_max = SPEED_MARGIN * (self.speed0 + self.kappa * impulse);
         let (q, qd) = (&st.q, &st.qd);
+        // 0·x is ±0 for a finite x and NaN for ±∞ or NaN: one comparison for all four.
+        if 0.0 * q[0] + 0.0 * q[1] + 0.0 * qd[0] + 0.0 * qd[1] != 0.0 {
+            return Err(SimError::NonFinite {
+                t,
+                phase: st.phase.name(),
+            });
+        }
+        let speed_max = SPEED_MARGIN * (self.speed0 + self.kappa * impulse);
         match st.phase {
             Phase::Rock(side) => {
                 if side.sigma() * q[0] > self.theta_max {

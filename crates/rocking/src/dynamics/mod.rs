@@ -129,6 +129,12 @@ pub(crate) trait Rhs {
     fn accel(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], trig: &TrigCache) -> [f64; 2];
     /// Whether q̈ does not depend on q̇ (no damping in these equations): RKN4 then skips k3.
     fn velocity_free(&self) -> bool;
+    /// σ = ±1 of the side rocked on, for a rocking phase's equations (None for the others):
+    /// the loop compiled for them knows the phase's events without testing the phase.
+    #[inline(always)]
+    fn rocking_sigma(&self) -> Option<f64> {
+        None
+    }
 }
 
 /// How a loop compiled for one phase computes its output sample (docs/model.md#outputs):
@@ -207,6 +213,10 @@ impl Rhs for RockRhs<'_> {
     #[inline(always)]
     fn velocity_free(&self) -> bool {
         self.axial.is_none_or(|a| a.cv == 0.0)
+    }
+    #[inline(always)]
+    fn rocking_sigma(&self) -> Option<f64> {
+        Some(self.sigma)
     }
 }
 

@@ -133,13 +133,17 @@ impl System {
                 let (a, inv) = (self.a_up_rigid, self.inv_a_up);
                 [(-ag - a) * inv, (ag - a) * inv]
             }
-            Phase::Rock(side) => {
-                let (si, s) = (side.sigma() * self.inv_theta_impact, side.sigma() * self.inv_theta_ov);
-                let th = state.q[0];
-                [-si * th, s * th - 1.0]
-            }
+            Phase::Rock(side) => self.rocking_event_g(side.sigma(), state.q[0]),
             Phase::Overturned => [NONE, NONE],
         }
+    }
+
+    /// [`System::event_g`] of rocking on side σ = `sigma` at θ = `theta` \[rad\]: the impact
+    /// function −σθ/θ_ov (or /α) and the overturn function σθ/θ_ov − 1.
+    #[inline(always)]
+    pub(crate) fn rocking_event_g(&self, sigma: f64, theta: f64) -> [f64; 2] {
+        let (si, s) = (sigma * self.inv_theta_impact, sigma * self.inv_theta_ov);
+        [-si * theta, s * theta - 1.0]
     }
 
     /// The extremum function −σθ̇ of a rocking phase and its rate −σθ̈, given θ̈ = `acc[0]`.

@@ -1,6 +1,6 @@
 //! Harmonic ground acceleration ẍg(t) = A sin(2πft + φ) for 0 ≤ t ≤ duration, 0 after.
 
-use super::{GroundMotion, StepMemo};
+use super::{GridStep, GroundMotion, StepMemo};
 use crate::error::{non_negative, positive, ModelError};
 
 /// Harmonic ground acceleration.
@@ -85,6 +85,49 @@ fn sin_cos_cycles(r: f64) -> (f64, f64) {
     }
 }
 
+/// (sin, cos) of the angle of (s, c) turned by the angle of (se, ce).
+#[inline(always)]
+fn rotate((s, c): (f64, f64), (se, ce): (f64, f64)) -> (f64, f64) {
+    (s * ce + c * se, c * ce - s * se)
+}
+
+/// Grid steps by rotation between two evaluations of the phase by libm.
+const ROTATED_STEPS: u32 = 7;
+
+impl Harmonic {
+    /// [`GroundMotion::accel_step`] where the phase is not rotated from the last step's:
+    /// outside [0, duration] (two direct values), or afresh at t + h/2 with the rotation by
+    /// πfh for the steps that follow.
+    #[inline(never)]
+    fn anchor_step(&self, step: GridStep, memo: &mut StepMemo) -> (f64, f64) {
+        let (t, t_end) = (step.t, step.t_end);
+        let h = t_end - t;
+        if !(t >= 0.0 && t_end <= self.duration) {
+            memo.left = 0;
+            return (self.accel(t + 0.5 * h), self.accel(t_end));
+        }
+        let e = std::f64::consts::PI * self.frequency * h;
+        memo.half = if e.abs() <= 0.05 {
+            let e2 = e * e;
+            const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
+            const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
+            (
+                e + e * e2 * (S[0] + e2 * (S[1] + e2 * (S[2] + e2 * S[3]))),
+                1.0 + e2 * (C[0] + e2 * (C[1] + e2 * (C[2] + e2 * (C[3] + e2 * C[4])))),
+            )
+        } else {
+            libm::sincos(e)
+        };
+        memo.dt = step.dt;
+        memo.left = ROTATED_STEPS;
+        let mid = sin_cos_cycles(self.cycles(t + 0.5 * h));
+        let end = rotate(mid, memo.half);
+        memo.at = end;
+        memo.n_next = step.n + 1;
+        (self.amplitude * mid.0, self.amplitude * end.0)
+    }
+}
+
 impl GroundMotion for Harmonic {
     #[inline]
     fn accel(&self, t: f64) -> f64 {
@@ -98,42 +141,22 @@ impl GroundMotion for Harmonic {
         self.duration
     }
     /// By rotation of the phase: (sin, cos) at t + h/2 and t + h from those at t, turned by
-    /// πfh twice (eight multiplications). Every 8th step, or when the step changes, the
-    /// phase at t + h/2 is evaluated afresh (one libm sincos, whole quarter cycles removed
-    /// exactly) and the end is one rotation from it. The rotations add a few ulps of A per
-    /// step between re-anchorings, the size of the rounding of f·t itself.
-    #[inline]
-    fn accel_step(&self, t: f64, h: f64, memo: &mut StepMemo) -> (f64, f64) {
-        if !(t >= 0.0 && t + h <= self.duration) {
-            memo.left = 0;
-            return (self.accel(t + 0.5 * h), self.accel(t + h));
+    /// πfh twice (eight multiplications), when the step continues the grid of the last
+    /// (the next n, the same dt). Every 8th step, or when the grid changes, the phase at
+    /// t + h/2 is evaluated afresh (one libm sincos, whole quarter cycles removed exactly)
+    /// and the end is one rotation from it. The rotations add a few ulps of A per step
+    /// between re-anchorings, the size of the rounding of f·t itself. The rotation is
+    /// inlined into the loop; the re-anchoring is a call.
+    #[inline(always)]
+    fn accel_step(&self, step: GridStep, memo: &mut StepMemo) -> (f64, f64) {
+        if !(memo.left > 0 && step.n == memo.n_next && step.dt == memo.dt && step.t_end <= self.duration) {
+            return self.anchor_step(step, memo);
         }
-        let rot = |(s, c): (f64, f64), (se, ce): (f64, f64)| (s * ce + c * se, c * ce - s * se);
-        let same_step = (h - memo.h).abs() <= 8.0 * f64::EPSILON * t.max(h);
-        let (mid, end) = if memo.left > 0 && t == memo.t_next && same_step {
-            memo.left -= 1;
-            let mid = rot(memo.at, memo.half);
-            (mid, rot(mid, memo.half))
-        } else {
-            let e = std::f64::consts::PI * self.frequency * h;
-            memo.half = if e.abs() <= 0.05 {
-                let e2 = e * e;
-                const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
-                const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
-                (
-                    e + e * e2 * (S[0] + e2 * (S[1] + e2 * (S[2] + e2 * S[3]))),
-                    1.0 + e2 * (C[0] + e2 * (C[1] + e2 * (C[2] + e2 * (C[3] + e2 * C[4])))),
-                )
-            } else {
-                libm::sincos(e)
-            };
-            memo.h = h;
-            memo.left = 7;
-            let mid = sin_cos_cycles(self.cycles(t + 0.5 * h));
-            (mid, rot(mid, memo.half))
-        };
+        memo.left -= 1;
+        let mid = rotate(memo.at, memo.half);
+        let end = rotate(mid, memo.half);
         memo.at = end;
-        memo.t_next = t + h;
+        memo.n_next = step.n + 1;
         (self.amplitude * mid.0, self.amplitude * end.0)
     }
     /// The cut-off at `duration` (a jump of ẍg, or of its slope where the sine is 0 there).
@@ -171,14 +194,14 @@ mod step_tests {
         let g = Harmonic::new(2.0, 3.7, 10.0, 0.3).unwrap();
         let eps = f64::EPSILON;
         for (i, h) in [1e-4, 2.5e-3, 0.02, 0.3].into_iter().enumerate() {
-            let mut t = 0.013 * i as f64;
+            let t0 = 0.013 * i as f64;
             let mut memo = StepMemo::default();
-            while t < 10.5 {
+            for n in 0..((10.5 - t0) / h) as u64 {
+                let (t, t_end) = (t0 + n as f64 * h, t0 + (n + 1) as f64 * h);
                 let tol = 2.0 * (16.0 * eps + 8.0 * eps * std::f64::consts::TAU * 3.7 * t.max(1.0));
-                let (m, e) = g.accel_step(t, h, &mut memo);
-                assert!((m - g.accel(t + 0.5 * h)).abs() <= tol, "{t} {h}");
-                assert!((e - g.accel(t + h)).abs() <= tol, "{t} {h}");
-                t += h;
+                let (m, e) = g.accel_step(GridStep { n, dt: h, t, t_end }, &mut memo);
+                assert!((m - g.accel(t + 0.5 * (t_end - t))).abs() <= tol, "{t} {h}");
+                assert!((e - g.accel(t_end)).abs() <= tol, "{t} {h}");
             }
         }
     }

@@ -27,26 +27,40 @@ pub trait GroundMotion {
     fn next_discontinuity(&self, _t: f64) -> f64 {
         f64::INFINITY
     }
-    /// (ẍg(t + h/2), ẍg(t + h)) \[m/s²\] for t ≥ 0 \[s\] and h > 0 \[s\]: the two new times of an
-    /// RKN4 grid step, which a motion may evaluate together and from the step before, kept
-    /// in `memo` (a harmonic rotates its phase). Equal to two calls of `accel` to within the
+    /// (ẍg(t_n + h/2), ẍg(t_n+1)) \[m/s²\], h = t_n+1 − t_n: the two new times of the RKN4
+    /// grid step `step`, which a motion may evaluate together and from step n − 1, kept in
+    /// `memo` (a harmonic rotates its phase). Equal to two calls of `accel` to within the
     /// rounding of the times themselves.
     #[inline(always)]
-    fn accel_step(&self, t: f64, h: f64, _memo: &mut StepMemo) -> (f64, f64) {
-        (self.accel(t + 0.5 * h), self.accel(t + h))
+    fn accel_step(&self, step: GridStep, _memo: &mut StepMemo) -> (f64, f64) {
+        let h = step.t_end - step.t;
+        (self.accel(step.t + 0.5 * h), self.accel(step.t_end))
     }
+}
+
+/// Step n of an output grid t_n = n·dt, for [`GroundMotion::accel_step`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GridStep {
+    /// n \[-\], from 0.
+    pub n: u64,
+    /// dt \[s\], > 0: step n + 1 follows on the same grid when n and dt are the same.
+    pub dt: f64,
+    /// t_n ≥ 0 \[s\].
+    pub t: f64,
+    /// t_n+1 > t_n \[s\].
+    pub t_end: f64,
 }
 
 /// What a motion carries from one grid step to the next in [`GroundMotion::accel_step`]:
 /// owned by the simulation loop, opaque to it.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct StepMemo {
-    /// The time the next step is expected to start at \[s\].
-    pub(crate) t_next: f64,
-    /// The step h \[s\] and (sin, cos) of the half-step phase angle πfh.
-    pub(crate) h: f64,
+    /// The grid step expected next: its n \[-\] and dt \[s\].
+    pub(crate) n_next: u64,
+    pub(crate) dt: f64,
+    /// (sin, cos) of the half-step phase angle πfh.
     pub(crate) half: (f64, f64),
-    /// (sin, cos) of the phase at `t_next`.
+    /// (sin, cos) of the phase at the expected step's start.
     pub(crate) at: (f64, f64),
     /// Steps left before the phase is evaluated afresh by libm.
     pub(crate) left: u32,
@@ -71,9 +85,9 @@ impl<T: GroundMotion + ?Sized> GroundMotion for &T {
     fn next_discontinuity(&self, t: f64) -> f64 {
         (**self).next_discontinuity(t)
     }
-    #[inline]
-    fn accel_step(&self, t: f64, h: f64, memo: &mut StepMemo) -> (f64, f64) {
-        (**self).accel_step(t, h, memo)
+    #[inline(always)]
+    fn accel_step(&self, step: GridStep, memo: &mut StepMemo) -> (f64, f64) {
+        (**self).accel_step(step, memo)
     }
 }
 
@@ -87,9 +101,9 @@ impl<T: GroundMotion + ?Sized> GroundMotion for Box<T> {
     fn next_discontinuity(&self, t: f64) -> f64 {
         (**self).next_discontinuity(t)
     }
-    #[inline]
-    fn accel_step(&self, t: f64, h: f64, memo: &mut StepMemo) -> (f64, f64) {
-        (**self).accel_step(t, h, memo)
+    #[inline(always)]
+    fn accel_step(&self, step: GridStep, memo: &mut StepMemo) -> (f64, f64) {
+        (**self).accel_step(step, memo)
     }
 }
 
@@ -151,8 +165,9 @@ impl<G: GroundMotion> GroundMotion for Mirrored<G> {
     fn next_discontinuity(&self, t: f64) -> f64 {
         self.0.next_discontinuity(t)
     }
-    fn accel_step(&self, t: f64, h: f64, memo: &mut StepMemo) -> (f64, f64) {
-        let (m, e) = self.0.accel_step(t, h, memo);
+    #[inline(always)]
+    fn accel_step(&self, step: GridStep, memo: &mut StepMemo) -> (f64, f64) {
+        let (m, e) = self.0.accel_step(step, memo);
         (-m, -e)
     }
 }

@@ -25,16 +25,9 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     ) -> Result<Option<Outcome>, SimError> {
         let sys = self.sys;
         let t = c.t;
-        // 0·x is ±0 for a finite x and NaN for ±∞ or NaN: one comparison for all four.
-        let (q, qd) = (c.st.q, c.st.qd);
-        if 0.0 * q[0] + 0.0 * q[1] + 0.0 * qd[0] + 0.0 * qd[1] != 0.0 {
-            return Err(SimError::NonFinite {
-                t,
-                phase: c.st.phase.name(),
-            });
-        }
-        // A state out of bounds only grows (a blow-up, a missed event that lets |θ| run on):
-        // every 8th grid step is enough, and the run's last state is checked too.
+        // A state out of bounds only grows (a blow-up, a missed event that lets |θ| run on),
+        // and a NaN or infinity stays: every 8th grid step is enough, and the run's last
+        // state is checked too (the run fails, so no row of it is kept).
         if c.checks & 7 == 0 {
             bounds.check(sys, t, &c.st, c.impulse)?;
         }

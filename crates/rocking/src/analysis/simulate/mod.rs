@@ -210,7 +210,6 @@ where
     O: Observer + ?Sized,
 {
     let mut memo = StepMemo::default();
-    let dt = clock.dt;
     while clock.done < clock.n_steps {
         // Clean steps of one phase, then the step that is not, by the general step.
         let begun = match run.stretch_any(c, (ground, trig, bounds), &mut memo, clock)? {
@@ -224,7 +223,7 @@ where
         let (ag_mid, ag_end, first) = match begun {
             Some((ag_mid, ag_end, point, g1)) => (ag_mid, ag_end, Some((point, g1))),
             None => {
-                let (ag_mid, ag_end) = c.ground_step(ground, &mut memo, (t_end, dt));
+                let (ag_mid, ag_end) = c.ground_step(ground, &mut memo, clock);
                 (ag_mid, ag_end, None)
             }
         };

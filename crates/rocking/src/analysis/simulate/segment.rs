@@ -3,7 +3,7 @@
 //! the earliest event and any θ extremum located inside by re-integrated part-steps.
 
 use crate::analysis::summary::Stats;
-use crate::dynamics::{Phase, Rhs, State, StepEvent, System, TrigCache};
+use crate::dynamics::{Rhs, State, StepEvent, System, TrigCache};
 use crate::error::SimError;
 use crate::excitation::GroundMotion;
 use crate::integrator::{locate, rkn4_step_stages};
@@ -79,16 +79,21 @@ pub(super) fn segment<R: Rhs, G: GroundMotion + ?Sized>(
     let end: Point = (ns, rhs.accel(ag_end, &ns.q, &ns.qd, trig), ag_end);
     stats.rhs_evaluations += 4;
     let tol0 = if fresh { START_TOLERANCE } else { 0.0 };
+    // The event functions, by the phase's side where the equations are a rocking phase's.
+    let event_g = |s: &State, ag: f64| match rhs.rocking_sigma() {
+        Some(sigma) => sys.rocking_event_g(sigma, s.q[0]),
+        None => sys.event_g(s, ag),
+    };
     let g0 = match g0 {
         Some(g) => g,
-        None => sys.event_g(&st, ag),
+        None => event_g(&st, ag),
     };
-    let g1 = sys.event_g(&ns, ag_end);
+    let g1 = event_g(&ns, ag_end);
     let crossed = (g0[0] <= tol0 && g1[0] > 0.0) || (g0[1] <= tol0 && g1[1] > 0.0);
     // θ extremum: −σθ̇ from ≤ 0 to > 0 while rocking.
-    let extremum = match st.phase {
-        Phase::Rock(side) => -side.sigma() * st.qd[0] <= 0.0 && -side.sigma() * ns.qd[0] > 0.0,
-        _ => false,
+    let extremum = match rhs.rocking_sigma() {
+        Some(sigma) => -sigma * st.qd[0] <= 0.0 && -sigma * ns.qd[0] > 0.0,
+        None => false,
     };
     (end, g1, !(crossed || extremum))
 }

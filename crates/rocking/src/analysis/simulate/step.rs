@@ -3,11 +3,12 @@
 
 use super::run::Run;
 use super::segment::{segment, segment_events, Point, Segment, Stepped};
+use super::stretch::Clock;
 use crate::analysis::observer::Observer;
 use crate::analysis::Outcome;
 use crate::dynamics::{Phase, State, StepEvent, TrigCache};
 use crate::error::SimError;
-use crate::excitation::{GroundMotion, StepMemo};
+use crate::excitation::{GridStep, GroundMotion, StepMemo};
 
 /// The most events allowed inside one step before the run is declared chattering.
 const EVENT_LIMIT: usize = 100_000;
@@ -36,18 +37,24 @@ pub(super) struct Cursor {
 }
 
 impl Cursor {
-    /// The ground's ẍg at the middle and the end of the grid step from the cursor to
-    /// `t_end` \[s\], each `dt` \[s\] long, with the impulse ∫|ẍg|dt brought up to its end.
+    /// The ground's ẍg at the middle and the end of the clock's next grid step, which starts
+    /// at the cursor, with the impulse ∫|ẍg|dt brought up to its end.
     #[inline(always)]
     pub(super) fn ground_step<G: GroundMotion + ?Sized>(
         &mut self,
         ground: &G,
         memo: &mut StepMemo,
-        (t_end, dt): (f64, f64),
+        clock: &Clock,
     ) -> (f64, f64) {
-        let (ag_mid, ag_end) = ground.accel_step(self.t, t_end - self.t, memo);
+        let step = GridStep {
+            n: clock.done,
+            dt: clock.dt,
+            t: self.t,
+            t_end: clock.next_end(),
+        };
+        let (ag_mid, ag_end) = ground.accel_step(step, memo);
         let (a0, a1) = (self.ag.abs(), ag_end.abs());
-        self.impulse += if a1 > a0 { a1 } else { a0 } * dt;
+        self.impulse += if a1 > a0 { a1 } else { a0 } * clock.dt;
         (ag_mid, ag_end)
     }
 }

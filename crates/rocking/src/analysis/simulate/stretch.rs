@@ -88,13 +88,12 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     ) -> Result<StretchEnd, SimError> {
         let sys = self.sys;
         let phase = c.st.phase;
-        let dt = clock.dt;
         while clock.done < clock.n_steps {
             let t_end = clock.next_end();
             if c.next_jump < t_end {
                 return Ok(StretchEnd::General(None));
             }
-            let (ag_mid, ag_end) = c.ground_step(ground, memo, (t_end, dt));
+            let (ag_mid, ag_end) = c.ground_step(ground, memo, clock);
             let span = ((c.st, c.acc, c.ag, c.t), (t_end, ag_end));
             let ctx = (sys, rhs, ground, trig);
             let (point, g1, clean) = segment(ctx, (span, Some(ag_mid)), c.fresh, c.cached_v0, &mut self.stats);
