@@ -99,6 +99,8 @@ pub(crate) struct FlexConstants {
     /// u_s = (W + P)/(2kc) \[m\]: the static shortening of a column at the apex
     /// (docs/model.md#uplift-map).
     pub u_s: f64,
+    /// u_s/c \[m\]: the apex's drop at rest, u2's offset while rocking (docs/model.md#outputs).
+    pub u_s_over_c: f64,
     /// k = EA/R \[N/m\]: the axial stiffness of one column (docs/model.md#conventions).
     pub k: f64,
     /// N0 = (W + 2P)/(2c) \[N\]: the static axial force of each column at its foot.
@@ -129,6 +131,12 @@ pub(crate) trait Rhs {
     fn accel(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], trig: &TrigCache) -> [f64; 2];
     /// Whether q̈ does not depend on q̇ (no damping in these equations): RKN4 then skips k3.
     fn velocity_free(&self) -> bool;
+    /// q̈ at the position `q` of an evaluation that gave `at_q`, with other velocities `qd`
+    /// (RKN4's k3 at k2's position): the components that do not depend on q̇ are `at_q`'s.
+    #[inline(always)]
+    fn accel_again(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], _at_q: &[f64; 2], trig: &TrigCache) -> [f64; 2] {
+        self.accel(ag, q, qd, trig)
+    }
     /// σ = ±1 of the side rocked on, for a rocking phase's equations (None for the others):
     /// the loop compiled for them knows the phase's events without testing the phase.
     #[inline(always)]
@@ -156,12 +164,13 @@ impl Sampler for Still {}
 
 impl Sampler for RockRhs<'_> {
     /// A rigid frame or block rocking (no axial DOF, a constant in the rigid kind's loop):
-    /// the exact-geometry sample without the terms in v, v̇ and v̈, which are zero there.
+    /// the exact-geometry sample without the terms in v, v̇ and v̈, which are zero there; the
+    /// flexible frame's without testing the phase.
     #[inline(always)]
     fn sample(&self, sys: &System, (t, ag): (f64, f64), state: &State, acc: &[f64; 2], trig: &TrigCache) -> Sample {
-        match self.axial {
-            None => sys.rigid_rocking_sample(self.sigma, (t, ag), state, acc, trig),
-            Some(_) => sys.sample_cached(t, ag, state, acc, trig),
+        match (self.axial, &sys.flex) {
+            (Some(ax), Some(f)) => sys.flexible_rocking_sample(self.sigma, (ax, f), (t, ag), state, acc, trig),
+            _ => sys.rigid_rocking_sample(self.sigma, (t, ag), state, acc, trig),
         }
     }
 }
@@ -209,6 +218,22 @@ impl Rhs for RockRhs<'_> {
             None => 0.0,
         };
         [th, vdd]
+    }
+    /// θ̈ depends on θ alone: k2's is kept, v̈ is evaluated with the new v̇.
+    #[inline(always)]
+    fn accel_again(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], at_q: &[f64; 2], trig: &TrigCache) -> [f64; 2] {
+        let vdd = match self.axial {
+            Some(a) => {
+                let sc = if self.law == Law::Nonlinear {
+                    trig.sin_cos(self.sigma * q[0])
+                } else {
+                    (0.0, 1.0)
+                };
+                a.accel(self.sigma, q[1], qd[1], ag, a.phi(sc))
+            }
+            None => 0.0,
+        };
+        [at_q[0], vdd]
     }
     #[inline(always)]
     fn velocity_free(&self) -> bool {
@@ -571,6 +596,7 @@ impl Elastic {
         let flex = FlexConstants {
             u_c: f.u_c().unwrap_or(0.0),
             u_s: f.u_s().unwrap_or(0.0),
+            u_s_over_c: f.u_s().unwrap_or(0.0) / f.cos_cr(),
             k,
             n0: f.n0(),
             v_land: f.v_land().unwrap_or(0.0),

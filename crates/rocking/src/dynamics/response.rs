@@ -84,42 +84,54 @@ impl System {
                     Phase::Rock(side) => side.sigma(),
                     _ => Side::of(q[0]).sigma(),
                 };
-                if self.axial.is_none() {
-                    return self.rigid_rocking_sample(sigma, (t, ag), state, acc, trig);
-                }
-                let (th, thd, thdd) = (q[0], qd[0], acc[0]);
-                let (v, vd, vdd) = match &self.axial {
-                    Some(_) => (q[1], qd[1], acc[1]),
-                    None => (0.0, 0.0, 0.0),
+                return match (&self.axial, &self.flex) {
+                    (Some(ax), Some(f)) => self.flexible_rocking_sample(sigma, (ax, f), (t, ag), state, acc, trig),
+                    _ => self.rigid_rocking_sample(sigma, (t, ag), state, acc, trig),
                 };
-                let (sq, cq) = trig.sin_cos(sigma * th);
-                let (s0, c0) = self.ref_point_angle_sin_cos;
-                // φ = φ0 − σθ (exact geometry for every law).
-                let sp = s0 * cq - c0 * sq;
-                let cp = c0 * cq + s0 * sq;
-                let l = self.ref_point_distance + v;
-                let u_s_over_c = self.flex.map(|f| f.u_s / f.cos_theta_cr).unwrap_or(0.0);
-                out.theta = th;
-                out.theta_dot = thd;
-                out.u1 = sigma * (self.half_width - l * sp);
-                out.u2 = l * cp - self.ref_point_height + u_s_over_c;
-                out.deck_accel = ag - sigma * vdd * sp + 2.0 * vd * thd * cp + l * (thdd * cp + sigma * thd * thd * sp);
-                out.overturning_moment = sigma * self.om_cr;
-                if let (Some(f), Some(ax)) = (&self.flex, &self.axial) {
-                    let phi = ax.phi((sq, cq));
-                    let support = -f.k * v + 0.5 * f.column_weight * phi.1;
-                    out.v = Some(v);
-                    if sigma > 0.0 {
-                        out.axial_force_right = Some(support);
-                        out.axial_force_left = Some(0.0);
-                    } else {
-                        out.axial_force_left = Some(support);
-                        out.axial_force_right = Some(0.0);
-                    }
-                }
             }
         }
         out
+    }
+
+    /// The sample of the flexible frame rocking on side σ = `sigma` (docs/model.md#outputs),
+    /// whose axial DOF is `ax` and elastic constants `f`: with L = R + v and φ = φ0 − σθ,
+    /// `u1 = σ(b − L sin φ)`, `u2 = L cos φ − h + u_s/c`, the deck acceleration
+    /// `ẍg − σv̈ sin φ + 2v̇θ̇ cos φ + L(θ̈ cos φ + σθ̇² sin φ)`, and the supporting column's
+    /// force `−k v + (P/2) cos φ_v` (φ_v by the axial DOF's law), the other's 0:
+    /// [`System::sample_cached`] of the flexible kind rocking, and of a stretch of it.
+    #[inline(always)]
+    pub(crate) fn flexible_rocking_sample(
+        &self,
+        sigma: f64,
+        (ax, f): (&super::rocking::Axial, &super::FlexConstants),
+        (t, ag): (f64, f64),
+        state: &State,
+        acc: &[f64; 2],
+        trig: &TrigCache,
+    ) -> Sample {
+        let (th, thd, thdd) = (state.q[0], state.qd[0], acc[0]);
+        let (v, vd, vdd) = (state.q[1], state.qd[1], acc[1]);
+        let (sq, cq) = trig.sin_cos(sigma * th);
+        let (s0, c0) = self.ref_point_angle_sin_cos;
+        let sp = s0 * cq - c0 * sq;
+        let cp = c0 * cq + s0 * sq;
+        let l = self.ref_point_distance + v;
+        let support = -f.k * v + 0.5 * f.column_weight * ax.phi((sq, cq)).1;
+        let (left, right) = if sigma > 0.0 { (0.0, support) } else { (support, 0.0) };
+        Sample {
+            t,
+            ground_accel: ag,
+            phase: state.phase,
+            theta: th,
+            theta_dot: thd,
+            u1: sigma * (self.half_width - l * sp),
+            u2: l * cp - self.ref_point_height + f.u_s_over_c,
+            v: Some(v),
+            deck_accel: ag - sigma * vdd * sp + 2.0 * vd * thd * cp + l * (thdd * cp + sigma * thd * thd * sp),
+            axial_force_left: Some(left),
+            axial_force_right: Some(right),
+            overturning_moment: sigma * self.om_cr,
+        }
     }
 
     /// The sample of a structure without an axial DOF rocking on side σ = `sigma`

@@ -59,19 +59,22 @@ where
 }
 
 /// One RKN4 step of size `h` with the time dependence resolved by the caller: `mid(q, q̇)`
-/// is f at t + h/2 and `end(q, q̇)` is f at t + h. When `velocity_free` (f does not depend
-/// on q̇) k3 equals k2 and is not evaluated: the result is the same to the bit as that of
+/// is f at t + h/2 and `end(q, q̇)` is f at t + h; `again(q, q̇, k2)` is f at t + h/2 for
+/// k3, at the position of k2 (whose value k2 it is given, so that the components of f that
+/// do not depend on q̇ can be reused). When `velocity_free` (f does not depend on q̇) k3
+/// equals k2 and is not evaluated: the result is the same to the bit as that of
 /// [`rkn4_step`], with two evaluations of f instead of three.
 #[inline(always)]
-pub fn rkn4_step_stages<const N: usize, M, E>(
+pub fn rkn4_step_stages<const N: usize, M, A, E>(
     h: f64,
     (q, qd, k1): (&[f64; N], &[f64; N], &[f64; N]),
-    mid: M,
+    (mid, again): (M, A),
     end: E,
     velocity_free: bool,
 ) -> Step<N>
 where
-    M: Fn(&[f64; N], &[f64; N]) -> [f64; N],
+    M: FnOnce(&[f64; N], &[f64; N]) -> [f64; N],
+    A: FnOnce(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N],
     E: FnOnce(&[f64; N], &[f64; N]) -> [f64; N],
 {
     let mut qm = [0.0; N];
@@ -87,7 +90,7 @@ where
         for i in 0..N {
             v[i] = qd[i] + 0.5 * h * k2[i];
         }
-        mid(&qm, &v)
+        again(&qm, &v, &k2)
     };
     let mut qe = [0.0; N];
     for i in 0..N {
@@ -156,7 +159,11 @@ mod tests {
         let k1 = f(0.0, &q, &v);
         let a = rkn4_step(0.0, 0.01, &q, &v, &k1, &mut { f });
         for skip in [false, true] {
-            let b = rkn4_step_stages(0.01, (&q, &v, &k1), |q, v| f(0.005, q, v), |q, v| f(0.01, q, v), skip);
+            let mid = (
+                |q: &[f64; 1], v: &[f64; 1]| f(0.005, q, v),
+                |q: &[f64; 1], v: &[f64; 1], _: &[f64; 1]| f(0.005, q, v),
+            );
+            let b = rkn4_step_stages(0.01, (&q, &v, &k1), mid, |q, v| f(0.01, q, v), skip);
             assert_eq!(a, b);
         }
     }

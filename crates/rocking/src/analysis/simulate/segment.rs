@@ -60,13 +60,17 @@ pub(super) fn segment<R: Rhs, G: GroundMotion + ?Sized>(
         Some(a) => a,
         None => ground.accel(t + 0.5 * h),
     };
-    // Inlined even where the middle stage is called twice (k2, and k3 with damping): a call
-    // would put the stage's state in memory.
+    // Inlined, also the middle stage's second evaluation (k3, with damping): a call would
+    // put the stage's state in memory.
     let s = rkn4_step_stages(
         h,
         (&st.q, &st.qd, &acc),
-        #[inline(always)]
-        |q, qd| rhs.accel(ag_mid, q, qd, trig),
+        (
+            #[inline(always)]
+            |q, qd| rhs.accel(ag_mid, q, qd, trig),
+            #[inline(always)]
+            |q, qd, k2| rhs.accel_again(ag_mid, q, qd, k2, trig),
+        ),
         #[inline(always)]
         |q, qd| rhs.accel(ag_end, q, qd, trig),
         rhs.velocity_free(),
@@ -120,8 +124,12 @@ pub(super) fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
         let s = rkn4_step_stages(
             hh,
             (&st.q, &st.qd, &acc),
-            #[inline(always)]
-            |q, qd| rhs.accel(a_mid, q, qd, trig),
+            (
+                #[inline(always)]
+                |q, qd| rhs.accel(a_mid, q, qd, trig),
+                #[inline(always)]
+                |q, qd, k2| rhs.accel_again(a_mid, q, qd, k2, trig),
+            ),
             #[inline(always)]
             |q, qd| rhs.accel(a_end, q, qd, trig),
             rhs.velocity_free(),
