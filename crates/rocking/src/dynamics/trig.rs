@@ -3,15 +3,16 @@
 
 use std::cell::Cell;
 
-/// sin and cos of the rotation for the equations, at one libm evaluation per many steps.
+/// sin and cos of the rotation for the equations, at one libm evaluation per several steps.
 ///
 /// It keeps the last (x, sin x, cos x), since the RKN stages k2 and k3 share their
 /// positions and a step's end state is evaluated twice (its accelerations, then its
 /// output), and an anchor (x0, sin x0, cos x0) evaluated by libm. An x within
 /// [`TrigCache::REACH`] of the anchor is done by angle addition, sin(x0 + δ) =
-/// sin x0 cos δ + cos x0 sin δ, with sin δ and cos δ by their Taylor series to δ⁹ and δ¹⁰
-/// (truncation below 1e-19 for |δ| ≤ 0.05): a few ulps, and no growth, since every value
-/// comes from an anchor evaluated by libm. Farther, libm is called and gives the new anchor.
+/// sin x0 cos δ + cos x0 sin δ, with sin δ to δ⁵ and cos δ to δ⁴ (truncation below 3e-23
+/// and 9e-20 for |δ| ≤ 2e-3, also small beside a small sin x0): a few ulps, and no growth, since every value comes from an anchor evaluated by
+/// libm. Farther, libm is called and gives the new anchor: every 8 steps or so while
+/// rocking at 0.1 rad/s with dt = 2.5 ms, at every evaluation above 1 rad/s.
 #[derive(Debug)]
 pub(crate) struct TrigCache {
     last: Cell<(f64, f64, f64)>,
@@ -29,7 +30,7 @@ impl Default for TrigCache {
 
 impl TrigCache {
     /// The largest |x − x0| done by angle addition \[rad\].
-    pub const REACH: f64 = 0.05;
+    pub const REACH: f64 = 2e-3;
 
     /// (sin x, cos x).
     #[inline(always)]
@@ -41,12 +42,10 @@ impl TrigCache {
         let (x0, s0, c0) = self.anchor.get();
         let d = x - x0;
         let (s, c) = if d.abs() <= Self::REACH {
+            // sin δ to δ⁵ and cos δ to δ⁴: truncation below 3e-23 and 9e-20 for |δ| ≤ 2e-3.
             let d2 = d * d;
-            // Horner forms of the series; the coefficients are 1/n! rounded.
-            const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
-            const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
-            let sd = d + d * d2 * (S[0] + d2 * (S[1] + d2 * (S[2] + d2 * S[3])));
-            let cd = 1.0 + d2 * (C[0] + d2 * (C[1] + d2 * (C[2] + d2 * (C[3] + d2 * C[4]))));
+            let sd = d + d * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0));
+            let cd = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0));
             (s0 * cd + c0 * sd, c0 * cd - s0 * sd)
         } else {
             let (s, c) = libm::sincos(x);
@@ -63,7 +62,8 @@ mod trig_tests {
     use super::TrigCache;
 
     /// Angle addition from a libm anchor agrees with libm to 4e-16 absolute across the
-    /// reach, however many values are asked in turn (no growth of the error).
+    /// reach, however many values are asked in turn (no growth of the error), and for a
+    /// small rotation |x| ≤ 0.01 sin x to 2 ulps of 0.01 and cos x to 2 ulps of 1.
     #[test]
     fn angle_addition_matches_libm() {
         let t = TrigCache::default();
@@ -75,5 +75,14 @@ mod trig_tests {
             worst = worst.max((s - se).abs()).max((c - ce).abs());
         }
         assert!(worst < 4e-16, "{worst:e}");
+        let t = TrigCache::default();
+        let mut worst: f64 = 0.0;
+        for i in 1..200_000 {
+            let x = 0.01 * (i as f64 * 1e-4).sin();
+            let (s, c) = t.sin_cos(x);
+            let (se, ce) = libm::sincos(x);
+            worst = worst.max((s - se).abs()).max((c - ce).abs() * 0.01);
+        }
+        assert!(worst <= 2.0 * f64::EPSILON * 0.01, "{worst:e}");
     }
 }
