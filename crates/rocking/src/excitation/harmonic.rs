@@ -91,6 +91,23 @@ fn rotate((s, c): (f64, f64), (se, ce): (f64, f64)) -> (f64, f64) {
     (s * ce + c * se, c * ce - s * se)
 }
 
+/// (sin e, cos e) of the half-step angle e = πfh \[rad\]: by their series to e⁹ and e¹⁰
+/// for |e| ≤ 0.05 (truncation below 2e-22), by libm beyond.
+#[inline]
+fn half_turn(e: f64) -> (f64, f64) {
+    if e.abs() <= 0.05 {
+        let e2 = e * e;
+        const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
+        const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
+        (
+            e + e * e2 * (S[0] + e2 * (S[1] + e2 * (S[2] + e2 * S[3]))),
+            1.0 + e2 * (C[0] + e2 * (C[1] + e2 * (C[2] + e2 * (C[3] + e2 * C[4])))),
+        )
+    } else {
+        libm::sincos(e)
+    }
+}
+
 /// Grid steps by rotation between two evaluations of the phase by libm.
 const ROTATED_STEPS: u32 = 7;
 
@@ -107,17 +124,11 @@ impl Harmonic {
             return (self.accel(t + 0.5 * h), self.accel(t_end));
         }
         let e = std::f64::consts::PI * self.frequency * h;
-        memo.half = if e.abs() <= 0.05 {
-            let e2 = e * e;
-            const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
-            const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
-            (
-                e + e * e2 * (S[0] + e2 * (S[1] + e2 * (S[2] + e2 * S[3]))),
-                1.0 + e2 * (C[0] + e2 * (C[1] + e2 * (C[2] + e2 * (C[3] + e2 * C[4])))),
-            )
-        } else {
-            libm::sincos(e)
-        };
+        // The grid's steps mostly have the same h to the last bit: its rotation is kept.
+        if e != memo.half_of {
+            memo.half = half_turn(e);
+            memo.half_of = e;
+        }
         memo.dt = step.dt;
         memo.left = ROTATED_STEPS;
         let mid = sin_cos_cycles(self.cycles(t + 0.5 * h));

@@ -60,6 +60,8 @@ pub struct StepMemo {
     pub(crate) dt: f64,
     /// (sin, cos) of the half-step phase angle πfh.
     pub(crate) half: (f64, f64),
+    /// The angle πfh \[rad\] that `half` is of (0 before the first: every step has h > 0).
+    pub(crate) half_of: f64,
     /// (sin, cos) of the phase at the expected step's start.
     pub(crate) at: (f64, f64),
     /// Steps left before the phase is evaluated afresh by libm.
