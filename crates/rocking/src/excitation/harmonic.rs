@@ -115,9 +115,9 @@ impl Harmonic {
     /// [`GroundMotion::accel_step`] where the phase is not rotated from the last step's:
     /// outside [0, duration] (two direct values), or afresh at t + h/2 with the rotation by
     /// πfh for the steps that follow.
+    /// The step comes as pairs, (n, dt) and (t_n, t_n+1), which are passed in registers.
     #[inline(never)]
-    fn anchor_step(&self, step: GridStep, memo: &mut StepMemo) -> (f64, f64) {
-        let (t, t_end) = (step.t, step.t_end);
+    fn anchor_step(&self, (n, dt): (u64, f64), (t, t_end): (f64, f64), memo: &mut StepMemo) -> (f64, f64) {
         let h = t_end - t;
         if !(t >= 0.0 && t_end <= self.duration) {
             memo.left = 0;
@@ -129,12 +129,12 @@ impl Harmonic {
             memo.half = half_turn(e);
             memo.half_of = e;
         }
-        memo.dt = step.dt;
+        memo.dt = dt;
         memo.left = ROTATED_STEPS;
         let mid = sin_cos_cycles(self.cycles(t + 0.5 * h));
         let end = rotate(mid, memo.half);
         memo.at = end;
-        memo.n_next = step.n + 1;
+        memo.n_next = n + 1;
         (self.amplitude * mid.0, self.amplitude * end.0)
     }
 }
@@ -161,7 +161,7 @@ impl GroundMotion for Harmonic {
     #[inline(always)]
     fn accel_step(&self, step: GridStep, memo: &mut StepMemo) -> (f64, f64) {
         if !(memo.left > 0 && step.n == memo.n_next && step.dt == memo.dt && step.t_end <= self.duration) {
-            return self.anchor_step(step, memo);
+            return self.anchor_step((step.n, step.dt), (step.t, step.t_end), memo);
         }
         memo.left -= 1;
         let mid = rotate(memo.at, memo.half);
