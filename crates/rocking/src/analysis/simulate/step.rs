@@ -141,6 +141,26 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         }
     }
 
+    /// [`Run::advance`] to the end `t_end` of a clean grid step in a stretch, whose phase is
+    /// rocking on side σ = `sigma` (`None` for the other phases), as its equations know.
+    #[inline(always)]
+    pub(super) fn advance_clean(
+        &mut self,
+        c: &mut Cursor,
+        sigma: Option<f64>,
+        (point, g1): (Point, [f64; 2]),
+        t_end: f64,
+    ) {
+        if let Some(sigma) = sigma {
+            c.rock_time += t_end - c.t;
+            self.alpha.segment(sigma, (c.t, &c.st), (t_end, &point.0), None);
+        }
+        (c.st, c.acc, c.ag) = point;
+        c.cached_v0 = Some(g1);
+        c.t = t_end;
+        c.fresh = false;
+    }
+
     /// A segment in which an event or an extremum was located: record the extremum, apply
     /// the event (the `n`-th in this step) at its time. Returns the outcome if it overturned.
     #[inline(always)]

@@ -88,6 +88,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     ) -> Result<StretchEnd, SimError> {
         let sys = self.sys;
         let phase = c.st.phase;
+        let sigma = rhs.rocking_sigma();
         while clock.done < clock.n_steps {
             let t_end = clock.next_end();
             if c.next_jump < t_end {
@@ -100,7 +101,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             if !clean {
                 return Ok(StretchEnd::General(Some((ag_mid, ag_end, point, g1))));
             }
-            self.advance(c, ground, (point, Some(g1)), (t_end, t_end), None);
+            self.advance_clean(c, sigma, (point, g1), t_end);
             self.stats.steps += 1;
             clock.tick();
             if let Some(o) = self.at_grid(c, (ground, rhs), trig, bounds)? {
