@@ -12,6 +12,30 @@ use crate::error::SimError;
 use crate::excitation::GroundMotion;
 
 impl<O: Observer + ?Sized> Run<'_, O> {
+    /// [`Run::at_grid`] at a grid time t before [`Cursor::busy_from`] (t < next jump and
+    /// t < quiet_from), in a stretch of the phase `phase`, which cannot change here: the
+    /// bounds every 8th step, the output row, and no jump to cross, no energy test, no
+    /// coming to rest. The same calls in the same order as [`Run::at_grid`] there.
+    #[inline(always)]
+    pub(super) fn at_grid_plain<S: Sampler>(
+        &mut self,
+        c: &mut Cursor,
+        (sampler, phase): (&S, Phase),
+        trig: &TrigCache,
+        bounds: &Bounds,
+    ) -> Result<(), SimError> {
+        let t = c.t;
+        if c.checks & 7 == 0 {
+            bounds.check(self.sys, t, &c.st, c.impulse)?;
+        }
+        c.checks += 1;
+        self.emit(sampler, (t, c.ag), &c.st, &c.acc, trig);
+        if phase != Phase::Rest {
+            c.rest_since = None;
+        }
+        Ok(())
+    }
+
     /// At a grid time: the bounds, the `fall` criterion's energy test once the ground is at
     /// rest for good, the output row, a discontinuity of the ground on the grid, and coming
     /// to rest. Returns the outcome if the run ends here.

@@ -37,6 +37,16 @@ pub(super) struct Cursor {
 }
 
 impl Cursor {
+    /// The first time \[s\] at which a grid time has more to check than the bounds and the
+    /// output row: min(next jump, quiet_from). Before it [`Run::at_grid`] crosses no jump of
+    /// the ground and the ground is not yet at rest for good.
+    #[inline(always)]
+    pub(super) fn busy_from(&self) -> f64 {
+        self.next_jump.min(self.quiet_from)
+    }
+}
+
+impl Cursor {
     /// The ground's ẍg at the middle and the end of the clock's next grid step, which starts
     /// at the cursor, with the impulse ∫|ẍg|dt brought up to its end.
     #[inline(always)]

@@ -88,6 +88,8 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     ) -> Result<StretchEnd, SimError> {
         let sys = self.sys;
         let phase = c.st.phase;
+        // Before this time at_grid has only the bounds and the row to do (t < next_jump, t < quiet_from).
+        let mut busy_from = c.busy_from();
         let sigma = rhs.rocking_sigma();
         while clock.done < clock.n_steps {
             let t_end = clock.next_end();
@@ -104,12 +106,17 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             self.advance_clean(c, sigma, (point, g1), t_end);
             self.stats.steps += 1;
             clock.tick();
+            if c.t < busy_from {
+                self.at_grid_plain(c, (rhs, phase), trig, bounds)?;
+                continue;
+            }
             if let Some(o) = self.at_grid(c, (ground, rhs), trig, bounds)? {
                 return Ok(StretchEnd::Outcome(o));
             }
             if c.st.phase != phase {
                 break;
             }
+            busy_from = c.busy_from();
         }
         Ok(StretchEnd::General(None))
     }
