@@ -13,14 +13,15 @@ use crate::excitation::GroundMotion;
 
 impl<O: Observer + ?Sized> Run<'_, O> {
     /// [`Run::at_grid`] at a grid time t before [`Cursor::busy_from`] (t < next jump and
-    /// t < quiet_from), in a stretch of the phase `phase`, which cannot change here: the
-    /// bounds every 8th step, the output row, and no jump to cross, no energy test, no
-    /// coming to rest. The same calls in the same order as [`Run::at_grid`] there.
+    /// t < quiet_from), in a stretch of one phase, which cannot change here (`at_rest` if it
+    /// is [`Phase::Rest`]): the bounds every 8th step, the output row, and no jump to cross,
+    /// no energy test, no coming to rest. The same calls in the same order as
+    /// [`Run::at_grid`] there.
     #[inline(always)]
     pub(super) fn at_grid_plain<S: Sampler>(
         &mut self,
         c: &mut Cursor,
-        (sampler, phase): (&S, Phase),
+        (sampler, at_rest): (&S, bool),
         trig: &TrigCache,
         bounds: &Bounds,
     ) -> Result<(), SimError> {
@@ -30,7 +31,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         }
         c.checks += 1;
         self.emit(sampler, (t, c.ag), &c.st, &c.acc, trig);
-        if phase != Phase::Rest {
+        if !at_rest {
             c.rest_since = None;
         }
         Ok(())

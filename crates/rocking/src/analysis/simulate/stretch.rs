@@ -15,7 +15,7 @@ use super::step::Cursor;
 use crate::analysis::bounds::Bounds;
 use crate::analysis::observer::Observer;
 use crate::analysis::Outcome;
-use crate::dynamics::{Rhs, Sampler, TrigCache};
+use crate::dynamics::{Phase, Rhs, Sampler, TrigCache};
 use crate::error::SimError;
 use crate::excitation::{GroundMotion, StepMemo};
 
@@ -91,6 +91,8 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         // Before this time at_grid has only the bounds and the row to do (t < next_jump, t < quiet_from).
         let mut busy_from = c.busy_from();
         let sigma = rhs.rocking_sigma();
+        // A constant for the rocking phases' equations.
+        let at_rest = sigma.is_none() && phase == Phase::Rest;
         while clock.done < clock.n_steps {
             let t_end = clock.next_end();
             if c.next_jump < t_end {
@@ -107,7 +109,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             self.stats.steps += 1;
             clock.tick();
             if c.t < busy_from {
-                self.at_grid_plain(c, (rhs, phase), trig, bounds)?;
+                self.at_grid_plain(c, (rhs, at_rest), trig, bounds)?;
                 continue;
             }
             if let Some(o) = self.at_grid(c, (ground, rhs), trig, bounds)? {
