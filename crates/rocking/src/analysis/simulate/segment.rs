@@ -13,6 +13,17 @@ pub(super) type Point = (State, [f64; 2], f64);
 
 /// Event functions that start within this of 0 just after a transition count as ≤ 0.
 const START_TOLERANCE: f64 = 1e-9;
+/// The start values of the event functions at or below which they count as ≤ 0: 1e-9 just
+/// after a transition (`fresh`), 0 otherwise.
+#[inline(always)]
+pub(super) fn start_tolerance(fresh: bool) -> f64 {
+    if fresh {
+        START_TOLERANCE
+    } else {
+        0.0
+    }
+}
+
 /// Events are located to this in time \[s\].
 const TIME_TOLERANCE: f64 = 1e-13;
 
@@ -41,19 +52,29 @@ pub(super) enum Stepped {
 /// The start of a segment: (state, q̈, ẍg \[m/s²\], t \[s\]), and its end: (t_end \[s\], ẍg there).
 pub(super) type Span = ((State, [f64; 2], f64, f64), (f64, f64));
 
+/// The event functions g of the phase whose equations are `rhs` at state `s` under ẍg =
+/// `ag` \[m/s²\]: by the phase's side where the equations are a rocking phase's.
+#[inline(always)]
+pub(super) fn event_g<R: Rhs>(sys: &System, rhs: &R, s: &State, ag: f64) -> [f64; 2] {
+    match rhs.rocking_sigma() {
+        Some(sigma) => sys.rocking_event_g(sigma, s.q[0]),
+        None => sys.event_g(s, ag),
+    }
+}
+
 /// Integrates the current phase, whose equations are `rhs`, over `span` with one RKN4
-/// step. Returns the end point, the event functions g there, and whether the step is clean:
-/// no event function crossed zero upward and θ̇ kept its sign. Compiled once for each
-/// phase's equations; a step that is not clean goes on in [`segment_events`].
+/// step from where the event functions are `g0` (an event function has crossed zero if it
+/// ends above 0 from ≤ `tol0`, [`start_tolerance`]). Returns the end point, the event
+/// functions g there, and whether the step is clean: no event function crossed zero upward
+/// and θ̇ kept its sign. Compiled once for each phase's equations; a step that is not clean
+/// goes on in [`segment_events`]. The caller counts its 4 evaluations of the equations.
 #[inline(always)]
 pub(super) fn segment<R: Rhs, G: GroundMotion + ?Sized>(
     (sys, rhs, ground, trig): (&System, &R, &G, &TrigCache),
     (span, mid): (Span, Option<f64>),
-    fresh: bool,
-    g0: Option<[f64; 2]>,
-    stats: &mut Stats,
+    (g0, tol0): ([f64; 2], f64),
 ) -> (Point, [f64; 2], bool) {
-    let ((st, acc, ag, t), (t_end, ag_end)) = span;
+    let ((st, acc, _, t), (t_end, ag_end)) = span;
     let h = t_end - t;
     // ẍg at the middle: known for a whole grid step (`GroundMotion::accel_step`).
     let ag_mid = match mid {
@@ -81,18 +102,7 @@ pub(super) fn segment<R: Rhs, G: GroundMotion + ?Sized>(
         qd: s.qd,
     };
     let end: Point = (ns, rhs.accel(ag_end, &ns.q, &ns.qd, trig), ag_end);
-    stats.rhs_evaluations += 4;
-    let tol0 = if fresh { START_TOLERANCE } else { 0.0 };
-    // The event functions, by the phase's side where the equations are a rocking phase's.
-    let event_g = |s: &State, ag: f64| match rhs.rocking_sigma() {
-        Some(sigma) => sys.rocking_event_g(sigma, s.q[0]),
-        None => sys.event_g(s, ag),
-    };
-    let g0 = match g0 {
-        Some(g) => g,
-        None => event_g(&st, ag),
-    };
-    let g1 = event_g(&ns, ag_end);
+    let g1 = event_g(sys, rhs, &ns, ag_end);
     let crossed = (g0[0] <= tol0 && g1[0] > 0.0) || (g0[1] <= tol0 && g1[1] > 0.0);
     // θ extremum: −σθ̇ from ≤ 0 to > 0 while rocking.
     let extremum = match rhs.rocking_sigma() {
@@ -112,7 +122,7 @@ pub(super) fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
     stats: &mut Stats,
 ) -> Result<Segment, SimError> {
     let ((st, acc, ag, t), (t_end, _)) = span;
-    let tol0 = if fresh { START_TOLERANCE } else { 0.0 };
+    let tol0 = start_tolerance(fresh);
     let v0 = sys.event_values(&st, ag);
     let v1 = sys.event_values(&end.0, end.2);
     let h = t_end - t;

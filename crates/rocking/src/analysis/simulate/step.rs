@@ -2,7 +2,7 @@
 //! event inside it (which is applied there), or at a discontinuity of the ground.
 
 use super::run::Run;
-use super::segment::{segment, segment_events, Point, Segment, Stepped};
+use super::segment::{event_g, segment, segment_events, start_tolerance, Point, Segment, Stepped};
 use super::stretch::Clock;
 use crate::analysis::observer::Observer;
 use crate::analysis::Outcome;
@@ -104,7 +104,14 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                         c.cached_v0 = None;
                         (point, g1, false)
                     }
-                    None => segment(ctx, (span, mid), c.fresh, c.cached_v0.take(), &mut self.stats),
+                    None => {
+                        self.stats.rhs_evaluations += 4;
+                        let g0 = match c.cached_v0.take() {
+                            Some(g) => g,
+                            None => event_g(sys, rhs, &c.st, c.ag),
+                        };
+                        segment(ctx, (span, mid), (g0, start_tolerance(c.fresh)))
+                    }
                 };
                 if clean {
                     Stepped::Clean(point, g1)

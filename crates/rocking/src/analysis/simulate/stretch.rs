@@ -10,7 +10,7 @@
 //! finish goes to the general step ([`Run::step`]) with what was already computed.
 
 use super::run::Run;
-use super::segment::{segment, Point};
+use super::segment::{event_g, segment, start_tolerance, Point};
 use super::step::Cursor;
 use crate::analysis::bounds::Bounds;
 use crate::analysis::observer::Observer;
@@ -71,7 +71,15 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         clock: &mut Clock,
     ) -> Result<StretchEnd, SimError> {
         let env = (ground, trig, bounds);
-        with_phase_rhs!(self.sys, c.st.phase, |rhs| self.stretch(c, env, rhs, memo, clock))
+        let done = clock.done;
+        let end = with_phase_rhs!(self.sys, c.st.phase, |rhs| self.stretch(c, env, rhs, memo, clock));
+        // The work counters of the stretch, counted once: a grid step, one segment of 4
+        // evaluations, for each step done, and the segment of a step begun.
+        let steps = clock.done - done;
+        let begun = matches!(end, Ok(StretchEnd::General(Some(_)))) as u64;
+        self.stats.steps += steps;
+        self.stats.rhs_evaluations += 4 * (steps + begun);
+        end
     }
 
     /// Clean grid steps of the current phase, whose equations are `rhs`, until a step is
@@ -93,6 +101,12 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         let sigma = rhs.rocking_sigma();
         // A constant for the rocking phases' equations.
         let at_rest = sigma.is_none() && phase == Phase::Rest;
+        // The event functions at the step's start, and whether it is just after a transition.
+        let start_g = |c: &Cursor| match c.cached_v0 {
+            Some(g) => g,
+            None => event_g(sys, rhs, &c.st, c.ag),
+        };
+        let (mut g0, mut tol0) = (start_g(c), start_tolerance(c.fresh));
         while clock.done < clock.n_steps {
             let t_end = clock.next_end();
             if c.next_jump < t_end {
@@ -101,12 +115,12 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             let (ag_mid, ag_end) = c.ground_step(ground, memo, clock);
             let span = ((c.st, c.acc, c.ag, c.t), (t_end, ag_end));
             let ctx = (sys, rhs, ground, trig);
-            let (point, g1, clean) = segment(ctx, (span, Some(ag_mid)), c.fresh, c.cached_v0, &mut self.stats);
+            let (point, g1, clean) = segment(ctx, (span, Some(ag_mid)), (g0, tol0));
             if !clean {
                 return Ok(StretchEnd::General(Some((ag_mid, ag_end, point, g1))));
             }
             self.advance_clean(c, sigma, (point, g1), t_end);
-            self.stats.steps += 1;
+            (g0, tol0) = (g1, 0.0);
             clock.tick();
             if c.t < busy_from {
                 self.at_grid_plain(c, (rhs, at_rest), trig, bounds)?;
@@ -119,6 +133,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                 break;
             }
             busy_from = c.busy_from();
+            (g0, tol0) = (start_g(c), start_tolerance(c.fresh));
         }
         Ok(StretchEnd::General(None))
     }
