@@ -170,7 +170,16 @@ impl Sampler for RockRhs<'_> {
     fn sample(&self, sys: &System, (t, ag): (f64, f64), state: &State, acc: &[f64; 2], trig: &TrigCache) -> Sample {
         match (self.axial, &sys.flex) {
             (Some(ax), Some(f)) => sys.flexible_rocking_sample(self.sigma, (ax, f), (t, ag), state, acc, trig),
-            _ => sys.rigid_rocking_sample(self.sigma, (t, ag), state, acc, trig),
+            _ => {
+                // Under the linear and Housner laws the equations ask no sine: σθ is new here.
+                let x = self.sigma * state.q[0];
+                let sc = if self.law == Law::Nonlinear {
+                    trig.sin_cos(x)
+                } else {
+                    trig.sin_cos_once(x)
+                };
+                sys.rigid_rocking_sample(self.sigma, (t, ag), state, acc, sc)
+            }
         }
     }
 }

@@ -86,7 +86,7 @@ impl System {
                 };
                 return match (&self.axial, &self.flex) {
                     (Some(ax), Some(f)) => self.flexible_rocking_sample(sigma, (ax, f), (t, ag), state, acc, trig),
-                    _ => self.rigid_rocking_sample(sigma, (t, ag), state, acc, trig),
+                    _ => self.rigid_rocking_sample(sigma, (t, ag), state, acc, trig.sin_cos(sigma * q[0])),
                 };
             }
         }
@@ -139,6 +139,7 @@ impl System {
     /// `ẍg + R(θ̈ cos φ + σθ̇² sin φ)` and the displacement `u1 = σ(b − R sin φ)`,
     /// `u2 = R cos φ − h`, with φ = φ0 − σθ: [`System::sample_cached`] of a structure without
     /// an axial DOF, and of a stretch of its rocking, whose loop knows that at compile time.
+    /// `(sq, cq)` = (sin σθ, cos σθ).
     #[inline(always)]
     pub(crate) fn rigid_rocking_sample(
         &self,
@@ -146,10 +147,9 @@ impl System {
         (t, ag): (f64, f64),
         state: &State,
         acc: &[f64; 2],
-        trig: &TrigCache,
+        (sq, cq): (f64, f64),
     ) -> Sample {
         let (th, thd, thdd) = (state.q[0], state.qd[0], acc[0]);
-        let (sq, cq) = trig.sin_cos(sigma * th);
         let (s0, c0) = self.ref_point_angle_sin_cos;
         let sp = s0 * cq - c0 * sq;
         let cp = c0 * cq + s0 * sq;
