@@ -13,15 +13,14 @@ use crate::excitation::GroundMotion;
 
 impl<O: Observer + ?Sized> Run<'_, O> {
     /// [`Run::at_grid`] at a grid time t before [`Cursor::busy_from`] (t < next jump and
-    /// t < quiet_from), in a stretch of one phase, which cannot change here (`at_rest` if it
-    /// is [`Phase::Rest`]): the bounds every 8th step, the output row, and no jump to cross,
-    /// no energy test, no coming to rest. The same calls in the same order as
-    /// [`Run::at_grid`] there.
+    /// t < quiet_from), in a stretch of one phase, which cannot change here: the bounds
+    /// every 8th step, the output row, and no jump to cross, no energy test, no coming to
+    /// rest. The same calls in the same order as [`Run::at_grid`] there.
     #[inline(always)]
     pub(super) fn at_grid_plain<S: Sampler>(
         &mut self,
         c: &mut Cursor,
-        (sampler, at_rest): (&S, bool),
+        sampler: &S,
         trig: &TrigCache,
         bounds: &Bounds,
     ) -> Result<(), SimError> {
@@ -31,9 +30,9 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         }
         c.checks += 1;
         self.emit(sampler, (t, c.ag), &c.st, &c.acc, trig);
-        if !at_rest {
-            c.rest_since = None;
-        }
+        // Run::at_grid would clear rest_since here for a phase other than rest: it is clear
+        // already, since the grid time before the stretch ended in this phase.
+        debug_assert!(c.st.phase == Phase::Rest || c.rest_since.is_none());
         Ok(())
     }
 

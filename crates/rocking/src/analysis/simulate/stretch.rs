@@ -15,7 +15,7 @@ use super::step::Cursor;
 use crate::analysis::bounds::Bounds;
 use crate::analysis::observer::Observer;
 use crate::analysis::Outcome;
-use crate::dynamics::{Phase, Rhs, Sampler, TrigCache};
+use crate::dynamics::{Rhs, Sampler, TrigCache};
 use crate::error::SimError;
 use crate::excitation::{GroundMotion, StepMemo};
 
@@ -99,8 +99,6 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         // Before this time at_grid has only the bounds and the row to do (t < next_jump, t < quiet_from).
         let mut busy_from = c.busy_from();
         let sigma = rhs.rocking_sigma();
-        // A constant for the rocking phases' equations.
-        let at_rest = sigma.is_none() && phase == Phase::Rest;
         // The event functions at the step's start, and whether it is just after a transition.
         let start_g = |c: &Cursor| match c.cached_v0 {
             Some(g) => g,
@@ -123,7 +121,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             (g0, tol0) = (g1, 0.0);
             clock.tick();
             if c.t < busy_from {
-                self.at_grid_plain(c, (rhs, at_rest), trig, bounds)?;
+                self.at_grid_plain(c, rhs, trig, bounds)?;
                 continue;
             }
             if let Some(o) = self.at_grid(c, (ground, rhs), trig, bounds)? {
