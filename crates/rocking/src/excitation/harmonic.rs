@@ -45,11 +45,16 @@ fn sin_cycles(r: f64) -> f64 {
     const ROUND: f64 = 6_755_399_441_055_744.0;
     let k = (4.0 * r + ROUND) - ROUND;
     let x = std::f64::consts::TAU * (r - 0.25 * k);
-    match k as i64 {
-        0 => libm::sin(x),
-        1 => libm::cos(x),
-        -1 => -libm::cos(x),
-        _ => -libm::sin(x),
+    // k is a whole number in [−2, 2] (NaN for a NaN r, which takes the first branch, as
+    // `k as i64` = 0 would): compared as a float, without a conversion.
+    if k == 1.0 {
+        libm::cos(x)
+    } else if k == -1.0 {
+        -libm::cos(x)
+    } else if k == 2.0 || k == -2.0 {
+        -libm::sin(x)
+    } else {
+        libm::sin(x)
     }
 }
 
@@ -77,11 +82,14 @@ fn sin_cos_cycles(r: f64) -> (f64, f64) {
     const ROUND: f64 = 6_755_399_441_055_744.0;
     let k = (4.0 * r + ROUND) - ROUND;
     let (s, c) = libm::sincos(std::f64::consts::TAU * (r - 0.25 * k));
-    match k as i64 {
-        0 => (s, c),
-        1 => (c, -s),
-        -1 => (-c, s),
-        _ => (-s, -c),
+    if k == 1.0 {
+        (c, -s)
+    } else if k == -1.0 {
+        (-c, s)
+    } else if k == 2.0 || k == -2.0 {
+        (-s, -c)
+    } else {
+        (s, c)
     }
 }
 
