@@ -45,11 +45,16 @@ fn sin_cycles(r: f64) -> f64 {
     const ROUND: f64 = 6_755_399_441_055_744.0;
     let k = (4.0 * r + ROUND) - ROUND;
     let x = std::f64::consts::TAU * (r - 0.25 * k);
-    match k as i64 {
-        0 => libm::sin(x),
-        1 => libm::cos(x),
-        -1 => -libm::cos(x),
-        _ => -libm::sin(x),
+    // k is a whole number in [−2, 2] (NaN for a NaN r, which takes the first branch, as
+    // `k as i64` = 0 would): compared as a float, without a conversion.
+    if k == 1.0 {
+        libm::cos(x)
+    } else if k == -1.0 {
+        -libm::cos(x)
+    } else if k == 2.0 || k == -2.0 {
+        -libm::sin(x)
+    } else {
+        libm::sin(x)
     }
 }
 
@@ -77,11 +82,14 @@ fn sin_cos_cycles(r: f64) -> (f64, f64) {
     const ROUND: f64 = 6_755_399_441_055_744.0;
     let k = (4.0 * r + ROUND) - ROUND;
     let (s, c) = libm::sincos(std::f64::consts::TAU * (r - 0.25 * k));
-    match k as i64 {
-        0 => (s, c),
-        1 => (c, -s),
-        -1 => (-c, s),
-        _ => (-s, -c),
+    if k == 1.0 {
+        (c, -s)
+    } else if k == -1.0 {
+        (-c, s)
+    } else if k == 2.0 || k == -2.0 {
+        (-s, -c)
+    } else {
+        (s, c)
     }
 }
 
@@ -91,6 +99,23 @@ fn rotate((s, c): (f64, f64), (se, ce): (f64, f64)) -> (f64, f64) {
     (s * ce + c * se, c * ce - s * se)
 }
 
+/// (sin e, cos e) of the half-step angle e = πfh \[rad\]: by their series to e⁹ and e¹⁰
+/// for |e| ≤ 0.05 (truncation below 2e-22), by libm beyond.
+#[inline]
+fn half_turn(e: f64) -> (f64, f64) {
+    if e.abs() <= 0.05 {
+        let e2 = e * e;
+        const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
+        const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
+        (
+            e + e * e2 * (S[0] + e2 * (S[1] + e2 * (S[2] + e2 * S[3]))),
+            1.0 + e2 * (C[0] + e2 * (C[1] + e2 * (C[2] + e2 * (C[3] + e2 * C[4])))),
+        )
+    } else {
+        libm::sincos(e)
+    }
+}
+
 /// Grid steps by rotation between two evaluations of the phase by libm.
 const ROTATED_STEPS: u32 = 7;
 
@@ -98,32 +123,26 @@ impl Harmonic {
     /// [`GroundMotion::accel_step`] where the phase is not rotated from the last step's:
     /// outside [0, duration] (two direct values), or afresh at t + h/2 with the rotation by
     /// πfh for the steps that follow.
+    /// The step comes as pairs, (n, dt) and (t_n, t_n+1), which are passed in registers.
     #[inline(never)]
-    fn anchor_step(&self, step: GridStep, memo: &mut StepMemo) -> (f64, f64) {
-        let (t, t_end) = (step.t, step.t_end);
+    fn anchor_step(&self, (n, dt): (u64, f64), (t, t_end): (f64, f64), memo: &mut StepMemo) -> (f64, f64) {
         let h = t_end - t;
         if !(t >= 0.0 && t_end <= self.duration) {
             memo.left = 0;
             return (self.accel(t + 0.5 * h), self.accel(t_end));
         }
         let e = std::f64::consts::PI * self.frequency * h;
-        memo.half = if e.abs() <= 0.05 {
-            let e2 = e * e;
-            const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0];
-            const C: [f64; 5] = [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0];
-            (
-                e + e * e2 * (S[0] + e2 * (S[1] + e2 * (S[2] + e2 * S[3]))),
-                1.0 + e2 * (C[0] + e2 * (C[1] + e2 * (C[2] + e2 * (C[3] + e2 * C[4])))),
-            )
-        } else {
-            libm::sincos(e)
-        };
-        memo.dt = step.dt;
+        // The grid's steps mostly have the same h to the last bit: its rotation is kept.
+        if e != memo.half_of {
+            memo.half = half_turn(e);
+            memo.half_of = e;
+        }
+        memo.dt = dt;
         memo.left = ROTATED_STEPS;
         let mid = sin_cos_cycles(self.cycles(t + 0.5 * h));
         let end = rotate(mid, memo.half);
         memo.at = end;
-        memo.n_next = step.n + 1;
+        memo.n_next = n + 1;
         (self.amplitude * mid.0, self.amplitude * end.0)
     }
 }
@@ -150,7 +169,7 @@ impl GroundMotion for Harmonic {
     #[inline(always)]
     fn accel_step(&self, step: GridStep, memo: &mut StepMemo) -> (f64, f64) {
         if !(memo.left > 0 && step.n == memo.n_next && step.dt == memo.dt && step.t_end <= self.duration) {
-            return self.anchor_step(step, memo);
+            return self.anchor_step((step.n, step.dt), (step.t, step.t_end), memo);
         }
         memo.left -= 1;
         let mid = rotate(memo.at, memo.half);

@@ -2,7 +2,7 @@
 //! event inside it (which is applied there), or at a discontinuity of the ground.
 
 use super::run::Run;
-use super::segment::{segment, segment_events, Point, Segment, Stepped};
+use super::segment::{event_g, segment, segment_events, start_tolerance, Point, Segment, Stepped};
 use super::stretch::Clock;
 use crate::analysis::observer::Observer;
 use crate::analysis::Outcome;
@@ -34,6 +34,16 @@ pub(super) struct Cursor {
     pub(super) quiet_from: f64,
     /// Grid steps checked so far.
     pub(super) checks: u64,
+}
+
+impl Cursor {
+    /// The first time \[s\] at which a grid time has more to check than the bounds and the
+    /// output row: min(next jump, quiet_from). Before it [`Run::at_grid`] crosses no jump of
+    /// the ground and the ground is not yet at rest for good.
+    #[inline(always)]
+    pub(super) fn busy_from(&self) -> f64 {
+        self.next_jump.min(self.quiet_from)
+    }
 }
 
 impl Cursor {
@@ -94,7 +104,14 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                         c.cached_v0 = None;
                         (point, g1, false)
                     }
-                    None => segment(ctx, (span, mid), c.fresh, c.cached_v0.take(), &mut self.stats),
+                    None => {
+                        self.stats.rhs_evaluations += 4;
+                        let g0 = match c.cached_v0.take() {
+                            Some(g) => g,
+                            None => event_g(sys, rhs, &c.st, c.ag),
+                        };
+                        segment(ctx, (span, mid), (g0, start_tolerance(c.fresh)))
+                    }
                 };
                 if clean {
                     Stepped::Clean(point, g1)
@@ -139,6 +156,26 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         if seg_end < t_end {
             self.cross_jump(c, ground);
         }
+    }
+
+    /// [`Run::advance`] to the end `t_end` of a clean grid step in a stretch, whose phase is
+    /// rocking on side σ = `sigma` (`None` for the other phases), as its equations know.
+    #[inline(always)]
+    pub(super) fn advance_clean(
+        &mut self,
+        c: &mut Cursor,
+        sigma: Option<f64>,
+        (point, g1): (Point, [f64; 2]),
+        t_end: f64,
+    ) {
+        if let Some(sigma) = sigma {
+            c.rock_time += t_end - c.t;
+            self.alpha.segment(sigma, (c.t, &c.st), (t_end, &point.0), None);
+        }
+        (c.st, c.acc, c.ag) = point;
+        c.cached_v0 = Some(g1);
+        c.t = t_end;
+        c.fresh = false;
     }
 
     /// A segment in which an event or an extremum was located: record the extremum, apply

@@ -10,7 +10,7 @@
 //! finish goes to the general step ([`Run::step`]) with what was already computed.
 
 use super::run::Run;
-use super::segment::{segment, Point};
+use super::segment::{event_g, segment, start_tolerance, Point};
 use super::step::Cursor;
 use crate::analysis::bounds::Bounds;
 use crate::analysis::observer::Observer;
@@ -71,7 +71,15 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         clock: &mut Clock,
     ) -> Result<StretchEnd, SimError> {
         let env = (ground, trig, bounds);
-        with_phase_rhs!(self.sys, c.st.phase, |rhs| self.stretch(c, env, rhs, memo, clock))
+        let done = clock.done;
+        let end = with_phase_rhs!(self.sys, c.st.phase, |rhs| self.stretch(c, env, rhs, memo, clock));
+        // The work counters of the stretch, counted once: a grid step, one segment of 4
+        // evaluations, for each step done, and the segment of a step begun.
+        let steps = clock.done - done;
+        let begun = matches!(end, Ok(StretchEnd::General(Some(_)))) as u64;
+        self.stats.steps += steps;
+        self.stats.rhs_evaluations += 4 * (steps + begun);
+        end
     }
 
     /// Clean grid steps of the current phase, whose equations are `rhs`, until a step is
@@ -88,6 +96,15 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     ) -> Result<StretchEnd, SimError> {
         let sys = self.sys;
         let phase = c.st.phase;
+        // Before this time at_grid has only the bounds and the row to do (t < next_jump, t < quiet_from).
+        let mut busy_from = c.busy_from();
+        let sigma = rhs.rocking_sigma();
+        // The event functions at the step's start, and whether it is just after a transition.
+        let start_g = |c: &Cursor| match c.cached_v0 {
+            Some(g) => g,
+            None => event_g(sys, rhs, &c.st, c.ag),
+        };
+        let (mut g0, mut tol0) = (start_g(c), start_tolerance(c.fresh));
         while clock.done < clock.n_steps {
             let t_end = clock.next_end();
             if c.next_jump < t_end {
@@ -96,19 +113,25 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             let (ag_mid, ag_end) = c.ground_step(ground, memo, clock);
             let span = ((c.st, c.acc, c.ag, c.t), (t_end, ag_end));
             let ctx = (sys, rhs, ground, trig);
-            let (point, g1, clean) = segment(ctx, (span, Some(ag_mid)), c.fresh, c.cached_v0, &mut self.stats);
+            let (point, g1, clean) = segment(ctx, (span, Some(ag_mid)), (g0, tol0));
             if !clean {
                 return Ok(StretchEnd::General(Some((ag_mid, ag_end, point, g1))));
             }
-            self.advance(c, ground, (point, Some(g1)), (t_end, t_end), None);
-            self.stats.steps += 1;
+            self.advance_clean(c, sigma, (point, g1), t_end);
+            (g0, tol0) = (g1, 0.0);
             clock.tick();
+            if c.t < busy_from {
+                self.at_grid_plain(c, rhs, trig, bounds)?;
+                continue;
+            }
             if let Some(o) = self.at_grid(c, (ground, rhs), trig, bounds)? {
                 return Ok(StretchEnd::Outcome(o));
             }
             if c.st.phase != phase {
                 break;
             }
+            busy_from = c.busy_from();
+            (g0, tol0) = (start_g(c), start_tolerance(c.fresh));
         }
         Ok(StretchEnd::General(None))
     }
