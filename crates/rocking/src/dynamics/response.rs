@@ -109,28 +109,21 @@ impl System {
         acc: &[f64; 2],
         trig: &TrigCache,
     ) -> Sample {
-        let (th, thd, thdd) = (state.q[0], state.qd[0], acc[0]);
+        let (thd, thdd) = (state.qd[0], acc[0]);
         let (v, vd, vdd) = (state.q[1], state.qd[1], acc[1]);
-        let (sq, cq) = trig.sin_cos(sigma * th);
-        let (s0, c0) = self.ref_point_angle_sin_cos;
-        let sp = s0 * cq - c0 * sq;
-        let cp = c0 * cq + s0 * sq;
+        let sc = trig.sin_cos(sigma * state.q[0]);
+        let (sp, cp) = self.ref_point_phi(sc);
         let l = self.ref_point_distance + v;
-        let support = -f.k * v + 0.5 * f.column_weight * ax.phi((sq, cq)).1;
+        let base = self.rocking_sample_at(sigma, (t, ag), state, (l, sp, cp));
+        let support = -f.k * v + 0.5 * f.column_weight * ax.phi(sc).1;
         let (left, right) = if sigma > 0.0 { (0.0, support) } else { (support, 0.0) };
         Sample {
-            t,
-            ground_accel: ag,
-            phase: state.phase,
-            theta: th,
-            theta_dot: thd,
-            u1: sigma * (self.half_width - l * sp),
-            u2: l * cp - self.ref_point_height + f.u_s_over_c,
+            u2: base.u2 + f.u_s_over_c,
             v: Some(v),
             deck_accel: ag - sigma * vdd * sp + 2.0 * vd * thd * cp + l * (thdd * cp + sigma * thd * thd * sp),
             axial_force_left: Some(left),
             axial_force_right: Some(right),
-            overturning_moment: sigma * self.om_cr,
+            ..base
         }
     }
 
@@ -139,7 +132,7 @@ impl System {
     /// `ẍg + R(θ̈ cos φ + σθ̇² sin φ)` and the displacement `u1 = σ(b − R sin φ)`,
     /// `u2 = R cos φ − h`, with φ = φ0 − σθ: [`System::sample_cached`] of a structure without
     /// an axial DOF, and of a stretch of its rocking, whose loop knows that at compile time.
-    /// `(sq, cq)` = (sin σθ, cos σθ).
+    /// `sc` = (sin σθ, cos σθ).
     #[inline(always)]
     pub(crate) fn rigid_rocking_sample(
         &self,
@@ -147,23 +140,46 @@ impl System {
         (t, ag): (f64, f64),
         state: &State,
         acc: &[f64; 2],
-        (sq, cq): (f64, f64),
+        sc: (f64, f64),
     ) -> Sample {
-        let (th, thd, thdd) = (state.q[0], state.qd[0], acc[0]);
-        let (s0, c0) = self.ref_point_angle_sin_cos;
-        let sp = s0 * cq - c0 * sq;
-        let cp = c0 * cq + s0 * sq;
+        let (sp, cp) = self.ref_point_phi(sc);
         let l = self.ref_point_distance;
+        let (thd, thdd) = (state.qd[0], acc[0]);
+        Sample {
+            deck_accel: ag + l * (thdd * cp + sigma * thd * thd * sp),
+            ..self.rocking_sample_at(sigma, (t, ag), state, (l, sp, cp))
+        }
+    }
+
+    /// (sin φ, cos φ) of the reference point's angle φ = φ0 − σθ, given (sin σθ, cos σθ).
+    #[inline(always)]
+    fn ref_point_phi(&self, (sq, cq): (f64, f64)) -> (f64, f64) {
+        let (s0, c0) = self.ref_point_angle_sin_cos;
+        (s0 * cq - c0 * sq, c0 * cq + s0 * sq)
+    }
+
+    /// What a rocking sample has by the geometry alone, the reference point at distance
+    /// L = `l` \[m\] from the foot at the angle φ, (sin φ, cos φ) = (`sp`, `cp`): θ, θ̇,
+    /// `u1 = σ(b − L sin φ)`, `u2 = L cos φ − h`, OM = σ OM_cr; the deck acceleration ẍg
+    /// and no axial DOF or column forces, which the rocking samples give.
+    #[inline(always)]
+    fn rocking_sample_at(
+        &self,
+        sigma: f64,
+        (t, ag): (f64, f64),
+        state: &State,
+        (l, sp, cp): (f64, f64, f64),
+    ) -> Sample {
         Sample {
             t,
             ground_accel: ag,
             phase: state.phase,
-            theta: th,
-            theta_dot: thd,
+            theta: state.q[0],
+            theta_dot: state.qd[0],
             u1: sigma * (self.half_width - l * sp),
             u2: l * cp - self.ref_point_height,
             v: None,
-            deck_accel: ag + l * (thdd * cp + sigma * thd * thd * sp),
+            deck_accel: ag,
             axial_force_left: None,
             axial_force_right: None,
             overturning_moment: sigma * self.om_cr,
