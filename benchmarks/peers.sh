@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The same analyses in OpenSees (an openseespy harness of the paper's A-frame: `run.py`
 # with model A, fixed base, and model B, free to uplift) and in `rocking`, one after the
-# other in one run: whole-process wall times (median of REPS runs) and their ratio.
+# other in one run: whole-process wall times (median and minimum of REPS runs) and their
+# ratios.
 #
 # Usage: benchmarks/peers.sh HARNESS_DIR PYTHON [REPS]
 #   HARNESS_DIR  the folder holding the harness's run.py
@@ -16,8 +17,10 @@ records="${ROCKING_RECORDS_DIR:?set ROCKING_RECORDS_DIR to the folder holding el
 cargo build --release -q -p rocking-cli
 bin="$PWD/target/release/rocking"
 
-# Median wall time [s] of REPS runs of a command (output discarded).
-median() {
+# Median and minimum wall time [s] of REPS runs of a command (output discarded): the
+# median as usual, the minimum as the time without the other jobs of a shared machine,
+# which only ever add to it.
+timed() {
   local times=()
   for _ in $(seq "$reps"); do
     local t0 t1
@@ -27,20 +30,21 @@ median() {
     t1=$EPOCHREALTIME
     times+=("$(echo "$t1 - $t0" | bc -l)")
   done
-  printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}'
+  printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)], a[1]}'
 }
 
 ec="$records/elCentro.AT2"
-printf '| analysis | OpenSees [s] | rocking [s] | ratio |\n| --- | --- | --- | --- |\n'
+printf '| analysis | OpenSees [s]: median, min | rocking [s]: median, min | ratio of medians | ratio of minima |\n| --- | --- | --- | --- | --- |\n'
 row() {
   local name="$1" ops rk
   shift
   local split
   for ((split = 1; split <= $#; split++)); do [ "${!split}" = "--" ] && break; done
   local ops_args=("${@:1:split-1}") rk_args=("${@:split+1}")
-  ops=$(cd "$harness" && median "$py" run.py "${ops_args[@]}")
-  rk=$(median "$bin" "${rk_args[@]}")
-  printf '| %s | %.3f | %.4f | %.0f |\n' "$name" "$ops" "$rk" "$(echo "$ops / $rk" | bc -l)"
+  read -r ops ops_min < <(cd "$harness" && timed "$py" run.py "${ops_args[@]}")
+  read -r rk rk_min < <(timed "$bin" "${rk_args[@]}")
+  printf '| %s | %.3f, %.3f | %.4f, %.4f | %.0f | %.0f |\n' "$name" "$ops" "$ops_min" "$rk" "$rk_min" \
+    "$(echo "$ops / $rk" | bc -l)" "$(echo "$ops_min / $rk_min" | bc -l)"
 }
 h="0.2 3 53.7"
 rk_h=(simulate --preset paper-model --harmonic 0.2,3,53.7 --duration 53.7 --dt 0.0025)
