@@ -44,9 +44,7 @@ impl Cursor {
     pub(super) fn busy_from(&self) -> f64 {
         self.next_jump.min(self.quiet_from)
     }
-}
 
-impl Cursor {
     /// The ground's ẍg at the middle and the end of the clock's next grid step, which starts
     /// at the cursor, with the impulse ∫|ẍg|dt brought up to its end.
     #[inline(always)]
