@@ -11,6 +11,14 @@
 //! inside a step, which the fixed-step loop integrates to first order only (1.4 % on a
 //! slender rigid frame at 2.9 a_up, 5.88 cycles of 4.86 Hz, when dt = T/82 halves).
 //!
+//! A run that the `fall` criterion ends by its energy test is decided at the first grid time
+//! after the ground stops (docs/model.md#fall), and its peaks include the motion up to
+//! that time: up to one step more of a structure on its way over, which is not a matter of
+//! integration (a slender block under 2.2 a_up, 2 cycles of 0.65 Hz, decided at 3.07 s with
+//! dt = 0.01 s and at 3.065 s with 0.005 s, has a peak deck displacement 1.3 % larger; from
+//! 0.0025 s on, where the ground's end falls between the same grid times, the peaks agree to
+//! 1e-9). For those runs the decision times are compared instead, within a coarse step.
+//!
 //! 48 cases run in the default (debug) build in about a second; `ROCKING_PROPTEST_CASES=4000
 //! cargo test --release -p rocking --test timestep` runs a heavier sample.
 
@@ -127,6 +135,15 @@ fn play(sys: &System, m: Motion) -> Option<(Box<dyn GroundMotion>, Initial, f64,
     })
 }
 
+/// The time of a run's overturning when the `fall` criterion's energy test decided it, at a
+/// grid time once the ground had stopped.
+fn decided_by_energy(s: &Summary) -> Option<f64> {
+    match s.outcome {
+        Outcome::Overturned { t } if t >= s.excitation_end_s => Some(t),
+        _ => None,
+    }
+}
+
 fn finite(p: &rocking::analysis::Peaks) -> bool {
     [
         p.deck_accel_g,
@@ -158,6 +175,10 @@ proptest! {
         prop_assert!(finite(&coarse.peaks), "{:?}", coarse.peaks);
         let fine = simulate(&at_dt(&sys, auto.dt / 2.0).unwrap(), &*ground, initial, duration, &mut NoHistory).unwrap();
         prop_assert_eq!(coarse.outcome.name(), fine.outcome.name());
+        if let (Some(tc), Some(tf)) = (decided_by_energy(&coarse), decided_by_energy(&fine)) {
+            prop_assert!((tc - tf).abs() <= auto.dt * (1.0 + 1e-9), "decided at {} s and {} s", tc, tf);
+            return Ok(());
+        }
         for c in peak_changes(&coarse.peaks, &fine.peaks) {
             prop_assert!(c.relative < 0.01, "dt = {} s ({}): {} changes from {} to {}", auto.dt, auto.reason(), c.label, c.coarse, c.fine);
         }
