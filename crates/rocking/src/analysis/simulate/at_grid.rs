@@ -12,6 +12,19 @@ use crate::error::SimError;
 use crate::excitation::GroundMotion;
 
 impl<O: Observer + ?Sized> Run<'_, O> {
+    /// The state's finiteness and bounds at every 8th grid time: a state out of bounds only
+    /// grows (a blow-up, a missed event that lets |θ| run on), and a NaN or infinity stays,
+    /// so that is enough; the run's last state is checked too (the run fails, so no row of
+    /// it is kept).
+    #[inline(always)]
+    fn check_every_8th(&self, c: &mut Cursor, bounds: &Bounds) -> Result<(), SimError> {
+        if c.checks & 7 == 0 {
+            bounds.check(self.sys, c.t, &c.st, c.impulse)?;
+        }
+        c.checks += 1;
+        Ok(())
+    }
+
     /// [`Run::at_grid`] at a grid time t before [`Cursor::busy_from`] (t < next jump and
     /// t < quiet_from), in a stretch of one phase, which cannot change here: the bounds
     /// every 8th step, the output row, and no jump to cross, no energy test, no coming to
@@ -24,12 +37,8 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         trig: &TrigCache,
         bounds: &Bounds,
     ) -> Result<(), SimError> {
-        let t = c.t;
-        if c.checks & 7 == 0 {
-            bounds.check(self.sys, t, &c.st, c.impulse)?;
-        }
-        c.checks += 1;
-        self.emit(sampler, (t, c.ag), &c.st, &c.acc, trig);
+        self.check_every_8th(c, bounds)?;
+        self.emit(sampler, (c.t, c.ag), &c.st, &c.acc, trig);
         // Run::at_grid would clear rest_since here for a phase other than rest: it is clear
         // already, since the grid time before the stretch ended in this phase.
         debug_assert!(c.st.phase == Phase::Rest || c.rest_since.is_none());
@@ -49,13 +58,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     ) -> Result<Option<Outcome>, SimError> {
         let sys = self.sys;
         let t = c.t;
-        // A state out of bounds only grows (a blow-up, a missed event that lets |θ| run on),
-        // and a NaN or infinity stays: every 8th grid step is enough, and the run's last
-        // state is checked too (the run fails, so no row of it is kept).
-        if c.checks & 7 == 0 {
-            bounds.check(sys, t, &c.st, c.impulse)?;
-        }
-        c.checks += 1;
+        self.check_every_8th(c, bounds)?;
         let quiet = t >= c.quiet_from;
         if quiet && sys.fall && sys.falls_for_good(&c.st, trig) {
             let st = c.st;

@@ -104,10 +104,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                     }
                     None => {
                         self.stats.rhs_evaluations += 4;
-                        let g0 = match c.cached_v0.take() {
-                            Some(g) => g,
-                            None => event_g(sys, rhs, &c.st, c.ag),
-                        };
+                        let g0 = c.cached_v0.take().unwrap_or_else(|| event_g(sys, rhs, &c.st, c.ag));
                         segment(ctx, (span, mid), (g0, start_tolerance(c.fresh)))
                     }
                 };
@@ -142,37 +139,36 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         (seg_end, t_end): (f64, f64),
         extremum: Option<(f64, f64)>,
     ) {
-        if let Phase::Rock(side) = c.st.phase {
-            c.rock_time += seg_end - c.t;
-            self.alpha
-                .segment(side.sigma(), (c.t, &c.st), (seg_end, &point.0), extremum);
-        }
-        (c.st, c.acc, c.ag) = point;
-        c.cached_v0 = g1;
-        c.t = seg_end;
-        c.fresh = false;
+        let sigma = match c.st.phase {
+            Phase::Rock(side) => Some(side.sigma()),
+            _ => None,
+        };
+        self.move_to(c, sigma, (point, g1), seg_end, extremum);
         if seg_end < t_end {
             self.cross_jump(c, ground);
         }
     }
 
-    /// [`Run::advance`] to the end `t_end` of a clean grid step in a stretch, whose phase is
-    /// rocking on side σ = `sigma` (`None` for the other phases), as its equations know.
+    /// Moves the cursor to `point` at `seg_end` \[s\], the end of a segment without an
+    /// event, whose phase rocks on side σ = `sigma` (`None` for the other phases; a stretch
+    /// knows it from its equations): the rocking time, the α passages (with any extremum
+    /// located inside), and the event values g there.
     #[inline(always)]
-    pub(super) fn advance_clean(
+    pub(super) fn move_to(
         &mut self,
         c: &mut Cursor,
         sigma: Option<f64>,
-        (point, g1): (Point, [f64; 2]),
-        t_end: f64,
+        (point, g1): (Point, Option<[f64; 2]>),
+        seg_end: f64,
+        extremum: Option<(f64, f64)>,
     ) {
         if let Some(sigma) = sigma {
-            c.rock_time += t_end - c.t;
-            self.alpha.segment(sigma, (c.t, &c.st), (t_end, &point.0), None);
+            c.rock_time += seg_end - c.t;
+            self.alpha.segment(sigma, (c.t, &c.st), (seg_end, &point.0), extremum);
         }
         (c.st, c.acc, c.ag) = point;
-        c.cached_v0 = Some(g1);
-        c.t = t_end;
+        c.cached_v0 = g1;
+        c.t = seg_end;
         c.fresh = false;
     }
 

@@ -100,10 +100,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         let mut busy_from = c.busy_from();
         let sigma = rhs.rocking_sigma();
         // The event functions at the step's start, and whether it is just after a transition.
-        let start_g = |c: &Cursor| match c.cached_v0 {
-            Some(g) => g,
-            None => event_g(sys, rhs, &c.st, c.ag),
-        };
+        let start_g = |c: &Cursor| c.cached_v0.unwrap_or_else(|| event_g(sys, rhs, &c.st, c.ag));
         let (mut g0, mut tol0) = (start_g(c), start_tolerance(c.fresh));
         while clock.done < clock.n_steps {
             let t_end = clock.next_end();
@@ -117,7 +114,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             if !clean {
                 return Ok(StretchEnd::General(Some((ag_mid, ag_end, point, g1))));
             }
-            self.advance_clean(c, sigma, (point, g1), t_end);
+            self.move_to(c, sigma, (point, Some(g1)), t_end, None);
             (g0, tol0) = (g1, 0.0);
             clock.tick();
             if c.t < busy_from {
