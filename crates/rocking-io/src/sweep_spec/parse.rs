@@ -41,8 +41,6 @@ struct Key<'a> {
     item: &'a Item,
 }
 
-const KINDS: [&str; 3] = ["flexible", "rigid", "fixed"];
-
 impl<'a> P<'a> {
     fn err(&self, line: usize, msg: String) -> SpecError {
         SpecError::Invalid {
@@ -178,15 +176,9 @@ impl<'a> P<'a> {
     }
 
     fn kinds(&self, k: &Key) -> Result<Vec<Kind>, SpecError> {
-        let names = self.strings(k, &KINDS)?;
-        Ok(names
-            .iter()
-            .map(|n| match *n {
-                "flexible" => Kind::Flexible,
-                "rigid" => Kind::Rigid,
-                _ => Kind::Fixed,
-            })
-            .collect())
+        let names = self.strings(k, &Kind::ALL.map(Kind::name))?;
+        // Each name is one of ALL's (checked by `strings`).
+        Ok(names.iter().map(|n| n.parse().expect("a kind's name")).collect())
     }
 
     /// A string of `choices` or a non-empty array of them, without repeats.
@@ -479,7 +471,7 @@ impl<'a> P<'a> {
                         .strings(k, &PulseShape::ALL.map(PulseShape::name))?
                         .into_iter()
                         // Each name is one of ALL's (checked by `strings`).
-                        .filter_map(|s| s.parse().ok())
+                        .map(|s| s.parse().expect("a pulse shape's name"))
                         .collect()
                 }
                 "motion.amplitude" => amplitude_g = Some(self.checked(k, "amplitudes >= 0 [g]", |x| x >= 0.0)?),

@@ -8,7 +8,7 @@
 
 use super::GroundMotion;
 use crate::error::{non_negative, positive, ModelError};
-use crate::model::UnknownName;
+use crate::model::{by_name, UnknownName};
 use std::f64::consts::PI;
 use std::str::FromStr;
 
@@ -41,14 +41,7 @@ impl FromStr for PulseShape {
     type Err = UnknownName;
     /// `sine`, `cosine` or `ricker`; an error names the option `pulse shape`.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        PulseShape::ALL
-            .into_iter()
-            .find(|v| v.name() == s)
-            .ok_or_else(|| UnknownName {
-                option: "pulse shape",
-                given: s.to_string(),
-                expected: PulseShape::ALL.map(PulseShape::name).to_vec(),
-            })
+        by_name("pulse shape", &PulseShape::ALL, PulseShape::name, s)
     }
 }
 

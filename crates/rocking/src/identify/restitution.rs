@@ -32,7 +32,7 @@ use super::halfcycle::odd_fit;
 use super::polyfit::{polyfit, Poly};
 use super::signal::check_signal;
 use super::IdentifyError;
-use crate::model::UnknownName;
+use crate::model::{by_name, UnknownName};
 use std::str::FromStr;
 
 /// Which quantity the record holds.
@@ -61,14 +61,7 @@ impl FromStr for Signal {
     type Err = UnknownName;
     /// `theta-dot` or `theta`; an error names the option `quantity`.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Signal::ALL
-            .into_iter()
-            .find(|v| v.name() == s)
-            .ok_or_else(|| UnknownName {
-                option: "quantity",
-                given: s.to_string(),
-                expected: Signal::ALL.map(Signal::name).to_vec(),
-            })
+        by_name("quantity", &Signal::ALL, Signal::name, s)
     }
 }
 

@@ -7,6 +7,7 @@ pub mod restitution;
 
 pub use aframe::AFrame;
 pub use block::Block;
+pub(crate) use names::by_name;
 pub use names::{ParseRestitutionError, UnknownName};
 pub use restitution::Restitution;
 

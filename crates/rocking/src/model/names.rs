@@ -34,8 +34,13 @@ impl fmt::Display for UnknownName {
 
 impl std::error::Error for UnknownName {}
 
-/// The value of `all` whose `name` is `s`.
-fn by_name<T: Copy>(option: &'static str, all: &[T], name: fn(T) -> &'static str, s: &str) -> Result<T, UnknownName> {
+/// The value of `all` whose `name` is `s`: the one `FromStr` of every option by name.
+pub(crate) fn by_name<T: Copy>(
+    option: &'static str,
+    all: &[T],
+    name: fn(T) -> &'static str,
+    s: &str,
+) -> Result<T, UnknownName> {
     all.iter().copied().find(|v| name(*v) == s).ok_or_else(|| UnknownName {
         option,
         given: s.to_string(),
