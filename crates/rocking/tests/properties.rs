@@ -32,6 +32,39 @@ fn run(sys: &System, ground: &dyn GroundMotion, initial: Initial, duration: f64)
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
+    /// A run whose observer keeps no rows skips the rigid rocking rows that provably raise
+    /// no peak (docs/model.md#outputs). Its summary is the same to the bit as that of the run
+    /// that keeps every row, and that run's peaks are the largest |values| over its rows.
+    #[test]
+    fn the_summary_is_the_same_whatever_the_rows_kept(
+        b_over_h in 0.1f64..0.4, w_over_p in 1.0f64..100.0, a_over_a_up in 0.8f64..3.0, f in 0.5f64..6.0,
+        law in prop_oneof![Just(Law::Nonlinear), Just(Law::Linear), Just(Law::Housner)],
+        flexible in any::<bool>(),
+    ) {
+        // The Housner law is the block's; the A-frame takes the other two, in both kinds.
+        let (structure, a_up, g, kind) = match law {
+            Law::Housner => {
+                let b = Block::new(1000.0, b_over_h, 1.0).unwrap();
+                (Structure::Block(b.clone()), b.a_up(), b.gravity, Kind::Rigid)
+            }
+            _ => {
+                let fr = frame(b_over_h, w_over_p);
+                let kind = if flexible { Kind::Flexible } else { Kind::Rigid };
+                (Structure::AFrame(fr.clone()), fr.a_up(), fr.gravity, kind)
+            }
+        };
+        let sys = System::new(&structure, &Analysis { kind, law, ..Analysis::default() }).unwrap();
+        let ground = Harmonic::new(a_over_a_up * a_up, f, 3.0, 0.0).unwrap();
+        let mut h = History::default();
+        let kept = simulate(&sys, &ground, Initial::AtRest, 6.0, &mut h).unwrap();
+        let bare = simulate(&sys, &ground, Initial::AtRest, 6.0, &mut NoHistory).unwrap();
+        prop_assert_eq!(kept, bare);
+        let largest = |x: fn(&Sample) -> f64| h.samples.iter().map(|s| x(s).abs()).fold(0.0, f64::max);
+        prop_assert_eq!(kept.peaks.deck_accel_g, largest(|s| s.deck_accel) / g);
+        prop_assert_eq!(kept.peaks.deck_disp_m, largest(|s| s.u1));
+        prop_assert_eq!(kept.peaks.theta_dot_rad_s, largest(|s| s.theta_dot));
+    }
+
     /// Free rocking dissipates at impacts and conserves energy between them: the energy
     /// never grows. RKN4's energy error over a run is below 1e-9 relative at these steps.
     #[test]

@@ -71,6 +71,9 @@ impl<O: Observer> Observer for EveryNth<O> {
     fn extremum(&mut self, t: f64, theta: f64) {
         self.inner.extremum(t, theta);
     }
+    fn wants_samples(&self) -> bool {
+        self.inner.wants_samples()
+    }
 }
 
 #[cfg(test)]

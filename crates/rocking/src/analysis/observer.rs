@@ -28,13 +28,23 @@ pub trait Observer {
     fn event(&mut self, _event: &EventRecord) {}
     /// A located extremum of θ \[rad\] at time t \[s\] (recorded, the step is not split).
     fn extremum(&mut self, _t: f64, _theta: f64) {}
+    /// Whether [`Observer::sample`] looks at the rows. An observer that does not (`false`)
+    /// lets the run skip building a grid time's row where it provably raises no peak; the
+    /// summary is the same to the bit either way.
+    fn wants_samples(&self) -> bool {
+        true
+    }
 }
 
 /// Keeps nothing.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct NoHistory;
 
-impl Observer for NoHistory {}
+impl Observer for NoHistory {
+    fn wants_samples(&self) -> bool {
+        false
+    }
+}
 
 /// Keeps everything in memory.
 #[derive(Debug, Clone, Default)]
@@ -75,5 +85,8 @@ impl<O: Observer> Observer for Option<O> {
         if let Some(o) = self {
             o.extremum(t, theta);
         }
+    }
+    fn wants_samples(&self) -> bool {
+        self.as_ref().is_some_and(O::wants_samples)
     }
 }

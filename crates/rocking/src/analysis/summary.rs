@@ -1,7 +1,8 @@
 //! Peaks of a run and the normalised quantities of the paper's Table II (docs/model.md#normalisation).
 
 use super::Outcome;
-use crate::dynamics::{Phase, Sample, System};
+use crate::dynamics::peak_bound::RigidRockingBound;
+use crate::dynamics::{Phase, Sample, State, System};
 
 /// Counters of the work done.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -98,6 +99,9 @@ pub(crate) struct PeakTracker {
     n_max: f64,
     n_min: f64,
     pub support_tension: bool,
+    /// The bound on rigid rocking rows ([`PeakTracker::rigid_rocking_below`]), anchored where
+    /// one was last built.
+    rock_bound: RigidRockingBound,
 }
 
 impl PeakTracker {
@@ -111,6 +115,7 @@ impl PeakTracker {
             n_max: f64::NEG_INFINITY,
             n_min: f64::INFINITY,
             support_tension: false,
+            rock_bound: RigidRockingBound::default(),
         }
     }
 
@@ -136,6 +141,34 @@ impl PeakTracker {
                 self.support_tension = true;
             }
         }
+    }
+
+    /// For a rigid structure rocking on side σ = `sigma` under ẍg = `ag` \[m/s²\], with
+    /// θ̈ = `acc[0]`: whether its row provably raises neither the deck acceleration's nor the
+    /// deck displacement's peak ([`RigidRockingBound::below`]). Then θ, θ̇ and the
+    /// overturning moment (OM_cr in rocking) are raised here, and the row need not be built:
+    /// the peaks are the same to the bit. Otherwise the caller builds the row, passes it to
+    /// [`PeakTracker::update`], and anchors the bound there ([`PeakTracker::anchor_rigid_rocking`]).
+    #[inline(always)]
+    pub fn rigid_rocking_below(
+        &mut self,
+        sys: &System,
+        (sigma, ag): (f64, f64),
+        state: &State,
+        acc: &[f64; 2],
+    ) -> bool {
+        if self.rock_bound.below((sigma, ag), state, acc, self.deck_accel) {
+            raise(&mut self.theta, state.q[0].abs());
+            raise(&mut self.theta_dot, state.qd[0].abs());
+            raise(&mut self.om, sys.om_cr);
+            return true;
+        }
+        false
+    }
+
+    /// Anchors the bound on rigid rocking rows at σθ = `x` \[rad\], with the peaks as they are.
+    pub fn anchor_rigid_rocking(&mut self, sys: &System, x: f64) {
+        self.rock_bound = RigidRockingBound::at(sys, x, self.deck_disp);
     }
 
     #[inline]

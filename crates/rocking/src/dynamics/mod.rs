@@ -5,6 +5,7 @@
 //! (phase, state, ground acceleration).
 
 pub mod fall;
+pub(crate) mod peak_bound;
 pub mod phase;
 pub mod response;
 pub mod rocking;
@@ -153,6 +154,12 @@ pub(crate) trait Sampler {
     fn sample(&self, sys: &System, (t, ag): (f64, f64), state: &State, acc: &[f64; 2], trig: &TrigCache) -> Sample {
         sys.sample_cached(t, ag, state, acc, trig)
     }
+    /// σ where this sampler's rows are rigid rocking samples ([`System::rigid_rocking_sample`])
+    /// worth bounding ([`peak_bound`]) before they are built, None otherwise.
+    #[inline(always)]
+    fn rigid_rocking_sigma(&self, _sys: &System) -> Option<f64> {
+        None
+    }
 }
 
 /// Any phase: the sample of [`System::sample_cached`].
@@ -171,15 +178,26 @@ impl Sampler for RockRhs<'_> {
         match (self.axial, &sys.flex) {
             (Some(ax), Some(f)) => sys.flexible_rocking_sample(self.sigma, (ax, f), (t, ag), state, acc, trig),
             _ => {
-                // Under the linear and Housner laws the equations ask no sine: σθ is new here.
+                // Under the linear and Housner laws the equations ask no sine: by libm, so that
+                // the row does not depend on which rows were built before (a run that skips
+                // rows, `Observer::wants_samples`, gives the same bits).
                 let x = self.sigma * state.q[0];
                 let sc = if self.law == Law::Nonlinear {
                     trig.sin_cos(x)
                 } else {
-                    trig.sin_cos_once(x)
+                    libm::sincos(x)
                 };
                 sys.rigid_rocking_sample(self.sigma, (t, ag), state, acc, sc)
             }
+        }
+    }
+    /// Under the nonlinear law the row's sin σθ is the equations' own, and the row costs
+    /// less than its bound: only the linear and Housner laws' rows are bounded.
+    #[inline(always)]
+    fn rigid_rocking_sigma(&self, sys: &System) -> Option<f64> {
+        match (self.axial, &sys.flex, self.law) {
+            (Some(_), Some(_), _) | (_, _, Law::Nonlinear) => None,
+            _ => Some(self.sigma),
         }
     }
 }

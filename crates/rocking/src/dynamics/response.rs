@@ -153,7 +153,7 @@ impl System {
 
     /// (sin φ, cos φ) of the reference point's angle φ = φ0 − σθ, given (sin σθ, cos σθ).
     #[inline(always)]
-    fn ref_point_phi(&self, (sq, cq): (f64, f64)) -> (f64, f64) {
+    pub(super) fn ref_point_phi(&self, (sq, cq): (f64, f64)) -> (f64, f64) {
         let (s0, c0) = self.ref_point_angle_sin_cos;
         (s0 * cq - c0 * sq, c0 * cq + s0 * sq)
     }

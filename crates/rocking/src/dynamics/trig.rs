@@ -44,16 +44,6 @@ impl TrigCache {
         (s, c)
     }
 
-    /// [`TrigCache::sin_cos`] of an x that was not just asked (the output sample where the
-    /// equations have no trigonometry), without looking at or keeping the last value. The
-    /// values are the same: the last value is always one of the current anchor (a new
-    /// anchor is made the last), so [`TrigCache::sin_cos`] still returns that anchor's angle
-    /// addition (δ = 0 at the anchor itself gives its values, but for the sign of sin(−0)).
-    #[inline(always)]
-    pub fn sin_cos_once(&self, x: f64) -> (f64, f64) {
-        self.by_anchor(x)
-    }
-
     /// (sin x, cos x) by angle addition from the anchor, or from libm as a new anchor
     /// (which is then also the last value).
     #[inline(always)]
@@ -103,33 +93,5 @@ mod trig_tests {
             worst = worst.max((s - se).abs()).max((c - ce).abs() * 0.01);
         }
         assert!(worst <= 2.0 * f64::EPSILON * 0.01, "{worst:e}");
-    }
-
-    /// `sin_cos_once` gives the bits `sin_cos` gives, in any mix of the two (drawn by an
-    /// LCG), with x asked twice in a row or again after another, across new anchors (x
-    /// never −0 here).
-    #[test]
-    fn once_gives_the_same_bits() {
-        let (a, b) = (TrigCache::default(), TrigCache::default());
-        let mut bits: u64 = 1;
-        let (mut x, mut prev) = (0.0, 0.5);
-        for i in 1..100_000 {
-            bits = bits
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            let y = match (bits >> 60) % 4 {
-                0 => x,
-                1 => prev,
-                _ => 0.05 * (i as f64 * 0.03).sin() + 1e-9,
-            };
-            (prev, x) = (x, y);
-            let (s, c) = if (bits >> 40) & 1 == 0 {
-                a.sin_cos_once(x)
-            } else {
-                a.sin_cos(x)
-            };
-            let (se, ce) = b.sin_cos(x);
-            assert_eq!((s.to_bits(), c.to_bits()), (se.to_bits(), ce.to_bits()), "{x}");
-        }
     }
 }

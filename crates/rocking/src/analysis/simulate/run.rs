@@ -19,6 +19,9 @@ pub(super) struct Run<'a, O: ?Sized> {
 }
 
 impl<O: Observer + ?Sized> Run<'_, O> {
+    /// The row of a grid time: the peaks raised, the observer given the row. A rigid rocking
+    /// row that an observer without rows would not see and that provably raises no peak
+    /// is not built ([`PeakTracker::rigid_rocking_below`]).
     #[inline(always)]
     pub(super) fn emit<S: Sampler>(
         &mut self,
@@ -28,9 +31,20 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         acc: &[f64; 2],
         trig: &TrigCache,
     ) {
+        let bounded = sampler
+            .rigid_rocking_sigma(self.sys)
+            .filter(|_| !self.obs.wants_samples());
+        if let Some(sigma) = bounded {
+            if self.peaks.rigid_rocking_below(self.sys, (sigma, ag), st, acc) {
+                return;
+            }
+        }
         let s = sampler.sample(self.sys, (t, ag), st, acc, trig);
         self.peaks.update(&s);
         self.obs.sample(&s);
+        if let Some(sigma) = bounded {
+            self.peaks.anchor_rigid_rocking(self.sys, sigma * st.q[0]);
+        }
     }
 
     /// Applies `event` to `before` at time t; emits the rows and the record;
