@@ -99,7 +99,7 @@ fn rotate((s, c): (f64, f64), (se, ce): (f64, f64)) -> (f64, f64) {
     (s * ce + c * se, c * ce - s * se)
 }
 
-/// (sin e, cos e) of the half-step angle e = πfh \[rad\]: by their series to e⁹ and e¹⁰
+/// (sin e, cos e) of the half-step angle e = πf·dt \[rad\]: by their series to e⁹ and e¹⁰
 /// for |e| ≤ 0.05 (truncation below 2e-22), by libm beyond.
 #[inline]
 fn half_turn(e: f64) -> (f64, f64) {
@@ -116,23 +116,29 @@ fn half_turn(e: f64) -> (f64, f64) {
     }
 }
 
-/// Grid steps by rotation between two evaluations of the phase by libm.
-const ROTATED_STEPS: u32 = 7;
+/// Grid steps by rotation between two evaluations of the phase by libm: each rotation
+/// rounds to within about 2 ulps of A, so the 126 rotations before the next evaluation
+/// stay within 6e-14 A even where the rounding errors all have one sign (the rounding of
+/// f·t alone is up to 9e-14 A at t = 50 s, f = 3 Hz).
+const ROTATED_STEPS: u32 = 63;
 
 impl Harmonic {
     /// [`GroundMotion::accel_step`] where the phase is not rotated from the last step's:
-    /// outside [0, duration] (two direct values), or afresh at t + h/2 with the rotation by
-    /// πfh for the steps that follow.
+    /// outside [0, duration], or a step whose length is not dt (two direct values); or
+    /// afresh at t + h/2 with the rotation by πf·dt for the steps that follow. The angle is
+    /// that of dt, not of h = t_n+1 − t_n: the grid's times are n·dt, each rounded, so a
+    /// rotation by dt's angle follows them to within their own rounding, where h's differs
+    /// from dt by up to ulp(t_n) and the rotations would carry that difference on.
     /// The step comes as pairs, (n, dt) and (t_n, t_n+1), which are passed in registers.
     #[inline(never)]
     fn anchor_step(&self, (n, dt): (u64, f64), (t, t_end): (f64, f64), memo: &mut StepMemo) -> (f64, f64) {
         let h = t_end - t;
-        if !(t >= 0.0 && t_end <= self.duration) {
+        if !(t >= 0.0 && t_end <= self.duration && (h - dt).abs() <= 1e-9 * dt) {
             memo.left = 0;
             return (self.accel(t + 0.5 * h), self.accel(t_end));
         }
-        let e = std::f64::consts::PI * self.frequency * h;
-        // The grid's steps mostly have the same h to the last bit: its rotation is kept.
+        let e = std::f64::consts::PI * self.frequency * dt;
+        // The same dt gives the same angle: its rotation is kept.
         if e != memo.half_of {
             memo.half = half_turn(e);
             memo.half_of = e;
@@ -159,13 +165,14 @@ impl GroundMotion for Harmonic {
     fn end_time(&self) -> f64 {
         self.duration
     }
-    /// By rotation of the phase: (sin, cos) at t + h/2 and t + h from those at t, turned by
-    /// πfh twice (eight multiplications), when the step continues the grid of the last
-    /// (the next n, the same dt). Every 8th step, or when the grid changes, the phase at
+    /// By rotation of the phase: (sin, cos) at t + dt/2 and t + dt from those at t, turned
+    /// by πf·dt twice (eight multiplications), when the step continues the grid of the last
+    /// (the next n, the same dt). Every 64th step, or when the grid changes, the phase at
     /// t + h/2 is evaluated afresh (one libm sincos, whole quarter cycles removed exactly)
-    /// and the end is one rotation from it. The rotations add a few ulps of A per step
-    /// between re-anchorings, the size of the rounding of f·t itself. The rotation is
-    /// inlined into the loop; the re-anchoring is a call.
+    /// and the end is one rotation from it. The rotations add at most a few ulps of A per
+    /// step between re-anchorings, within 6e-14 A in all ([`ROTATED_STEPS`]), the size of
+    /// the rounding of f·t itself. The rotation is inlined into the loop; the re-anchoring
+    /// is a call.
     #[inline(always)]
     fn accel_step(&self, step: GridStep, memo: &mut StepMemo) -> (f64, f64) {
         if !(memo.left > 0 && step.n == memo.n_next && step.dt == memo.dt && step.t_end <= self.duration) {
@@ -222,6 +229,25 @@ mod step_tests {
                 assert!((m - g.accel(t + 0.5 * (t_end - t))).abs() <= tol, "{t} {h}");
                 assert!((e - g.accel(t_end)).abs() <= tol, "{t} {h}");
             }
+        }
+    }
+
+    /// Over the benchmarks' run (3 Hz, 53.7 s, dt = 2.5 ms: 336 re-anchorings of 63
+    /// rotated steps), every pair stays within the rotations' 6e-14 A ([`ROTATED_STEPS`])
+    /// plus the rounding of the times themselves, A·8εω·t, of two calls of `accel`.
+    #[test]
+    fn rotations_stay_within_their_bound_over_a_long_run() {
+        let (a, f, dt) = (2.0, 3.0, 0.0025);
+        let g = Harmonic::new(a, f, 53.7, 0.0).unwrap();
+        let mut memo = StepMemo::default();
+        for n in 0..21_480u64 {
+            let (t, t_end) = (n as f64 * dt, (n + 1) as f64 * dt);
+            let (m, e) = g.accel_step(GridStep { n, dt, t, t_end }, &mut memo);
+            let tol = a * (6e-14 + 8.0 * f64::EPSILON * std::f64::consts::TAU * f * t_end);
+            let err = (m - g.accel(t + 0.5 * (t_end - t)))
+                .abs()
+                .max((e - g.accel(t_end)).abs());
+            assert!(err <= tol, "{t} {err:e} {tol:e}");
         }
     }
 }

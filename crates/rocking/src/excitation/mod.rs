@@ -58,9 +58,9 @@ pub struct StepMemo {
     /// The grid step expected next: its n \[-\] and dt \[s\].
     pub(crate) n_next: u64,
     pub(crate) dt: f64,
-    /// (sin, cos) of the half-step phase angle πfh.
+    /// (sin, cos) of the half-step phase angle πf·dt.
     pub(crate) half: (f64, f64),
-    /// The angle πfh \[rad\] that `half` is of (0 before the first: every step has h > 0).
+    /// The angle πf·dt \[rad\] that `half` is of (0 before the first: every dt is > 0).
     pub(crate) half_of: f64,
     /// (sin, cos) of the phase at the expected step's start.
     pub(crate) at: (f64, f64),
