@@ -16,7 +16,7 @@ py="${2:?usage: peers.sh HARNESS_DIR PYTHON [REPS]}"
 reps="${3:-5}"
 records="${ROCKING_RECORDS_DIR:?set ROCKING_RECORDS_DIR to the folder holding elCentro.AT2}"
 # The binary as it is distributed on Linux: linked statically (`cargo build-static`, see
-# .cargo/config.toml), which starts 0.5 to 1 ms sooner than the dynamically linked one of
+# .cargo/config.toml), which starts 0.3 to 0.6 ms sooner than the dynamically linked one of
 # `cargo build --release`. ROCKING_LINK=dynamic times the latter instead.
 link="${ROCKING_LINK:-static}"
 if [ "$link" = static ] && [ "$(uname -s)" = Linux ] && ldd --version 2>&1 | grep -qi 'gnu\|glibc'; then
