@@ -99,14 +99,6 @@ fn rotate((s, c): (f64, f64), (se, ce): (f64, f64)) -> (f64, f64) {
     (s * ce + c * se, c * ce - s * se)
 }
 
-/// A rotated sine kept within [−1, 1]: the rotations' rounding can take it a few ulps
-/// past 1 near a peak, and a harmonic of amplitude A is never beyond A (at an uplift
-/// threshold equal to A, such an ulp would uplift the structure).
-#[inline(always)]
-fn at_most_one(s: f64) -> f64 {
-    s.clamp(-1.0, 1.0)
-}
-
 /// (sin e, cos e) of the half-step angle e = πf·dt \[rad\]: by their series to e⁹ and e¹⁰
 /// for |e| ≤ 0.05 (truncation below 2e-22), by libm beyond.
 #[inline]
@@ -157,7 +149,7 @@ impl Harmonic {
         let end = rotate(mid, memo.half);
         memo.at = end;
         memo.n_next = n + 1;
-        (self.amplitude * mid.0, self.amplitude * at_most_one(end.0))
+        (self.amplitude * mid.0, self.amplitude * end.0)
     }
 }
 
@@ -191,7 +183,7 @@ impl GroundMotion for Harmonic {
         let end = rotate(mid, memo.half);
         memo.at = end;
         memo.n_next = step.n + 1;
-        (self.amplitude * at_most_one(mid.0), self.amplitude * at_most_one(end.0))
+        (self.amplitude * mid.0, self.amplitude * end.0)
     }
     /// The cut-off at `duration` (a jump of ẍg, or of its slope where the sine is 0 there).
     fn next_discontinuity(&self, t: f64) -> f64 {
