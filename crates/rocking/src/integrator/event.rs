@@ -28,8 +28,14 @@ pub struct Located<T> {
 }
 
 /// The root in (0, 1) of the cubic Hermite interpolant of g with g(0) = `g0` ≤ 0 < g(1) =
-/// `g1` and slopes `m0`, `m1` \[1/τ\]: Newton on the cubic from the secant point, kept in
-/// the bracket. Falls back to the secant point where the cubic is not monotone enough.
+/// `g1` and slopes `m0`, `m1` \[1/τ\]: Halley's iteration on the cubic from the secant
+/// point, kept in the bracket, until a correction is at most 1e-8 (Halley's error is cubic
+/// in the last correction, so the root is then within 1e-24 times the cubic's curvature
+/// constant), at most 4 times. It has one division a step, as Newton has, for the cube of
+/// the error instead of its square: on the rocking runs, whose secant point is close, it
+/// stops after one step on average where Newton took its 4, and the divisions' latency in
+/// a row was most of the location's start. Falls back to the secant point where the cubic
+/// is not monotone enough.
 fn hermite_root(g0: f64, m0: f64, g1: f64, m1: f64) -> f64 {
     let secant = g0 / (g0 - g1);
     if !(m0.is_finite() && m1.is_finite()) {
@@ -42,11 +48,16 @@ fn hermite_root(g0: f64, m0: f64, g1: f64, m1: f64) -> f64 {
     for _ in 0..4 {
         let hx = g0 + x * (m0 + x * (c2 + x * c3));
         let dx = m0 + x * (2.0 * c2 + 3.0 * x * c3);
-        let next = x - hx / dx;
+        let ddx = 2.0 * c2 + 6.0 * x * c3;
+        let step = 2.0 * hx * dx / (2.0 * dx * dx - hx * ddx);
+        let next = x - step;
         if !(next > 0.0 && next < 1.0) {
             return secant;
         }
         x = next;
+        if step.abs() <= 1e-8 {
+            break;
+        }
     }
     x
 }
