@@ -19,14 +19,17 @@ use rocking::model::{Analysis, Kind, Structure};
 ///   perturbation changes the rocking (peak θ/θcr or deck displacement changing by
 ///   2-90 % between every pair of steps from 0.005 s down to 2e-5 s): `paper-model-wide`
 ///   (a_up = 0.16 g) flexible under the real-time synthetic motion at 0.2 and 0.34 g, and
-///   the block at 0.2 g, where a_up = g·b/h = 0.2 g exactly;
+///   the block at 0.2 g, where a_up = g·b/h = 0.2 g exactly: under the 0.2 g harmonic its
+///   peak ground acceleration is the threshold itself, and it rocks by θ ≈ 3e-33 θcr or
+///   6e-33 θcr as the last bits of the ground's values fall (a harmonic by rotation of its
+///   phase is within a few ulps of its amplitude, on either side);
 /// * OM/OM_cr of `paper-model-wide` flexible under the synthetic motion of seed 42, which
 ///   flips between 1.000 and 1.01-1.08 from one dt to the next while every other peak
 ///   converges to 1e-8. Its peak is the sticking frame's OM at the instant of an uplift
 ///   (5.5 % above OM_cr at dt = 1.5625e-4 s: the stick → rock switch of the model, see the
 ///   README's "What the model does not cover"), and which of the short stick-rock
 ///   sequences occur (104 to 192 impacts) changes with any perturbation.
-const SENSITIVE: [(&str, Kind, &str, Option<&str>); 6] = [
+const SENSITIVE: [(&str, Kind, &str, Option<&str>); 7] = [
     ("paper-model-wide", Kind::Flexible, "synthetic 1 @0.2 g", None),
     ("paper-model-wide", Kind::Flexible, "synthetic 1 @0.34 g", None),
     (
@@ -35,6 +38,7 @@ const SENSITIVE: [(&str, Kind, &str, Option<&str>); 6] = [
         "synthetic 42,0.3,20",
         Some("om_over_om_cr"),
     ),
+    ("block", Kind::Rigid, "harmonic 0.2,3,10", None),
     ("block", Kind::Rigid, "synthetic 1 @0.2 g", None),
     ("block", Kind::Rigid, "synthetic 1 x0.125 @0.2 g", None),
     ("block", Kind::Rigid, "El Centro x0.125 @0.2 g", None),
