@@ -2,7 +2,7 @@
 # The same analyses in OpenSees (an openseespy harness of the paper's A-frame: `run.py`
 # with model A, fixed base, and model B, free to uplift) and in `rocking`, one after the
 # other in one run: whole-process wall times (median and minimum of REPS runs of OpenSees
-# and of 5·REPS runs of `rocking`) and their ratios.
+# and of 5·REPS runs of `rocking`, each spawned and timed from Python) and their ratios.
 #
 # Usage: benchmarks/peers.sh HARNESS_DIR PYTHON [REPS]
 #   HARNESS_DIR  the folder holding the harness's run.py
@@ -29,18 +29,27 @@ bin="$PWD/target/release/rocking"
 echo "rocking: $bin, linked $link"
 echo
 
-# Wall time [s] of one run of a command, output discarded, by bash's own clock (no `date`
-# process inside the timed span).
-once() {
-  local t0=$EPOCHREALTIME
-  "$@" >/dev/null 2>&1
-  echo "$EPOCHREALTIME - $t0" | bc -l
-}
-
-# Median and minimum of a list of times: the median as usual, the minimum as the time
-# without the other jobs of a shared machine, which only ever add to it.
-med_min() {
-  printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)], a[1]}'
+# Median and minimum wall time [s] of N runs of a command, output discarded: each run
+# spawned by Python's `subprocess` (vfork and exec) and timed by its monotonic clock, the
+# same way for both programs. Timed from bash instead, every run would include bash
+# forking itself, which adds 0.5 to 0.7 ms here: nothing beside OpenSees' 0.5 s, but a
+# fifth of a `rocking` run. The median is what a run usually takes, the minimum the time
+# without the other jobs of a shared machine, which only ever add to it. A run that fails
+# stops the script.
+timed() {
+  "$py" -c '
+import subprocess, sys, time
+n, cmd = int(sys.argv[1]), sys.argv[2:]
+times = []
+for _ in range(n):
+    t0 = time.perf_counter()
+    status = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
+    times.append(time.perf_counter() - t0)
+    if status != 0:
+        sys.exit(f"peers.sh: {cmd[0]} exited with status {status}")
+times.sort()
+print(times[(n - 1) // 2], times[0])
+' "$@"
 }
 
 ec="$records/elCentro.AT2"
@@ -55,11 +64,11 @@ row() {
   local split
   for ((split = 1; split <= $#; split++)); do [ "${!split}" = "--" ] && break; done
   local ops_args=("${@:1:split-1}") rk_args=("${@:split+1}")
-  local ops_t=() rk_t=()
-  for _ in $(seq "$reps"); do ops_t+=("$(cd "$harness" && once "$py" run.py "${ops_args[@]}")"); done
-  for _ in $(seq $((5 * reps))); do rk_t+=("$(once "$bin" "${rk_args[@]}")"); done
-  read -r ops ops_min < <(med_min "${ops_t[@]}")
-  read -r rk rk_min < <(med_min "${rk_t[@]}")
+  local out
+  out=$(cd "$harness" && timed "$reps" "$py" run.py "${ops_args[@]}")
+  read -r ops ops_min <<<"$out"
+  out=$(timed $((5 * reps)) "$bin" "${rk_args[@]}")
+  read -r rk rk_min <<<"$out"
   printf '| %s | %.3f, %.3f | %.4f, %.4f | %.0f | %.0f |\n' "$name" "$ops" "$ops_min" "$rk" "$rk_min" \
     "$(echo "$ops / $rk" | bc -l)" "$(echo "$ops_min / $rk_min" | bc -l)"
 }
