@@ -33,8 +33,8 @@ pub struct Located<T> {
 /// in the last correction, so the root is then within 1e-24 times the cubic's curvature
 /// constant), at most 4 times. It has one division a step, as Newton has, for the cube of
 /// the error instead of its square: on the rocking runs, whose secant point is close, it
-/// stops after one step on average where Newton took its 4, and the divisions' latency in
-/// a row was most of the location's start. Falls back to the secant point where the cubic
+/// stops after two steps where Newton took its 4, and the divisions' latency in a row was
+/// most of the location's start. Falls back to the secant point where the cubic
 /// is not monotone enough.
 fn hermite_root(g0: f64, m0: f64, g1: f64, m1: f64) -> f64 {
     let secant = g0 / (g0 - g1);
