@@ -175,9 +175,9 @@ impl Sampler for RockRhs<'_> {
     /// flexible frame's without testing the phase.
     #[inline(always)]
     fn sample(&self, sys: &System, (t, ag): (f64, f64), state: &State, acc: &[f64; 2], trig: &TrigCache) -> Sample {
-        match (self.axial, &sys.flex) {
-            (Some(ax), Some(f)) => sys.flexible_rocking_sample(self.sigma, (ax, f), (t, ag), state, acc, trig),
-            _ => {
+        match self.flexible(sys) {
+            Some(parts) => sys.flexible_rocking_sample(self.sigma, parts, (t, ag), state, acc, trig),
+            None => {
                 // Under the linear and Housner laws the equations ask no sine: by libm, so that
                 // the row does not depend on which rows were built before (a run that skips
                 // rows, `Observer::wants_samples`, gives the same bits).
@@ -195,9 +195,29 @@ impl Sampler for RockRhs<'_> {
     /// less than its bound: only the linear and Housner laws' rows are bounded.
     #[inline(always)]
     fn rigid_rocking_sigma(&self, sys: &System) -> Option<f64> {
-        match (self.axial, &sys.flex, self.law) {
-            (Some(_), Some(_), _) | (_, _, Law::Nonlinear) => None,
-            _ => Some(self.sigma),
+        (self.flexible(sys).is_none() && self.law != Law::Nonlinear).then_some(self.sigma)
+    }
+}
+
+impl<'a> RockRhs<'a> {
+    /// The flexible frame's axial DOF and elastic constants, where these equations have
+    /// both (the flexible kind); None for a rigid frame or block.
+    #[inline(always)]
+    fn flexible<'s>(&self, sys: &'s System) -> Option<(&'a Axial, &'s FlexConstants)> {
+        match (self.axial, &sys.flex) {
+            (Some(ax), Some(f)) => Some((ax, f)),
+            _ => None,
+        }
+    }
+
+    /// (sin σθ, cos σθ) for the equations at θ = `theta` \[rad\]: from `trig` under the
+    /// nonlinear law, (0, 1) under the linear and Housner laws, which ask for none.
+    #[inline(always)]
+    fn equations_sin_cos(&self, theta: f64, trig: &TrigCache) -> (f64, f64) {
+        if self.law == Law::Nonlinear {
+            trig.sin_cos(self.sigma * theta)
+        } else {
+            (0.0, 1.0)
         }
     }
 }
@@ -234,11 +254,7 @@ impl Rhs for RockRhs<'_> {
     #[inline(always)]
     fn accel(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], trig: &TrigCache) -> [f64; 2] {
         let sigma = self.sigma;
-        let sc = if self.law == Law::Nonlinear {
-            trig.sin_cos(sigma * q[0])
-        } else {
-            (0.0, 1.0)
-        };
+        let sc = self.equations_sin_cos(q[0], trig);
         let th = self.rotation.accel_by(self.law, sigma, q[0], ag, sc);
         let vdd = match self.axial {
             Some(a) => a.accel(sigma, q[1], qd[1], ag, a.phi(sc)),
@@ -250,14 +266,7 @@ impl Rhs for RockRhs<'_> {
     #[inline(always)]
     fn accel_again(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], at_q: &[f64; 2], trig: &TrigCache) -> [f64; 2] {
         let vdd = match self.axial {
-            Some(a) => {
-                let sc = if self.law == Law::Nonlinear {
-                    trig.sin_cos(self.sigma * q[0])
-                } else {
-                    (0.0, 1.0)
-                };
-                a.accel(self.sigma, q[1], qd[1], ag, a.phi(sc))
-            }
+            Some(a) => a.accel(self.sigma, q[1], qd[1], ag, a.phi(self.equations_sin_cos(q[0], trig))),
             None => 0.0,
         };
         [at_q[0], vdd]

@@ -10,9 +10,10 @@ use std::cell::Cell;
 /// output), and an anchor (x0, sin x0, cos x0) evaluated by libm. An x within
 /// [`TrigCache::REACH`] of the anchor is done by angle addition, sin(x0 + δ) =
 /// sin x0 cos δ + cos x0 sin δ, with sin δ to δ⁵ and cos δ to δ⁴ (truncation below 3e-23
-/// and 9e-20 for |δ| ≤ 2e-3, also small beside a small sin x0): a few ulps, and no growth, since every value comes from an anchor evaluated by
-/// libm. Farther, libm is called and gives the new anchor: every 8 steps or so while
-/// rocking at 0.1 rad/s with dt = 2.5 ms, at every evaluation above 1 rad/s.
+/// and 9e-20 for |δ| ≤ 2e-3, also small beside a small sin x0): a few ulps, and no growth,
+/// since every value comes from an anchor evaluated by libm. Farther, libm is called and
+/// gives the new anchor: every 8 steps or so while rocking at 0.1 rad/s with dt = 2.5 ms,
+/// at every evaluation above 1 rad/s.
 #[derive(Debug)]
 pub(crate) struct TrigCache {
     last: Cell<(f64, f64, f64)>,
@@ -44,8 +45,7 @@ impl TrigCache {
         (s, c)
     }
 
-    /// (sin x, cos x) by angle addition from the anchor, or from libm as a new anchor
-    /// (which is then also the last value).
+    /// (sin x, cos x) by angle addition from the anchor, or from libm as a new anchor.
     #[inline(always)]
     fn by_anchor(&self, x: f64) -> (f64, f64) {
         let (x0, s0, c0) = self.anchor.get();
@@ -59,7 +59,6 @@ impl TrigCache {
         } else {
             let (s, c) = libm::sincos(x);
             self.anchor.set((x, s, c));
-            self.last.set((x, s, c));
             (s, c)
         };
         (s, c)

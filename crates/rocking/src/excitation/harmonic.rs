@@ -36,15 +36,22 @@ impl Harmonic {
     }
 }
 
+/// The whole quarter cycles k of r (|r| ≤ 1/2 \[cycles\], so k ∈ {−2, …, 2}, a float) and
+/// the angle left, x = 2π(r − k/4) \[rad\], |x| ≤ π/4.
+#[inline(always)]
+fn quarters(r: f64) -> (f64, f64) {
+    // Round to nearest by adding and subtracting 1.5·2⁵² (|4r| ≤ 2).
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let k = (4.0 * r + ROUND) - ROUND;
+    (k, std::f64::consts::TAU * (r - 0.25 * k))
+}
+
 /// sin(2πr) for |r| ≤ 1/2 \[cycles\]: the quarter cycles are removed exactly (4r and k/4
 /// are exact, and so is r − k/4 by Sterbenz's lemma), so libm works on |2πr′| ≤ π/4 and
 /// needs no argument reduction of its own.
 #[inline(always)]
 fn sin_cycles(r: f64) -> f64 {
-    // Round to nearest by adding and subtracting 1.5·2⁵² (|4r| ≤ 2).
-    const ROUND: f64 = 6_755_399_441_055_744.0;
-    let k = (4.0 * r + ROUND) - ROUND;
-    let x = std::f64::consts::TAU * (r - 0.25 * k);
+    let (k, x) = quarters(r);
     // k is a whole number in [−2, 2] (NaN for a NaN r, which takes the first branch, as
     // `k as i64` = 0 would): compared as a float, without a conversion.
     if k == 1.0 {
@@ -79,9 +86,8 @@ impl Harmonic {
 /// [`sin_cycles`].
 #[inline(always)]
 fn sin_cos_cycles(r: f64) -> (f64, f64) {
-    const ROUND: f64 = 6_755_399_441_055_744.0;
-    let k = (4.0 * r + ROUND) - ROUND;
-    let (s, c) = libm::sincos(std::f64::consts::TAU * (r - 0.25 * k));
+    let (k, x) = quarters(r);
+    let (s, c) = libm::sincos(x);
     if k == 1.0 {
         (c, -s)
     } else if k == -1.0 {
