@@ -26,17 +26,17 @@ class Model:
         """"flexible", "rigid" or "fixed"."""
     def info(self) -> Dict[str, Any]:
         """Every derived constant, the keys of `rocking info --json` (units in the keys)."""
-    def with_(
-        self,
-        *,
-        half_width: Optional[float] = None,
-        kind: Optional[str] = None,
-        law: Optional[str] = None,
-        dt: Optional[float] = None,
-    ) -> "Model":
-        """A changed copy: half_width b [m] (> 0); kind "flexible" | "rigid" | "fixed";
-        law "nonlinear" | "linear" | "housner"; dt [s] (> 0, checked against stability and
-        the motion at run time; without it the automatic step)."""
+    def with_(self, **changes: Any) -> "Model":
+        """A changed copy: any key of a model file's [structure] or [analysis] by name, SI
+        units, checked as the model file would be: height, half_width, deck_weight,
+        column_weight, column_stiffness, youngs_modulus and column_area (k = EA/R),
+        column_capacity, material={"youngs_modulus": E, "density": rho}; for a block mass,
+        half_width, half_height; kind "flexible" | "rigid" | "fixed", law "nonlinear" |
+        "linear" | "housner", restitution "momentum" | "paper" | a number in (0, 1],
+        overturn_angle, gravity, damping={"sticking_horizontal": z1, ...}. None removes an
+        optional key (column_capacity=None). dt [s] (> 0) is the command line's --dt,
+        checked against stability and the motion at run time; without it the automatic
+        step."""
 
 class Motion:
     """A ground motion (see Harmonic, Pulse, Synthetic, Record)."""

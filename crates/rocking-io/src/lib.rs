@@ -5,6 +5,7 @@
 //! only the command-line program opens paths.
 
 pub mod compare_table;
+pub mod decimal;
 pub mod history_columns;
 pub mod model_file;
 pub mod model_writer;

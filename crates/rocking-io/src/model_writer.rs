@@ -1,9 +1,11 @@
 //! Writes a model as a TOML model file (the layout of [`crate::presets`]), with a comment
 //! at the top saying where it comes from and what was changed; [`crate::model_file`]
-//! reads it back to the same model.
+//! reads it back to the same model. Numbers are written as a person would
+//! ([`crate::decimal::written`]: `8.0`, `9.81`, `1.12e8`).
 
+use crate::decimal::written;
 use crate::model_file::ModelFile;
-use rocking::model::{Kind, Restitution, Structure};
+use rocking::model::{Restitution, Structure};
 use std::fmt::Write as _;
 
 /// The model file text of `m`, headed by `comment` (each line prefixed with `# `).
@@ -13,31 +15,58 @@ pub fn model_toml(m: &ModelFile, comment: &[String]) -> String {
         let _ = writeln!(s, "# {line}");
     }
     s.push_str("# SI units.\n\n[structure]\n");
-    structure(&mut s, &m.structure);
+    structure(&mut s, m);
     analysis(&mut s, m);
     s
 }
 
-fn structure(s: &mut String, st: &Structure) {
-    match st {
+/// The column at which a line's comment starts, as in the presets.
+const COMMENT_COLUMN: usize = 28;
+
+/// `key = value`, then `# comment` at [`COMMENT_COLUMN`] (one space after a longer value).
+fn line(s: &mut String, key: &str, value: &str, comment: &str) {
+    let text = format!("{key} = {value}");
+    if comment.is_empty() {
+        let _ = writeln!(s, "{text}");
+    } else {
+        let pad = COMMENT_COLUMN.saturating_sub(text.len()).max(1);
+        let _ = writeln!(s, "{text}{:pad$}# {comment}", "");
+    }
+}
+
+/// `key = x` with `x` as [`written`], then its comment.
+fn number(s: &mut String, key: &str, x: f64, comment: &str) {
+    line(s, key, &written(x), comment);
+}
+
+fn structure(s: &mut String, m: &ModelFile) {
+    match &m.structure {
         Structure::AFrame(f) => {
-            let _ = writeln!(s, "type = \"a-frame\"");
-            let _ = writeln!(s, "height = {:e}              # h [m]", f.height);
-            let _ = writeln!(s, "half_width = {:e}          # b [m]", f.half_width);
-            let _ = writeln!(s, "deck_weight = {:e}         # W [N]", f.deck_weight);
-            let _ = writeln!(s, "column_weight = {:e}       # P [N], one column", f.column_weight);
+            line(s, "type", "\"a-frame\"", "");
+            number(s, "height", f.height, "h [m]");
+            number(s, "half_width", f.half_width, "b [m]");
+            number(s, "deck_weight", f.deck_weight, "W [N]");
+            number(s, "column_weight", f.column_weight, "P [N], one column");
             if let Some(k) = f.column_stiffness {
-                let _ = writeln!(s, "column_stiffness = {k:e}    # k = EA/R [N/m], one column");
+                number(s, "column_stiffness", k, "k = EA/R [N/m], one column");
             }
             if let Some(p) = f.column_capacity {
-                let _ = writeln!(s, "column_capacity = {p:e}     # P_cr [N], one column");
+                number(s, "column_capacity", p, "P_cr [N], one column");
+            }
+            if let Some(mat) = &m.material {
+                let value = format!(
+                    "{{ youngs_modulus = {}, density = {} }}",
+                    written(mat.youngs_modulus),
+                    written(mat.density)
+                );
+                line(s, "material", &value, "E [Pa], rho [kg/m^3] of the columns");
             }
         }
         Structure::Block(b) => {
-            let _ = writeln!(s, "type = \"block\"");
-            let _ = writeln!(s, "mass = {:e}                # [kg]", b.mass);
-            let _ = writeln!(s, "half_width = {:e}          # [m]", b.half_width);
-            let _ = writeln!(s, "half_height = {:e}         # [m]", b.half_height);
+            line(s, "type", "\"block\"", "");
+            number(s, "mass", b.mass, "[kg]");
+            number(s, "half_width", b.half_width, "[m]");
+            number(s, "half_height", b.half_height, "[m]");
         }
     }
 }
@@ -45,34 +74,27 @@ fn structure(s: &mut String, st: &Structure) {
 fn analysis(s: &mut String, m: &ModelFile) {
     let a = &m.analysis;
     s.push_str("\n[analysis]\n");
-    let kind = match a.kind {
-        Kind::Flexible => "flexible",
-        Kind::Rigid => "rigid",
-        Kind::Fixed => "fixed",
-    };
-    let _ = writeln!(s, "kind = \"{kind}\"");
-    let _ = writeln!(s, "law = \"{}\"", a.law.name());
+    line(s, "kind", &format!("\"{}\"", a.kind.name()), "");
+    line(s, "law", &format!("\"{}\"", a.law.name()), "");
     match a.restitution {
-        Restitution::Momentum => s.push_str("restitution = \"momentum\"\n"),
-        Restitution::Paper => s.push_str("restitution = \"paper\"\n"),
-        Restitution::Value(v) => {
-            let _ = writeln!(s, "restitution = {v:e}");
-        }
+        Restitution::Momentum => line(s, "restitution", "\"momentum\"", ""),
+        Restitution::Paper => line(s, "restitution", "\"paper\"", ""),
+        Restitution::Value(v) => number(s, "restitution", v, ""),
     }
-    let _ = writeln!(s, "overturn_angle = \"{}\"", a.overturn_angle.name());
+    line(s, "overturn_angle", &format!("\"{}\"", a.overturn_angle.name()), "");
     // A model without a dt leaves the step to each run (the automatic step).
     match &m.dt {
-        Some(_) => {
-            let _ = writeln!(s, "dt = {:e}                  # [s]", a.dt);
-        }
+        Some(_) => number(s, "dt", a.dt, "[s]"),
         None => s.push_str("# dt: none, each run chooses its time step\n"),
     }
-    let _ = writeln!(s, "gravity = {:e}             # g [m/s^2]", m.structure.gravity());
+    number(s, "gravity", m.structure.gravity(), "g [m/s^2]");
     let d = &a.damping;
     let _ = writeln!(
         s,
-        "damping = {{ sticking_horizontal = {:e}, sticking_vertical = {:e}, rocking_axial = {:e} }}",
-        d.sticking_horizontal, d.sticking_vertical, d.rocking_axial
+        "damping = {{ sticking_horizontal = {}, sticking_vertical = {}, rocking_axial = {} }}",
+        written(d.sticking_horizontal),
+        written(d.sticking_vertical),
+        written(d.rocking_axial)
     );
 }
 

@@ -1,4 +1,5 @@
-//! Built-in models: the structures of Chen, Liao, Lee & Wang (2006), Table I.
+//! Built-in models: the structures of Chen, Liao, Lee & Wang (2006), Table I, and a
+//! Housner block.
 //!
 //! Each preset is defined once, as the text of a commented model file (see
 //! [`crate::model_file`]); [`preset`] parses that text, so `preset(name)` and
@@ -9,6 +10,7 @@
 //! | `paper-model` | the scaled model, feet at b = 0.20 m |
 //! | `paper-model-wide` | the scaled model on the footing plates of the free-rocking tests, b = 0.32 m |
 //! | `paper-prototype` | the prototype pier, h = 100 m |
+//! | `block` | a Housner rigid block, 2 m × 0.4 m (h/b = 5) |
 
 use crate::model_file::{parse_model, ModelFile};
 
@@ -25,6 +27,8 @@ column_stiffness = 1.12e8   # k = EA/R [N/m] of one column, as Table I lists it
 # Not in the paper: inferred from the conventional columns of Table II
 # (P_cr = 3.0-3.4e5 N, about 35 N0; docs/model.md#normalisation).
 column_capacity = 3.36e5    # P_cr [N], one column
+# The columns' steel (Table I), for `rocking scale`; the dynamics use k alone.
+material = { youngs_modulus = 203e9, density = 7850.0 }
 
 [analysis]
 gravity = 9.81              # g [m/s^2]
@@ -49,6 +53,8 @@ column_stiffness = 1.12e8   # k = EA/R [N/m] of one column, as Table I lists it
 # Not in the paper: inferred from the conventional columns of Table II
 # (P_cr = 3.0-3.4e5 N, about 35 N0; docs/model.md#normalisation).
 column_capacity = 3.36e5    # P_cr [N], one column
+# The columns' steel (Table I), for `rocking scale`; the dynamics use k alone.
+material = { youngs_modulus = 203e9, density = 7850.0 }
 
 [analysis]
 gravity = 9.81              # g [m/s^2]
@@ -70,6 +76,8 @@ half_width = 10.0           # b [m], axis to each foot (the rocking centre)
 deck_weight = 6.7e6         # W [N], lumped at the apex
 column_weight = 6.56e6      # P [N], one column
 column_stiffness = 8.4e8    # k = EA/R [N/m] of one column, as Table I lists it
+# The columns' concrete (Table I), for `rocking scale`; the dynamics use k alone.
+material = { youngs_modulus = 30.44e9, density = 2400.0 }
 
 [analysis]
 gravity = 9.81              # g [m/s^2]
@@ -81,13 +89,33 @@ gravity = 9.81              # g [m/s^2]
 # (or with --dt) is used as given, if the integrator is stable with it.
 "#;
 
-const PRESETS: [(&str, &str); 3] = [
+const BLOCK: &str = r#"# block: a free-standing rigid block (Housner 1963), 2 m tall and 0.4 m wide (h/b = 5,
+# the slenderness of the paper's Fig. 9), to start a block from. SI units.
+# Derived constants (R, alpha, p, a_up = g tan(alpha)): `rocking info --preset block`.
+
+[structure]
+type = "block"
+mass = 1000.0               # m [kg]
+half_width = 0.2            # b [m], centre to each edge (the rocking centre)
+half_height = 1.0           # h [m], height of the centre of mass
+
+[analysis]
+gravity = 9.81              # g [m/s^2]
+# Defaults: kind = "rigid" (a block is rigid), law = "nonlinear" (the exact rotation;
+# "linear": the constant restoring moment of Eq. 5; "housner": Housner's first-order law,
+# the law of the rocking-spectrum literature), restitution = "momentum" (Housner's
+# 1 - (3/2) sin^2(alpha)), overturn_angle = "fall".
+# No dt: each run chooses one from the excitation, and prints it.
+"#;
+
+const PRESETS: [(&str, &str); 4] = [
     ("paper-model", PAPER_MODEL),
     ("paper-model-wide", PAPER_MODEL_WIDE),
     ("paper-prototype", PAPER_PROTOTYPE),
+    ("block", BLOCK),
 ];
 
-const NAMES: [&str; 3] = [PRESETS[0].0, PRESETS[1].0, PRESETS[2].0];
+const NAMES: [&str; 4] = [PRESETS[0].0, PRESETS[1].0, PRESETS[2].0, PRESETS[3].0];
 
 /// The names of the presets, in the order they are listed to the user.
 pub fn names() -> &'static [&'static str] {

@@ -47,7 +47,7 @@ fn rejects_syntax() {
 fn rejects_unknown_key() {
     check(
         "unknown_key.toml",
-        r#"unknown_key.toml:5: unknown key `structure.hieght` (expected one of: type, height, half_width, deck_weight, column_weight, youngs_modulus, column_area, column_stiffness, column_capacity)"#,
+        r#"unknown_key.toml:5: unknown key `structure.hieght` (expected one of: type, height, half_width, deck_weight, column_weight, youngs_modulus, column_area, column_stiffness, column_capacity, material)"#,
         Some(5),
         Some("structure.hieght"),
     );
@@ -457,7 +457,7 @@ fn range_errors_of_inline_damping_give_the_line() {
 /// Every preset's TOML parses back to the preset itself.
 #[test]
 fn every_preset_round_trips_through_its_toml() {
-    assert_eq!(names(), ["paper-model", "paper-model-wide", "paper-prototype"]);
+    assert_eq!(names(), ["paper-model", "paper-model-wide", "paper-prototype", "block"]);
     for &name in names() {
         let text = preset_toml(name).unwrap();
         let parsed = parse_model(&text, name).unwrap();

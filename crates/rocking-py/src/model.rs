@@ -1,10 +1,10 @@
 //! Models as Python objects: a preset or a model file, with changed copies.
 
-use crate::errors::{bad, bad_in, os};
+use crate::errors::{bad, os};
 use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyString};
 use rocking::dynamics::System;
-use rocking::model::{Kind, Structure};
-use rocking_io::model_file::{read_model, GivenDt, ModelFile};
+use rocking_io::model_file::{read_model, with_keys, GivenDt, KeyValue, ModelFile};
 use rocking_io::output::constants_json;
 use rocking_io::presets;
 use std::fs::File;
@@ -79,33 +79,28 @@ impl Model {
         crate::convert::to_py(py, &constants_json(&self.file.structure))
     }
 
-    /// A changed copy: `half_width` \[m\] (> 0), `kind` ("flexible", "rigid", "fixed"),
-    /// `law` ("nonlinear", "linear", "housner"), `dt` \[s\] (> 0; else the automatic step).
-    #[pyo3(signature = (*, half_width=None, kind=None, law=None, dt=None))]
-    fn with_(&self, half_width: Option<f64>, kind: Option<&str>, law: Option<&str>, dt: Option<f64>) -> PyResult<Self> {
+    /// A changed copy: any key of a model file's `[structure]` or `[analysis]` by name
+    /// (`height=3.0`, `column_stiffness=2e8`, `column_capacity=None` to remove it,
+    /// `kind="rigid"`, `damping={"sticking_horizontal": 0.05}`, `material={...}`), SI
+    /// units, checked as the model file would be; `dt` \[s\] (> 0) as the command line's
+    /// `--dt` (else the automatic step).
+    #[pyo3(signature = (**changes))]
+    fn with_(&self, changes: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
         let mut m = self.clone();
-        if let Some(b) = half_width {
-            match &mut m.file.structure {
-                Structure::AFrame(f) => f.half_width = b,
-                Structure::Block(k) => k.half_width = b,
+        let mut keys = Vec::new();
+        for (k, v) in changes.into_iter().flat_map(|d| d.iter()) {
+            let key: String = k.extract()?;
+            if key == "dt" {
+                m.dt = Some(step(&v)?);
+                continue;
             }
+            let value = key_value(&key, &v)?;
+            keys.push((key, value));
         }
-        if let Some(k) = kind {
-            m.file.analysis.kind = k.parse::<Kind>().map_err(|e| bad_in("kind", e))?;
+        if !keys.is_empty() {
+            let source = format!("model {}", m.name);
+            m.file = with_keys(&m.file, &source, &keys).map_err(bad)?;
         }
-        if let Some(l) = law {
-            m.file.analysis.law = l.parse().map_err(|e| bad_in("law", e))?;
-        }
-        if let Some(dt) = dt {
-            if !(dt.is_finite() && dt > 0.0) {
-                return Err(bad(format!("dt {dt}: expected a finite number > 0 [s]")));
-            }
-            m.dt = Some(dt);
-        }
-        m.file
-            .structure
-            .validate()
-            .map_err(|e| bad(format!("model {}: {e}", m.name)))?;
         m.system()?;
         Ok(m)
     }
@@ -119,4 +114,47 @@ impl Model {
     fn __repr__(&self) -> String {
         format!("Model({:?}, kind={:?})", self.name, self.kind())
     }
+}
+
+/// `dt` of `with_`: a finite number > 0 \[s\].
+fn step(v: &Bound<'_, PyAny>) -> PyResult<f64> {
+    let dt: f64 = v
+        .extract()
+        .map_err(|_| bad(format!("dt = {v}: expected a finite number > 0 [s]")))?;
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(bad(format!("dt {dt}: expected a finite number > 0 [s]")));
+    }
+    Ok(dt)
+}
+
+/// A Python value for a model-file key: None (removed), a name, a number, or a dict of
+/// numbers.
+fn key_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<KeyValue> {
+    if v.is_none() {
+        return Ok(KeyValue::Absent);
+    }
+    if v.is_instance_of::<PyString>() {
+        return Ok(KeyValue::Text(v.extract()?));
+    }
+    if let Ok(d) = v.downcast::<PyDict>() {
+        let mut entries = Vec::new();
+        for (k, x) in d.iter() {
+            let name: String = k.extract()?;
+            let x: f64 = x
+                .extract()
+                .map_err(|_| bad(format!("{key}[{name:?}] = {x}: expected a number")))?;
+            entries.push((name, x));
+        }
+        return Ok(KeyValue::Table(entries));
+    }
+    if v.is_instance_of::<PyBool>() {
+        return Err(bad(format!(
+            "{key} = {v}: expected a number, a name or a dict, not a bool"
+        )));
+    }
+    v.extract::<f64>().map(KeyValue::Number).map_err(|_| {
+        bad(format!(
+            "{key} = {v}: expected a number, a name, a dict of numbers or None"
+        ))
+    })
 }

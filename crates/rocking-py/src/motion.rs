@@ -66,6 +66,15 @@ pub struct Built {
     pub details: Value,
 }
 
+/// `v` if finite and ≥ 0, else the error naming `name` and its value in `unit`.
+fn non_negative(name: &str, v: f64, unit: &str) -> PyResult<f64> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(bad(format!("{name} {v}: expected a finite number >= 0 [{unit}]")))
+    }
+}
+
 fn positive(name: &str, v: f64, unit: &str) -> PyResult<f64> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
@@ -300,6 +309,7 @@ impl Motion {
 #[pyfunction]
 #[pyo3(signature = (amp_g, freq_hz, duration_s, phase=0.0))]
 pub fn harmonic(amp_g: f64, freq_hz: f64, duration_s: f64, phase: f64) -> PyResult<Motion> {
+    non_negative("amp_g", amp_g, "g")?;
     let m = Motion::of(Kind::Harmonic {
         amp_g,
         freq_hz,
@@ -314,6 +324,7 @@ pub fn harmonic(amp_g: f64, freq_hz: f64, duration_s: f64, phase: f64) -> PyResu
 #[pyfunction]
 pub fn pulse(shape_name: &str, amp_g: f64, period_s: f64) -> PyResult<Motion> {
     let s = shape(shape_name)?;
+    non_negative("amp_g", amp_g, "g")?;
     let m = Motion::of(Kind::Pulse {
         shape: s,
         amp_g,
@@ -327,6 +338,8 @@ pub fn pulse(shape_name: &str, amp_g: f64, period_s: f64) -> PyResult<Motion> {
 #[pyfunction]
 #[pyo3(signature = (seed, pga_g=0.3, duration_s=20.0))]
 pub fn synthetic(seed: u64, pga_g: f64, duration_s: f64) -> PyResult<Motion> {
+    // In g, as given: the library's message would quote the value in m/s².
+    positive("pga_g", pga_g, "g")?;
     SyntheticMotion::new(seed, from_g(pga_g, 9.81), duration_s).map_err(|e| bad_in("synthetic", e))?;
     Ok(Motion::of(Kind::Synthetic {
         seed,

@@ -115,10 +115,13 @@ pub struct ScaleArgs {
     /// Acceleration scale model/prototype (default 1: the same g).
     #[arg(long, value_name = "A", value_parser = parse_ratio, default_value = "1")]
     pub acceleration_scale: f64,
-    /// The model's column material: Young's modulus [Pa] and density [kg/m^3].
-    #[arg(long, value_name = "E_PA,RHO_KG_M3", value_parser = parse_material, requires = "prototype_material")]
+    /// The model's column material: Young's modulus [Pa] and density [kg/m^3]. The
+    /// prototype's is --prototype-material, or else the model file's structure.material
+    /// (the paper's presets carry theirs, Table I).
+    #[arg(long, value_name = "E_PA,RHO_KG_M3", value_parser = parse_material)]
     pub model_material: Option<(f64, f64)>,
-    /// The prototype's column material: Young's modulus [Pa] and density [kg/m^3].
+    /// The prototype's column material: Young's modulus [Pa] and density [kg/m^3]
+    /// (default: the model file's structure.material).
     #[arg(long, value_name = "E_PA,RHO_KG_M3", value_parser = parse_material, requires = "model_material")]
     pub prototype_material: Option<(f64, f64)>,
     /// Print one JSON object.

@@ -9,6 +9,7 @@ use crate::outdir::write_atomically;
 use anyhow::{Context, Result};
 use rocking::calibrate::stiffness_for_frequency;
 use rocking::model::{Restitution, Structure};
+use rocking_io::decimal::written;
 use rocking_io::model_file::ModelFile;
 use rocking_io::model_writer::model_toml;
 use std::f64::consts::PI;
@@ -32,13 +33,17 @@ pub fn run(a: &CalibrateArgs) -> Result<()> {
         let old = m.analysis.damping.sticking_horizontal;
         m.analysis.damping.sticking_horizontal = z;
         m.analysis.damping.validate().context("--damping")?;
-        changes.push(format!("damping.sticking_horizontal {old} -> {z} (identified)"));
+        changes.push(format!(
+            "damping.sticking_horizontal {} -> {} (identified)",
+            written(old),
+            written(z)
+        ));
     }
     if let Some(r) = a.restitution {
         let old = gamma_of(&m.structure, m.analysis.restitution);
         let was = restitution_name(m.analysis.restitution);
         m.analysis.restitution = Restitution::value(r).context("--restitution")?;
-        changes.push(format!("restitution {was} (γ = {old:.6}) -> {r} (measured)"));
+        changes.push(format!("restitution {was} (γ = {old:.6}) -> {} (measured)", written(r)));
     }
     rocking::dynamics::System::new(&m.structure, &m.analysis).context("the calibrated model")?;
     write_model(&m, &changes, a.out.as_deref())
@@ -56,9 +61,18 @@ fn frequency(m: &mut ModelFile, f: f64) -> Result<String> {
     frame.column_stiffness = Some(k);
     Ok(match (old_k, old_f) {
         (Some(k0), Some(f0)) => {
-            format!("column_stiffness {k0:e} -> {k:e} N/m (Eq. 2 f1 {f0:.6} Hz -> {f} Hz, identified)")
+            format!(
+                "column_stiffness {} -> {} N/m (Eq. 2 f1 {f0:.6} Hz -> {} Hz, identified)",
+                written(k0),
+                written(k),
+                written(f)
+            )
         }
-        _ => format!("column_stiffness (rigid) -> {k:e} N/m (Eq. 2 f1 {f} Hz, identified)"),
+        _ => format!(
+            "column_stiffness (rigid) -> {} N/m (Eq. 2 f1 {} Hz, identified)",
+            written(k),
+            written(f)
+        ),
     })
 }
 
@@ -66,7 +80,7 @@ fn restitution_name(r: Restitution) -> String {
     match r {
         Restitution::Momentum => "momentum".into(),
         Restitution::Paper => "paper".into(),
-        Restitution::Value(v) => v.to_string(),
+        Restitution::Value(v) => written(v),
     }
 }
 

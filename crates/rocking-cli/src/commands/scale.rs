@@ -8,7 +8,8 @@ use crate::model_source;
 use anyhow::{Context, Result};
 use rocking::model::Structure;
 use rocking::similitude::{pi_groups, scale_frame, Materials, Scaled};
-use rocking_io::model_file::ModelFile;
+use rocking_io::decimal::{significant, written};
+use rocking_io::model_file::{Material, ModelFile};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 
@@ -19,13 +20,14 @@ pub fn run(a: &ScaleArgs) -> Result<()> {
     let Structure::AFrame(frame) = &m.structure else {
         return Err(bad(format!("{name}: `rocking scale` applies to an A-frame")));
     };
-    let materials = match (a.prototype_material, a.model_material) {
-        (Some(p), Some(q)) => Some(Materials { prototype: p, model: q }),
-        _ => None,
-    };
+    let materials = materials(a, &m, &name)?;
     let s = scale_frame(frame, a.length_scale, a.acceleration_scale, materials).context("rocking scale")?;
     let mut scaled = m.clone();
     scaled.structure = Structure::AFrame(s.model.clone());
+    scaled.material = materials.map(|mat| Material {
+        youngs_modulus: mat.model.0,
+        density: mat.model.1,
+    });
     scaled.analysis.dt = m.analysis.dt * s.factors.time;
     if a.json {
         emit(&(serde_json::to_string_pretty(&scale_json(&s, &scaled))? + "\n"))?;
@@ -36,22 +38,53 @@ pub fn run(a: &ScaleArgs) -> Result<()> {
         let mut comment = vec![
             format!(
                 "Scaled from {name} by `rocking scale`: length scale {}, acceleration scale {}, stress scale {}",
-                s.scales.length, s.scales.acceleration, s.scales.stress
+                written(s.scales.length),
+                written(s.scales.acceleration),
+                written(s.scales.stress)
             ),
             format!(
-                "(time {}, force {}, stiffness {}); dt {} -> {} s.",
-                s.factors.time, s.factors.force, s.factors.stiffness, m.analysis.dt, scaled.analysis.dt
+                "(time {}, force {}, stiffness {}){}.",
+                written(s.factors.time),
+                written(s.factors.force),
+                written(s.factors.stiffness),
+                dt_comment(&m, &scaled)
             ),
         ];
         for d in &s.distortions {
             comment.push(format!(
                 "Distortion: {} {} (similitude requires {}): {}",
-                d.quantity, d.model, d.required, d.effect
+                d.quantity,
+                written(d.model),
+                written(d.required),
+                d.effect
             ));
         }
         write_model(&scaled, &comment, Some(out))?;
     }
     Ok(())
+}
+
+/// `; dt A -> B s` for a model that gives a dt, nothing for one left to each run.
+fn dt_comment(m: &ModelFile, scaled: &ModelFile) -> String {
+    match m.dt {
+        Some(_) => format!("; dt {} -> {} s", written(m.analysis.dt), written(scaled.analysis.dt)),
+        None => String::new(),
+    }
+}
+
+/// The materials of the similitude: the model's from `--model-material`, the prototype's
+/// from `--prototype-material` or else the model file's `structure.material`.
+fn materials(a: &ScaleArgs, m: &ModelFile, name: &str) -> Result<Option<Materials>> {
+    let from_file = m.material.map(|mat| (mat.youngs_modulus, mat.density));
+    match (a.model_material, a.prototype_material.or(from_file)) {
+        (Some(model), Some(prototype)) => Ok(Some(Materials { prototype, model })),
+        (Some(_), None) => Err(bad(format!(
+            "--model-material needs the prototype's material: {name} gives no \
+             structure.material; give --prototype-material E_PA,RHO_KG_M3 \
+             (or material = {{ youngs_modulus, density }} in the model file's [structure])"
+        ))),
+        (None, _) => Ok(None),
+    }
 }
 
 fn scale_json(s: &Scaled, model: &ModelFile) -> Value {
@@ -89,7 +122,9 @@ fn scale_text(s: &Scaled, name: &str) -> String {
     let _ = writeln!(
         o,
         "{name} scaled: length {}, acceleration {}, stress {}",
-        s.scales.length, s.scales.acceleration, s.scales.stress
+        written(s.scales.length),
+        written(s.scales.acceleration),
+        written(s.scales.stress)
     );
     let _ = writeln!(o, "Π groups (q / h^a g^b E^c; each the same in model and prototype):");
     for g in pi_groups() {
@@ -114,17 +149,22 @@ fn scale_text(s: &Scaled, name: &str) -> String {
         ("area", f.area),
         ("density", f.density),
     ] {
-        let _ = writeln!(o, "  {q:<13} {v:.6e}  (1/{:.4})", 1.0 / v);
+        let _ = writeln!(
+            o,
+            "  {q:<13} {:<12}  (1/{})",
+            significant(v, 7),
+            significant(1.0 / v, 7)
+        );
     }
     let m = &s.model;
     let _ = writeln!(
         o,
-        "model: h = {} m, b = {} m, W = {:.6e} N, P = {:.6e} N, k = {} N/m",
-        m.height,
-        m.half_width,
-        m.deck_weight,
-        m.column_weight,
-        m.column_stiffness.map(|k| format!("{k:.6e}")).unwrap_or("rigid".into())
+        "model: h = {} m, b = {} m, W = {} N, P = {} N, k = {} N/m",
+        written(m.height),
+        written(m.half_width),
+        significant(m.deck_weight, 7),
+        significant(m.column_weight, 7),
+        m.column_stiffness.map(|k| significant(k, 7)).unwrap_or("rigid".into())
     );
     if s.distortions.is_empty() {
         let _ = writeln!(o, "no distortion: the model is exactly similar");
@@ -132,8 +172,11 @@ fn scale_text(s: &Scaled, name: &str) -> String {
     for d in &s.distortions {
         let _ = writeln!(
             o,
-            "distortion: {}: prototype {:.6e}, model {:.6e}, required {:.6e}",
-            d.quantity, d.prototype, d.model, d.required
+            "distortion: {}: prototype {}, model {}, required {}",
+            d.quantity,
+            significant(d.prototype, 7),
+            significant(d.model, 7),
+            significant(d.required, 7)
         );
         let _ = writeln!(o, "  effect: {}", d.effect);
     }

@@ -23,7 +23,7 @@ impl<'a> Parser<'a> {
     /// The model file whose top level is `root`.
     pub(super) fn model(&mut self, root: &'a dyn TableLike) -> Result<ModelFile, ModelFileError> {
         let tables = self.tables(root)?;
-        let mut structure = self.structure(tables.structure)?;
+        let (mut structure, material) = self.structure(tables.structure)?;
         let raw = match tables.analysis {
             Some(t) => self.analysis(t)?,
             None => RawAnalysis::default(),
@@ -41,6 +41,7 @@ impl<'a> Parser<'a> {
             structure,
             analysis,
             dt,
+            material,
         })
     }
 

@@ -10,6 +10,7 @@
 //! youngs_modulus = 203e9    # E [Pa] > 0 (or column_stiffness = EA/R [N/m] > 0)
 //! column_area = 0.00111     # A [m^2] > 0
 //! column_capacity = 3.36e5  # P_cr [N] > 0, optional
+//! material = { youngs_modulus = 203e9, density = 7850.0 }  # optional, for `rocking scale`
 //!
 //! [analysis]                # the whole table and each key optional
 //! kind = "flexible"
@@ -39,6 +40,7 @@
 //! | `youngs_modulus` | Young's modulus E of the columns | Pa | finite, > 0, with `column_area` |
 //! | `column_area` | cross-section area A of one column | m² (`m^2`) | finite, > 0, with `youngs_modulus` |
 //! | `column_capacity` | axial capacity P_cr of one column (P/P_cr and tension of Table II) | N | finite, > 0, optional |
+//! | `material` | the columns' material, a table `{ youngs_modulus = E [Pa], density = ρ [kg/m³] }`: what `rocking scale` takes as the prototype's material; the dynamics do not use it | Pa, kg/m³ (`kg/m^3`) | each finite, > 0, optional; a `youngs_modulus` given beside it must equal its own |
 //!
 //! The column stiffness is given either as `column_stiffness` or as `youngs_modulus` and
 //! `column_area` together (then k = EA/R with R = √(h² + b²)), never both ways. Without
@@ -84,13 +86,17 @@
 //!   and the typed reading of one value;
 //! - `document`: the top level, its two tables, and the final check by the library;
 //! - `structure`: the `[structure]` table;
+//! - `material`: the columns' material, `structure.material`;
 //! - `analysis`: the `[analysis]` table;
-//! - `library_error`: a library error said at its key and line.
+//! - `library_error`: a library error said at its key and line;
+//! - `edit`: a model with some keys changed ([`with_keys`]), read again as a file.
 
 mod analysis;
 mod document;
+mod edit;
 mod error;
 mod library_error;
+mod material;
 mod reader;
 mod schema;
 mod structure;
@@ -100,7 +106,9 @@ use std::io::BufRead;
 use rocking::model::{Analysis, Structure};
 use toml_edit::ImDocument;
 
+pub use edit::{with_keys, KeyValue};
 pub use error::ModelFileError;
+pub use material::Material;
 use reader::{line_of, Parser};
 
 /// A parsed and validated model file: the structure and how it is analysed.
@@ -116,6 +124,8 @@ pub struct ModelFile {
     pub analysis: Analysis,
     /// The time step the file gives, if it gives one.
     pub dt: Option<GivenDt>,
+    /// The columns' material (an A-frame's `structure.material`), if the file gives one.
+    pub material: Option<Material>,
 }
 
 /// A time step given in a model file, with where it is given.

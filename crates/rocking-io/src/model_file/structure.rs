@@ -8,6 +8,7 @@ use rocking::model::{AFrame, Block, Structure};
 use rocking::units::DEFAULT_GRAVITY;
 use toml_edit::TableLike;
 
+use super::material::Material;
 use super::reader::{Entry, Parser};
 use super::schema::{NumKey, AFRAME_KEYS, AFRAME_REQUIRED, BLOCK_KEYS};
 use super::ModelFileError;
@@ -40,19 +41,55 @@ impl<'e, 'a> Values<'e, 'a> {
 }
 
 impl<'a> Parser<'a> {
-    /// The structure of the `[structure]` table, gravity still the default.
-    pub(super) fn structure(&mut self, table: &'a dyn TableLike) -> Result<Structure, ModelFileError> {
+    /// The structure of the `[structure]` table, gravity still the default, and the
+    /// columns' material if the table gives one.
+    pub(super) fn structure(
+        &mut self,
+        table: &'a dyn TableLike,
+    ) -> Result<(Structure, Option<Material>), ModelFileError> {
         let entries = self.entries("structure", table);
         let type_entry = entries
             .iter()
             .find(|e| e.name == "type")
             .ok_or_else(|| self.missing("structure.type", "the structure type, \"a-frame\" or \"block\""))?;
         let ty = self.choice(type_entry, &["a-frame", "block"])?;
+        let material = match entries.iter().find(|e| e.name == "material") {
+            Some(e) if ty == "block" => {
+                return Err(self.err_at(
+                    e,
+                    "key `structure.material` applies to type = \"a-frame\" only (the columns' \
+                     material, for `rocking scale`), not to type = \"block\""
+                        .into(),
+                ))
+            }
+            Some(e) => Some(self.material(e)?),
+            None => None,
+        };
         let values = self.structure_values(&entries, ty)?;
-        if ty == "block" {
-            self.block(&values)
+        if let Some(m) = material {
+            self.same_modulus(&values, &m)?;
+        }
+        let structure = if ty == "block" {
+            self.block(&values)?
         } else {
-            self.aframe(&values)
+            self.aframe(&values)?
+        };
+        Ok((structure, material))
+    }
+
+    /// A `youngs_modulus` given for the stiffness is the material's, if both are given.
+    fn same_modulus(&self, values: &Values, m: &Material) -> Result<(), ModelFileError> {
+        match (values.get("youngs_modulus"), values.entry("youngs_modulus")) {
+            (Some(e), Some(entry)) if e != m.youngs_modulus => Err(self.err_at(
+                entry,
+                format!(
+                    "{} differs from structure.material.youngs_modulus = {}: the columns have one \
+                     Young's modulus",
+                    self.shown(entry),
+                    m.youngs_modulus
+                ),
+            )),
+            _ => Ok(()),
         }
     }
 
@@ -64,7 +101,7 @@ impl<'a> Parser<'a> {
             (&BLOCK_KEYS, &AFRAME_KEYS, "a-frame")
         };
         let mut given = HashMap::new();
-        for e in entries.iter().filter(|e| e.name != "type") {
+        for e in entries.iter().filter(|e| e.name != "type" && e.name != "material") {
             match own.iter().find(|k| k.name == e.name) {
                 Some(k) => {
                     let v = self.number(e, &k.expected())?;
@@ -83,6 +120,9 @@ impl<'a> Parser<'a> {
                 None => {
                     let mut names = vec!["type"];
                     names.extend(own.iter().map(|k| k.name));
+                    if ty == "a-frame" {
+                        names.push("material");
+                    }
                     return Err(self.unknown(e, &names));
                 }
             }
