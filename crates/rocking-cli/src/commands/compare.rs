@@ -7,6 +7,7 @@ use crate::budget::{self, Estimate};
 use crate::commands::simulate::{warn_capacity, warn_if_coarse};
 use crate::error::bad;
 use crate::history::{Csv, HistoryPlan};
+use crate::outdir::Replacement;
 use crate::progress::{self, Ticked};
 use crate::timestep::{self, Step};
 use crate::{model_source, motion, outdir, show};
@@ -113,19 +114,26 @@ fn rocking_system(a: &CompareArgs) -> Result<(ModelFile, String, System)> {
 }
 
 /// Every run's files under DIR/<pga>/<twin>/, created before the runs start (none without
-/// `--out`), kept by the case (level index, twin) that the library passes, not by position.
-fn open_runs(out: Option<&Path>, levels: &[f64], history: &HistoryPlan, g: f64) -> Result<Observers> {
+/// `--out`), kept by the case (level index, twin) that the library passes, not by position;
+/// and the replacement of an earlier run in DIR that they make once all are complete.
+fn open_runs(
+    out: Option<&Path>,
+    levels: &[f64],
+    history: &HistoryPlan,
+    g: f64,
+) -> Result<(Observers, Option<Replacement>)> {
     let mut observers = Observers::new();
-    if let Some(out) = out {
-        outdir::prepare(out)?;
-        for (i, &pga) in levels.iter().enumerate() {
-            for twin in [Twin::Conventional, Twin::Rocking] {
-                let csv = run_files(&level_dir(out, pga, twin), history, g)?;
-                observers.insert((i, twin), Mutex::new(Some(csv)));
-            }
+    let Some(out) = out else {
+        return Ok((observers, None));
+    };
+    let replacement = Replacement::begin(out)?;
+    for (i, &pga) in levels.iter().enumerate() {
+        for twin in [Twin::Conventional, Twin::Rocking] {
+            let csv = run_files(&level_dir(out, pga, twin), history, g)?;
+            observers.insert((i, twin), Mutex::new(Some(csv)));
         }
     }
-    Ok(observers)
+    Ok((observers, Some(replacement)))
 }
 
 /// The observers of the runs, by case.
@@ -193,7 +201,9 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
     let motion_at = |pga_g: f64| base.clone().scaled_to_pga(from_g(pga_g, g));
     warn_if_coarse(&sys);
 
-    let observers = open_runs(a.out.as_deref(), levels, &history, g)?;
+    // The folder's lock until the figures are drawn.
+    let _lock = a.out.as_deref().map(|d| outdir::lock(d, "--out")).transpose()?;
+    let (observers, replacement) = open_runs(a.out.as_deref(), levels, &history, g)?;
     let take = |i: usize, twin: Twin| observers.get(&(i, twin)).and_then(|m| m.lock().ok()?.take());
     let results = match progress::bar(estimate.steps) {
         None => compare(&sys, levels, motion_at, tail, take),
@@ -220,6 +230,7 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
     // The files first: printing may meet a closed pipe, which ends the program.
     if let Some(out) = &a.out {
         write_outputs(out, &sys, &conventional, &results, &details, &step)?;
+        replacement.map(Replacement::finish).transpose()?;
         if a.plot {
             crate::commands::plot::plot_after_run(out)?;
         }
@@ -240,7 +251,8 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
     Ok(())
 }
 
-/// Finishes every run's history and events files (still partial until `write_outputs`).
+/// Finishes every run's history and events files (still partial until the replacement is
+/// finished).
 fn close_runs(results: &mut [Level<Option<Csv>>]) -> Result<()> {
     for l in results.iter_mut() {
         for run in [&mut l.conventional, &mut l.rocking] {

@@ -19,7 +19,7 @@ use crate::args::{Cli, Command, DemoArgs};
 use crate::commands::simulate::{run_and_write, Excitation, Plan};
 use crate::commands::{compare, plot, report};
 use crate::error::bad;
-use crate::outdir::write_atomically;
+use crate::outdir::{lock, write_atomically, Replacement};
 use anyhow::{Context, Result};
 use clap::Parser;
 use rocking::analysis::timestep::ExcitationScales;
@@ -87,14 +87,16 @@ fn harmonic(sys: &System, amp_g: f64, freq_hz: f64, duration_s: f64) -> Result<E
 fn run_to(m: &ModelFile, ex: &Excitation, duration: f64, dir: &Path) -> Result<Summary> {
     let sys = System::new(&m.structure, &m.analysis)?;
     let (sys, step) = crate::timestep::resolve(&sys, &ex.scales, None, m.dt.as_ref())?;
-    crate::outdir::prepare(dir)?;
+    let replacement = Replacement::begin(dir)?;
     let plan = Plan {
         out: Some(dir),
         step: &step,
         history: crate::history::HistoryArgs::default().plan()?,
         bar: None,
     };
-    run_and_write(&sys, ex, duration, plan).with_context(|| format!("the run in {}", dir.display()))
+    let summary = run_and_write(&sys, ex, duration, plan).with_context(|| format!("the run in {}", dir.display()))?;
+    replacement.finish()?;
+    Ok(summary)
 }
 
 /// How a run ended, for a legend.
@@ -328,7 +330,8 @@ fn say(line: &str) {
 /// the report, printing the time each step took.
 pub fn run(a: &DemoArgs) -> Result<()> {
     let out = &a.out;
-    fs::create_dir_all(out).with_context(|| format!("cannot create the output folder {}", out.display()))?;
+    // One lock on the whole folder; the runs in its sub-folders take none of their own.
+    let _lock = lock(out, "--out")?;
     let start = Instant::now();
     type Step<'a> = Box<dyn Fn(&Path) -> Result<String> + 'a>;
     let studies: [(&str, Step); 6] = [

@@ -9,7 +9,7 @@
 
 use crate::args::FragilityArgs;
 use crate::error::bad;
-use crate::outdir::write_atomically;
+use crate::outdir::{lock, write_atomically};
 use anyhow::Result;
 use rocking::analysis::fragility::{fit, levels, Fragility, Level};
 use rocking_io::sweep_results::read_columns;
@@ -109,6 +109,8 @@ fn exceeds(limit: Limit, (_, edp, overturned): &Obs) -> bool {
 pub fn run(a: &FragilityArgs) -> Result<()> {
     let limits = limits(&a.limits)?;
     let obs = observations(a)?;
+    let out = a.out.clone().unwrap_or_else(|| a.dir.clone());
+    let _lock = lock(&out, "--out")?;
     let mut table = String::from("limit,im,cases,exceeded,observed_fraction,fitted_probability\n");
     let mut fits = String::from("limit,median,beta,se_ln_median,se_beta,levels,cases,log_likelihood\n");
     println!(
@@ -155,8 +157,6 @@ pub fn run(a: &FragilityArgs) -> Result<()> {
             }
         }
     }
-    let out = a.out.clone().unwrap_or_else(|| a.dir.clone());
-    std::fs::create_dir_all(&out).map_err(|e| anyhow::anyhow!("cannot create {}: {e}", out.display()))?;
     write_atomically(&out.join("fragility.csv"), |w| w.write_all(table.as_bytes()))?;
     write_atomically(&out.join("fragility-fit.csv"), |w| w.write_all(fits.as_bytes()))?;
     println!(

@@ -5,7 +5,7 @@
 
 use crate::args::MergeArgs;
 use crate::error::bad;
-use crate::outdir::write_atomically;
+use crate::outdir::{lock, write_atomically};
 use anyhow::Result;
 use rocking_io::sweep_results::{manifest_change, merge};
 use serde_json::{json, Value};
@@ -68,7 +68,7 @@ pub fn run(a: &MergeArgs) -> Result<()> {
     let header = format!("{}\n", cols.join(","));
     let merged = merge(&shards, &header, total)?;
     m["shard"] = json!("0/1");
-    fs::create_dir_all(&a.out).map_err(|e| anyhow::anyhow!("cannot create {}: {e}", a.out.display()))?;
+    let _lock = lock(&a.out, "--out")?;
     let text = serde_json::to_string_pretty(&m)?;
     write_atomically(&a.out.join("sweep.json"), |w| writeln!(w, "{text}"))?;
     write_atomically(&a.out.join("results.csv"), |w| w.write_all(&merged))?;

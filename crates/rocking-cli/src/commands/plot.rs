@@ -3,7 +3,7 @@
 
 use crate::args::PlotArgs;
 use crate::error::bad;
-use crate::outdir::write_atomically;
+use crate::outdir::{lock_existing, write_atomically};
 use anyhow::{Context, Result};
 use rocking_io::plot::{index_json, plot_folder, Drawn, Figure};
 use std::fs;
@@ -61,6 +61,7 @@ pub fn plot_after_run(dir: &Path) -> Result<()> {
 /// Draws every figure that DIR's outputs support into DIR/figures/ with its index.json; an
 /// error if a figure could not be drawn.
 pub fn run(a: &PlotArgs) -> Result<()> {
+    let _lock = lock_existing(&a.dir, "DIR")?;
     let drawn = draw_and_write(&a.dir)?;
     println!(
         "drew {} figure(s) into {} (listed in index.json)",

@@ -3,7 +3,7 @@
 
 use crate::args::ReportArgs;
 use crate::commands::plot;
-use crate::outdir::write_atomically;
+use crate::outdir::{lock_existing, write_atomically};
 use anyhow::Result;
 use rocking_io::plot::Drawn;
 use rocking_io::report::{build, Meta};
@@ -24,6 +24,7 @@ pub fn write(dir: &Path, drawn: &Drawn) -> Result<PathBuf> {
 /// Draws DIR's figures and writes DIR/index.html, printing its size; an error if a figure
 /// could not be drawn.
 pub fn run(a: &ReportArgs) -> Result<()> {
+    let _lock = lock_existing(&a.dir, "DIR")?;
     let drawn = plot::draw_and_write(&a.dir)?;
     let path = write(&a.dir, &drawn)?;
     let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);

@@ -285,7 +285,8 @@ pub struct Plan<'a> {
 }
 
 /// Runs `sys` and, with an output folder, writes history.csv, events.csv and summary.json
-/// there. The files appear complete or not at all.
+/// there. The files appear complete or not at all: in an open [`outdir::Replacement`] of
+/// the folder, when it is finished.
 pub fn run_and_write(sys: &System, ex: &Excitation, duration: f64, plan: Plan) -> Result<Summary> {
     let Some(dir) = plan.out else {
         return Ok(simulate_with(sys, ex, duration, NoHistory, plan.bar)?.0);
@@ -352,9 +353,10 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     let estimate = Estimate::new(1, duration, sys.analysis().dt, row_bytes, history.every);
     budget::check(&estimate, &a.budget, "this run")?;
     warn_if_coarse(&sys);
-    if let Some(dir) = &a.out {
-        outdir::prepare(dir)?;
-    }
+    // The folder's lock until the figures are drawn; the run replaces an earlier one there
+    // only once complete.
+    let _lock = a.out.as_deref().map(|d| outdir::lock(d, "--out")).transpose()?;
+    let replacement = a.out.as_deref().map(outdir::Replacement::begin).transpose()?;
     let plan = Plan {
         out: a.out.as_deref(),
         step: &step,
@@ -362,6 +364,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         bar: progress::bar(estimate.steps),
     };
     let summary = run_and_write(&sys, &ex, duration, plan)?;
+    replacement.map(outdir::Replacement::finish).transpose()?;
     // The figures before anything is printed: printing may meet a closed pipe.
     if let (Some(dir), true) = (&a.out, a.plot) {
         crate::commands::plot::plot_after_run(dir)?;

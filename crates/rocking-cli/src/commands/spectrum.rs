@@ -6,7 +6,7 @@ use crate::args::{BlockArgs, ModelArgs, OverturningSpectrumArgs, RockingSpectrum
 use crate::error::bad;
 use crate::model_source;
 use crate::motion;
-use crate::outdir::write_atomically;
+use crate::outdir::{lock, write_atomically, FolderLock};
 use anyhow::{Context, Result};
 use rocking::analysis::spectrum::{
     block, minimum, overturning_boundaries, rocking_spectrum, rocking_spectrum_scaled, BlockOptions, Boundary,
@@ -136,6 +136,7 @@ fn spectrum_motion(a: &RockingSpectrumArgs, g: f64) -> Result<(Box<dyn GroundMot
 fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
     let o = options(&a.block)?;
     let ps = counted("--p", &a.p)?;
+    let _lock = out_lock(&a.block)?;
     let points = if a.preset.is_some() || a.model.is_some() {
         let args = ModelArgs {
             preset: a.preset.clone(),
@@ -185,6 +186,7 @@ fn overturning(a: &OverturningSpectrumArgs) -> Result<()> {
     }
     let alpha = alpha(&a.block)?;
     block(alpha, a.p, o.gravity).map_err(|e| bad(format!("--p {}: {e}", a.p)))?;
+    let _lock = out_lock(&a.block)?;
     let mut csv = String::from("omega_p_over_p,boundary,amplitude_over_g_tan_alpha,direction\n");
     let mut min_csv = String::from("omega_p_over_p,minimum_amplitude_over_g_tan_alpha\n");
     for &ratio in &ratios {
@@ -232,10 +234,14 @@ fn print_ratio(ratio: f64, b: &[Boundary], m: Option<f64>, amplitudes: &[f64]) {
     );
 }
 
-/// Writes each (name, text) into `out`, complete or not at all.
+/// The lock of `--out DIR`, taken before the spectrum is computed.
+fn out_lock(b: &BlockArgs) -> Result<Option<FolderLock>> {
+    b.out.as_deref().map(|d| lock(d, "--out")).transpose()
+}
+
+/// Writes each (name, text) into `out` (locked by [`out_lock`]), complete or not at all.
 fn write_out(out: Option<&Path>, files: &[(&str, String)]) -> Result<()> {
     let Some(dir) = out else { return Ok(()) };
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     for (name, text) in files {
         write_atomically(&dir.join(name), |w| w.write_all(text.as_bytes()))?;
     }

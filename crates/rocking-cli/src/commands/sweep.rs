@@ -11,7 +11,7 @@
 use super::sweep_plan::Plan;
 use crate::args::SweepArgs;
 use crate::error::bad;
-use crate::outdir::{partial_name, write_atomically};
+use crate::outdir::{lock, partial_name, write_atomically};
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rocking::analysis::{sweep_in_order, Shard};
@@ -35,6 +35,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     }
     let out = a.out.clone().unwrap_or_else(|| default_out(&a.spec));
     let manifest = manifest(&plan.spec, VERSION, (shard.index, shard.count), &plan.inputs);
+    let _lock = lock(&out, "--out")?;
     let Some(mut start) = prepare(&out, &manifest, &plan, shard, a.resume)? else {
         return Ok(());
     };
