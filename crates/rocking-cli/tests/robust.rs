@@ -344,7 +344,11 @@ fn a_rerun_replaces_the_earlier_runs_files() {
     let mut a = base.to_vec();
     a.extend(["--pga", "0.3", "--out", d]);
     let o = rocking_ok(&a);
-    assert!(stderr(&o).contains("replacing the"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("of an earlier run: they are replaced once this run is complete"),
+        "{}",
+        stderr(&o)
+    );
     assert!(!dir.join("0.1").exists(), "the earlier level folder is gone");
     assert!(!dir.join("0.2/rocking").exists() && !dir.join("0.2/conventional").exists());
     assert!(dir.join("0.2/plot.png").exists(), "a file of the user's stays");

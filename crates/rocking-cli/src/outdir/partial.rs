@@ -48,7 +48,8 @@ fn install_handler() {
     let _ = ctrlc::set_handler(|| {
         let mut r = registry();
         let list: Vec<PathBuf> = r.files.drain(..).collect();
-        remove_all(&list);
+        let below = r.held.take().map(|(dir, _)| dir);
+        remove_all(&list, below.as_deref());
         if list.is_empty() {
             eprintln!("interrupted");
         } else {
@@ -58,16 +59,17 @@ fn install_handler() {
     });
 }
 
-/// Removes the partial files `list`, then the folders they were in once empty (a level
-/// folder of `compare` and its parent, made for them); a folder that holds anything else
-/// stays.
-fn remove_all(list: &[PathBuf]) {
+/// Removes the partial files `list`; with `below`, the folder of a run, also the folders
+/// under it that they leave empty (the level folders of `compare`, made for them). A
+/// folder that holds anything else stays, and so does `below` itself.
+fn remove_all(list: &[PathBuf], below: Option<&Path>) {
     for p in list {
         let _ = fs::remove_file(p);
     }
+    let Some(top) = below else { return };
     for p in list {
-        for d in p.ancestors().skip(1).take(2) {
-            if fs::remove_dir(d).is_err() {
+        for d in p.ancestors().skip(1) {
+            if d == top || !d.starts_with(top) || fs::remove_dir(d).is_err() {
                 break;
             }
         }
@@ -171,5 +173,5 @@ pub(super) fn abandon(dir: &Path) {
     r.held = None;
     let (gone, kept): (Vec<PathBuf>, Vec<PathBuf>) = r.files.drain(..).partition(|p| p.starts_with(dir));
     r.files = kept;
-    remove_all(&gone);
+    remove_all(&gone, Some(dir));
 }

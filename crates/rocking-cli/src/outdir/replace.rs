@@ -78,6 +78,12 @@ impl Drop for Replacement {
     fn drop(&mut self) {
         if !self.finished {
             partial::abandon(&self.dir);
+            // The level folders made for files already discarded, once empty.
+            for d in run_dirs(&self.dir).into_iter().skip(1) {
+                if fs::remove_dir(&d).is_ok() {
+                    let _ = d.parent().map(fs::remove_dir);
+                }
+            }
         }
     }
 }
