@@ -26,7 +26,7 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "S")]
     pub duration: Option<f64>,
     /// Write history.csv, events.csv and summary.json into this folder (the files of an
-    /// earlier run there are replaced).
+    /// earlier run there are replaced once this run is complete).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Run again at dt/2 and print every peak at both steps with its relative change.
@@ -104,7 +104,7 @@ pub struct CompareArgs {
     #[command(flatten)]
     pub analysis: AnalysisArgs,
     /// Write table.csv, table.json and every run's files into this folder (the files and
-    /// level folders of an earlier run there are replaced).
+    /// level folders of an earlier run there are replaced once this run is complete).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Run every level again at dt/2 and print every peak at both steps with its relative change.

@@ -92,7 +92,13 @@ fn take(dir: &Path, what: &str) -> Result<FolderLock> {
         .create(true)
         .truncate(false)
         .open(&path)
-        .map_err(|e| bad(format!("{what} {}: cannot write into the folder: {e}", dir.display())))?;
+        .map_err(|e| {
+            bad(format!(
+                "{what} {}: cannot write {}: {e}",
+                dir.display(),
+                path.display()
+            ))
+        })?;
     match file.try_lock() {
         Ok(()) => {}
         Err(TryLockError::WouldBlock) => {
