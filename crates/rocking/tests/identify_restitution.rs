@@ -30,7 +30,7 @@ fn free_rocking(dt_s: f64, law: Law) -> (Vec<f64>, Vec<f64>, Vec<f64>, f64) {
         .samples
         .iter()
         .filter(|s| ((s.t / DT_SIM) - (s.t / DT_SIM).round()).abs() < 1e-6)
-        .filter(|s| ((s.t / DT_SIM).round() as usize) % every == 0)
+        .filter(|s| ((s.t / DT_SIM).round() as usize).is_multiple_of(every))
         .collect();
     let mut t = Vec::new();
     let mut th = Vec::new();

@@ -201,8 +201,6 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
     let motion_at = |pga_g: f64| base.clone().scaled_to_pga(from_g(pga_g, g));
     warn_if_coarse(&sys);
 
-    // The folder's lock until the figures are drawn.
-    let _lock = a.out.as_deref().map(|d| outdir::lock(d, "--out")).transpose()?;
     let (observers, replacement) = open_runs(a.out.as_deref(), levels, &history, g)?;
     let take = |i: usize, twin: Twin| observers.get(&(i, twin)).and_then(|m| m.lock().ok()?.take());
     let results = match progress::bar(estimate.steps) {
@@ -216,21 +214,14 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
             r.map(|v| v.into_iter().map(unticked).collect())
         }
     };
-    let mut results = match results {
-        Ok(r) => r,
-        Err(e) => {
-            discard_runs(a.out.as_deref(), levels);
-            return Err(e.into());
-        }
-    };
-    if let Err(e) = close_runs(&mut results) {
-        discard_runs(a.out.as_deref(), levels);
-        return Err(e);
-    }
+    // On a failure the replacement, dropped, removes the runs' partial files.
+    let mut results = results?;
+    close_runs(&mut results)?;
     // The files first: printing may meet a closed pipe, which ends the program.
     if let Some(out) = &a.out {
         write_outputs(out, &sys, &conventional, &results, &details, &step)?;
-        replacement.map(Replacement::finish).transpose()?;
+        // The folder's lock kept until the figures are drawn.
+        let _lock = replacement.map(Replacement::finish).transpose()?;
         if a.plot {
             crate::commands::plot::plot_after_run(out)?;
         }
@@ -264,18 +255,6 @@ fn close_runs(results: &mut [Level<Option<Csv>>]) -> Result<()> {
         }
     }
     Ok(())
-}
-
-/// Removes the partial files of every run after a failure.
-fn discard_runs(out: Option<&Path>, levels: &[f64]) {
-    let Some(out) = out else { return };
-    for &pga in levels {
-        for twin in [Twin::Conventional, Twin::Rocking] {
-            let dir = level_dir(out, pga, twin);
-            outdir::discard(&dir.join("history.csv"));
-            outdir::discard(&dir.join("events.csv"));
-        }
-    }
 }
 
 fn write_outputs(

@@ -95,7 +95,7 @@ fn run_to(m: &ModelFile, ex: &Excitation, duration: f64, dir: &Path) -> Result<S
         bar: None,
     };
     let summary = run_and_write(&sys, ex, duration, plan).with_context(|| format!("the run in {}", dir.display()))?;
-    replacement.finish()?;
+    drop(replacement.finish()?);
     Ok(summary)
 }
 

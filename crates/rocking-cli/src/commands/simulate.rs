@@ -353,9 +353,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     let estimate = Estimate::new(1, duration, sys.analysis().dt, row_bytes, history.every);
     budget::check(&estimate, &a.budget, "this run")?;
     warn_if_coarse(&sys);
-    // The folder's lock until the figures are drawn; the run replaces an earlier one there
-    // only once complete.
-    let _lock = a.out.as_deref().map(|d| outdir::lock(d, "--out")).transpose()?;
+    // The run replaces an earlier one in the folder only once complete.
     let replacement = a.out.as_deref().map(outdir::Replacement::begin).transpose()?;
     let plan = Plan {
         out: a.out.as_deref(),
@@ -364,7 +362,8 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         bar: progress::bar(estimate.steps),
     };
     let summary = run_and_write(&sys, &ex, duration, plan)?;
-    replacement.map(outdir::Replacement::finish).transpose()?;
+    // The folder's lock kept until the figures are drawn.
+    let _lock = replacement.map(outdir::Replacement::finish).transpose()?;
     // The figures before anything is printed: printing may meet a closed pipe.
     if let (Some(dir), true) = (&a.out, a.plot) {
         crate::commands::plot::plot_after_run(dir)?;

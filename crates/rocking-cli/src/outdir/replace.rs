@@ -23,7 +23,8 @@ pub struct Replacement {
     /// The files of an earlier run found in the folder.
     earlier: Vec<PathBuf>,
     finished: bool,
-    _lock: FolderLock,
+    /// The folder's lock, `None` once handed back by [`Replacement::finish`].
+    lock: Option<FolderLock>,
 }
 
 impl Replacement {
@@ -60,17 +61,18 @@ impl Replacement {
             dir: dir.to_path_buf(),
             earlier,
             finished: false,
-            _lock: lock,
+            lock: Some(lock),
         })
     }
 
     /// Ends the run: renames its files into place, then removes the earlier run's files
-    /// that it did not write, and the level folders they leave empty.
-    pub fn finish(mut self) -> Result<()> {
+    /// that it did not write, and the level folders they leave empty. Returns the folder's
+    /// lock, for a command that goes on writing there (the figures of `--plot`).
+    pub fn finish(mut self) -> Result<FolderLock> {
         let earlier = std::mem::take(&mut self.earlier);
         partial::release(|written| remove_earlier(&earlier, written))?;
         self.finished = true;
-        Ok(())
+        Ok(self.lock.take().expect("the lock is held until finish"))
     }
 }
 

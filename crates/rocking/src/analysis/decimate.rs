@@ -38,7 +38,7 @@ impl<O: Observer> EveryNth<O> {
             self.inner.sample(&s);
             return;
         }
-        if self.grid_rows % self.n == 0 {
+        if self.grid_rows.is_multiple_of(self.n) {
             self.inner.sample(&s);
         }
         self.grid_rows += 1;

@@ -82,7 +82,7 @@ fn balanced_times(run: &[Sides]) -> Vec<f64> {
 }
 
 fn parity(k: usize) -> f64 {
-    if k % 2 == 0 {
+    if k.is_multiple_of(2) {
         1.0
     } else {
         -1.0
