@@ -447,6 +447,22 @@ fn out_naming_a_file_is_refused() {
         assert!(e.contains(&format!("{f}: is a file, not a folder")), "{args:?}: {e}");
         assert_eq!(fs::read_to_string(&file).unwrap(), "mine");
     }
+    #[cfg(unix)]
+    {
+        let link = root.join("link");
+        std::os::unix::fs::symlink(root.join("missing"), &link).unwrap();
+        let o = rocking(&[
+            "simulate",
+            "--preset",
+            "paper-model",
+            "--free",
+            "0.3",
+            "--out",
+            s(&link),
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        assert!(stderr(&o).contains("which does not exist"), "{}", stderr(&o));
+    }
     let under = file.join("run");
     let o = rocking(&[
         "simulate",

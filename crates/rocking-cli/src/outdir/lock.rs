@@ -59,8 +59,15 @@ pub fn lock_existing(dir: &Path, what: &str) -> Result<FolderLock> {
     take(dir, what)
 }
 
-/// Refuses a `dir` that is a file, or lies under one.
+/// Refuses a `dir` that is a file, or lies under one, or is a link to nothing.
 fn refuse_file(dir: &Path, what: &str) -> Result<()> {
+    if let (Ok(target), false) = (fs::read_link(dir), dir.exists()) {
+        return Err(bad(format!(
+            "{what} {}: is a link to {}, which does not exist",
+            dir.display(),
+            target.display()
+        )));
+    }
     let Some(existing) = dir.ancestors().find(|a| !a.as_os_str().is_empty() && a.exists()) else {
         return Ok(());
     };
