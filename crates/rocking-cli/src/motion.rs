@@ -16,7 +16,7 @@ pub const DEFAULT_TAIL: f64 = 5.0;
 
 /// Reads a record file with the options given; values in g are multiples of `gravity`
 /// \[m/s²\], the model's g. Says on stderr which channel of a multi-channel file was
-/// taken, and warns when it is vertical.
+/// taken, and warns when it is vertical or its time step is coarse.
 pub fn read(path: &Path, a: &RecordArgs, gravity: f64) -> Result<GroundRecord> {
     let shown = path.display().to_string();
     let file = File::open(path).map_err(|e| bad(format!("{shown}: cannot open the record: {e}")))?;
@@ -28,24 +28,29 @@ pub fn read(path: &Path, a: &RecordArgs, gravity: f64) -> Result<GroundRecord> {
     };
     let gr = read_record(BufReader::new(file), &shown, &opts)?;
     state_channel(&gr, &shown, a.channel.is_none());
+    if let Some(w) = gr.coarse_dt_warning() {
+        eprintln!("warning: {shown}: {w}");
+    }
     Ok(gr)
 }
 
-/// The channel taken from a multi-channel file, on stderr.
+/// The channel taken from a multi-channel file, on stderr, and a warning when the channel
+/// taken (of any file) is vertical.
 fn state_channel(gr: &GroundRecord, shown: &str, by_default: bool) {
-    if gr.channels < 2 {
-        return;
-    }
     let c = gr.channel.unwrap_or(1);
     let label = gr.channel_labels.get(c - 1).map(String::as_str).unwrap_or("no label");
-    let how = if by_default {
-        " (the first; choose another with --channel N)"
-    } else {
-        ""
-    };
-    eprintln!("note: {shown}: channel {c} of {}, `{label}`{how}", gr.channels);
-    if crate::show::is_vertical(label) {
-        eprintln!("warning: {shown}: channel {c} (`{label}`) is vertical, used here as the horizontal ground motion");
+    if gr.channels >= 2 {
+        let how = if by_default {
+            " (the first; choose another with --channel N)"
+        } else {
+            ""
+        };
+        eprintln!("note: {shown}: channel {c} of {}, `{label}`{how}", gr.channels);
+    }
+    if let Some(why) = &gr.vertical {
+        eprintln!(
+            "warning: {shown}: channel {c} (`{label}`) is vertical ({why}), used here as the horizontal ground motion"
+        );
     }
 }
 

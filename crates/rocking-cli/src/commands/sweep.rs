@@ -5,8 +5,8 @@
 //!
 //! While it runs the rows go to `results.csv.partial`, renamed `results.csv` once every
 //! case of the shard is in it. `sweep.json` (the spec, the version, the count, the
-//! shard, the inputs' hashes) is written first; `--resume` refuses to go on when it
-//! differs from this run's.
+//! shard, the inputs' hashes, the channel read of each multi-channel record) is written
+//! first; `--resume` refuses to go on when it differs from this run's.
 
 use super::sweep_plan::Plan;
 use crate::args::SweepArgs;
@@ -34,7 +34,8 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         return list(&plan, shard);
     }
     let out = a.out.clone().unwrap_or_else(|| default_out(&a.spec));
-    let manifest = manifest(&plan.spec, VERSION, (shard.index, shard.count), &plan.inputs);
+    let mut manifest = manifest(&plan.spec, VERSION, (shard.index, shard.count), &plan.inputs);
+    manifest["record_channels"] = plan.channels.iter().map(|c| c.json()).collect();
     let Some(mut start) = prepare(&out, &manifest, &plan, shard, a.resume)? else {
         return Ok(());
     };

@@ -20,10 +20,10 @@ use rocking::model::Kind;
 use rocking::units::{from_g, to_g};
 use rocking_io::model_file::parse_model;
 use rocking_io::presets;
-use rocking_io::records::{read_bytes, ReadOptions};
+use rocking_io::records::{read_bytes, GroundRecord, ReadOptions};
 use rocking_io::sweep_model::{check_keys, variant};
 use rocking_io::sweep_results::{row, sha256_hex, Played};
-use rocking_io::sweep_spec::{parse_spec, Case, CaseMotion, ModelSource, Motions, RecordFile, SweepSpec};
+use rocking_io::sweep_spec::{parse_spec, Case, CaseMotion, ModelSource, Motions, NamedChannel, RecordFile, SweepSpec};
 use std::borrow::Cow;
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -38,6 +38,8 @@ pub struct Plan {
     pub records: Vec<Vec<Record>>,
     /// (name, SHA-256) of the spec, the model and every record.
     pub inputs: Vec<(String, String)>,
+    /// The channel read of every record file of a multi-channel format, in spec order.
+    pub channels: Vec<ChannelTaken>,
 }
 
 fn read(path: &Path, what: &str) -> Result<Vec<u8>> {
@@ -63,7 +65,8 @@ impl Plan {
         // Records in g are read with the model's g, as `simulate` reads them.
         let base = parse_model(&model_text, &model_name)?;
         let gravity = base.structure.gravity();
-        let records = load_records(&mut spec, &mut inputs, gravity)?;
+        let mut channels = Vec::new();
+        let records = load_records(&mut spec, &mut inputs, &mut channels, gravity)?;
         let scales: Vec<Vec<ExcitationScales>> = spec
             .motions
             .iter()
@@ -78,6 +81,7 @@ impl Plan {
             variants,
             records,
             inputs,
+            channels,
         })
     }
 
@@ -381,9 +385,16 @@ fn model_text(spec: &SweepSpec) -> Result<(String, String)> {
     }
 }
 
-/// Reads and plays in time every record of every block (listing `records_dir` folders).
-fn load_records(spec: &mut SweepSpec, inputs: &mut Vec<(String, String)>, gravity: f64) -> Result<Vec<Vec<Record>>> {
+/// Reads and plays in time every record of every block (listing `records_dir` folders);
+/// the channel read of each file of a multi-channel format goes to `channels`.
+fn load_records(
+    spec: &mut SweepSpec,
+    inputs: &mut Vec<(String, String)>,
+    channels: &mut Vec<ChannelTaken>,
+    gravity: f64,
+) -> Result<Vec<Vec<Record>>> {
     let mut out = Vec::new();
+    let source = spec.source.clone();
     for block in &mut spec.motions {
         let Motions::Records {
             files,
@@ -391,6 +402,7 @@ fn load_records(spec: &mut SweepSpec, inputs: &mut Vec<(String, String)>, gravit
             time_scale,
             format,
             units,
+            channels: named,
             ..
         } = &mut block.motions
         else {
@@ -406,17 +418,117 @@ fn load_records(spec: &mut SweepSpec, inputs: &mut Vec<(String, String)>, gravit
         if let Some(d) = dir {
             *files = list_records(d, &opts)?;
         }
+        check_named(&source, named, files)?;
         let mut played = Vec::new();
         for f in files.iter() {
             let bytes = read(&f.path, "record")?;
             inputs.push((f.name.clone(), sha256_hex(&bytes)));
-            let gr = read_bytes(&bytes, &f.path.display().to_string(), &opts)?;
-            let rec = gr.to_record().with_context(|| f.path.display().to_string())?;
+            let named = named.iter().find(|n| n.file == f.name);
+            let opts = ReadOptions {
+                channel: named.map(|n| n.channel),
+                ..opts
+            };
+            let shown = f.path.display().to_string();
+            let gr = read_bytes(&bytes, &shown, &opts)?;
+            if let Some(w) = gr.coarse_dt_warning() {
+                eprintln!("warning: {shown}: {w}");
+            }
+            if let Some(taken) = ChannelTaken::of(&gr, f, named.is_some()) {
+                taken.check(&source, block.line)?;
+                channels.push(taken);
+            }
+            let rec = gr.to_record().with_context(|| shown.clone())?;
             played.push(rec.time_scaled(*time_scale).context("time_scale")?);
         }
         out.push(played);
     }
     Ok(out)
+}
+
+/// Refuses a `channels` entry that names no record of its block.
+fn check_named(source: &str, named: &[NamedChannel], files: &[RecordFile]) -> Result<()> {
+    match named.iter().find(|n| !files.iter().any(|f| f.name == n.file)) {
+        Some(n) => Err(bad(format!(
+            "{source}:{}: motion.channels names `{}`, which is not a record of this [[motion]] block: expected one of {}",
+            n.line,
+            n.file,
+            files.iter().map(|f| format!("`{}`", f.name)).collect::<Vec<_>>().join(", ")
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// The channel a sweep reads of a record file of a multi-channel format (COSMOS, CSMIP).
+pub struct ChannelTaken {
+    /// The file, as results.csv names it.
+    pub file: String,
+    /// The channel read, numbered from 1.
+    pub channel: usize,
+    /// The number of acceleration channels in the file.
+    pub of: usize,
+    /// The channel's label, as the file writes it.
+    pub label: String,
+    /// What says the channel is vertical, if anything does.
+    pub vertical: Option<String>,
+    /// Whether the spec names the channel (else it is the first).
+    pub named: bool,
+}
+
+impl ChannelTaken {
+    /// The channel `gr` was read at from file `f`; `None` for a format of one channel.
+    fn of(gr: &GroundRecord, f: &RecordFile, named: bool) -> Option<ChannelTaken> {
+        let channel = gr.channel?;
+        Some(ChannelTaken {
+            file: f.name.clone(),
+            channel,
+            of: gr.channels,
+            label: gr.channel_labels.get(channel - 1).cloned().unwrap_or_default(),
+            vertical: gr.vertical.clone(),
+            named,
+        })
+    }
+
+    /// Says on stderr which channel is read; refuses a vertical one the spec (`source`,
+    /// the block at line `line`) does not name.
+    fn check(&self, source: &str, line: usize) -> Result<()> {
+        let (file, c, label) = (&self.file, self.channel, &self.label);
+        let how = format!("channels = {{ \"{file}\" = N }} in the [[motion]] block at {source}:{line}");
+        if let (Some(why), false) = (&self.vertical, self.named) {
+            let (of, take) = (self.of, format!("channels = {{ \"{file}\" = {c} }}"));
+            let choose = if of > 1 {
+                format!("name a horizontal channel (1 to {of}) with {how}, or take this one with {take}")
+            } else {
+                format!("to take it, name it with {take} in the [[motion]] block at {source}:{line}")
+            };
+            return Err(bad(format!(
+                "{file}: channel {c} of {of} (`{label}`) is vertical ({why}): a sweep takes a vertical channel as the horizontal ground motion only when its spec names it; {choose}"
+            )));
+        }
+        if self.of > 1 {
+            let which = if self.named {
+                " (named in the spec)".to_string()
+            } else {
+                format!(" (the first; name another with {how})")
+            };
+            eprintln!("note: sweep: {file}: channel {c} of {}, `{label}`{which}", self.of);
+        }
+        if let Some(why) = &self.vertical {
+            eprintln!("warning: sweep: {file}: channel {c} (`{label}`) is vertical ({why}), named in the spec, used as the horizontal ground motion");
+        }
+        Ok(())
+    }
+
+    /// The entry of sweep.json's `record_channels`.
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "file": self.file,
+            "channel": self.channel,
+            "channels": self.of,
+            "label": self.label,
+            "vertical": self.vertical,
+            "named_in_spec": self.named,
+        })
+    }
 }
 
 /// Every file of `dir` that reads as a record, by name; the others are named on stderr.

@@ -4,8 +4,9 @@
 //! runs to the end of the line; blank lines are skipped.
 
 use super::error::RecordError;
+use super::text::{comment_time_unit, header_time_unit, TimeUnit, TIME_UNITS_UNDERSTOOD};
 use super::text::{number, number_error, short_num, tokens, units_in, NumError};
-use super::{Raw, Stated};
+use super::{Raw, Stated, Units};
 
 /// The relative tolerance on the uniformity of the time column.
 pub(crate) const UNIFORM_TIME_TOL: f64 = 1e-6;
@@ -47,15 +48,18 @@ fn second_column<'a>(
     Ok((off_a, tok_a))
 }
 
-/// The time column of a two-column file as it is read: it must increase with a uniform step.
+/// The time column of a two-column file as it is read, in its own unit: it must increase
+/// with a uniform step.
 #[derive(Default)]
 struct TimeColumn {
     /// (line, time) of the first row.
     first: Option<(usize, f64)>,
-    /// The step between the first two rows \[s\].
+    /// The step between the first two rows, in `unit`.
     step: Option<f64>,
     /// (line, time) of the previous row.
     prev: (usize, f64),
+    /// The unit of the times.
+    unit: TimeUnit,
 }
 
 impl TimeColumn {
@@ -68,8 +72,9 @@ impl TimeColumn {
             let (prev_line, prev_t) = self.prev;
             let h = t - prev_t;
             if h <= 0.0 {
+                let u = self.unit.symbol();
                 let message = format!(
-                    "row {row}: time {} s does not increase (the row before, line {prev_line}, is at {} s)",
+                    "row {row}: time {} {u} does not increase (the row before, line {prev_line}, is at {} {u})",
                     short_num(t),
                     short_num(prev_t)
                 );
@@ -80,8 +85,9 @@ impl TimeColumn {
                 Some(dt) => {
                     let slack = UNIFORM_TIME_TOL * dt + 8.0 * f64::EPSILON * t.abs().max(prev_t.abs());
                     if (h - dt).abs() > slack {
+                        let u = self.unit.symbol();
                         let message = format!(
-                            "row {row}: time step {} s differs from the first, {} s, by more than 1e-6 relative: expected a uniform time column",
+                            "row {row}: time step {} {u} differs from the first, {} {u}, by more than 1e-6 relative: expected a uniform time column",
                             short_num(h),
                             short_num(dt)
                         );
@@ -95,25 +101,71 @@ impl TimeColumn {
     }
 }
 
-/// Two columns: time \[s\] and acceleration. One header line (text in the first field) is
-/// allowed before the data. `dt_given` says whether the caller gives the time step, which
-/// lets a single row through.
+/// What the lines before the first data row state: the header line, the title, the units
+/// of the values and the unit of the time column.
+#[derive(Default)]
+struct Preamble {
+    /// The header line (1-based), if there is one.
+    header: Option<usize>,
+    /// The first comment, collapsed.
+    title: Option<String>,
+    /// The units of the values, from a comment or the header.
+    units: Option<Stated<Units>>,
+    /// The unit of the time column, from the header or (before the data) a comment.
+    time_unit: Option<TimeUnit>,
+}
+
+impl Preamble {
+    /// Takes the comment `c` of line `lineno`; `before_data` when no data row came yet.
+    fn comment(&mut self, c: &str, lineno: usize, before_data: bool) {
+        if self.title.is_none() && !c.trim().is_empty() {
+            self.title = Some(super::text::collapse(c));
+        }
+        if self.units.is_none() {
+            self.units = units_in(c).map(|value| Stated { value, line: lineno });
+        }
+        if before_data && self.time_unit.is_none() {
+            self.time_unit = comment_time_unit(c);
+        }
+    }
+
+    /// Takes the header line `content` (without its comment) at line `lineno`; an error if
+    /// its time column names a unit that is not understood.
+    fn header(&mut self, file: &str, content: &str, lineno: usize) -> Result<(), RecordError> {
+        self.header = Some(lineno);
+        if self.units.is_none() {
+            self.units = units_in(content).map(|value| Stated { value, line: lineno });
+        }
+        match header_time_unit(content) {
+            Ok(Some(u)) => self.time_unit = Some(u),
+            Ok(None) => {}
+            Err(u) => {
+                return Err(RecordError::at_line(
+                    file,
+                    lineno,
+                    format!(
+                        "the time column's unit `{u}` is not understood: expected {TIME_UNITS_UNDERSTOOD} (a header without a unit means seconds)"
+                    ),
+                ))
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Two columns: time and acceleration. The time is in seconds, or in the unit the header
+/// line (or a comment before the data) names for it: `time (ms),acc (g)`. One header line
+/// (text in the first field) is allowed before the data. `dt_given` says whether the
+/// caller gives the time step, which lets a single row through.
 pub(crate) fn read_two_column(file: &str, lines: &[&str], dt_given: bool) -> Result<Raw, RecordError> {
     let mut values = Vec::with_capacity(lines.len());
-    let mut units: Option<Stated<_>> = None;
-    let mut title: Option<String> = None;
-    let mut header: Option<usize> = None;
+    let mut pre = Preamble::default();
     let mut time = TimeColumn::default();
     for (i, line) in lines.iter().enumerate() {
         let lineno = i + 1;
         let (content, comment) = split_comment(line);
         if let Some(c) = comment {
-            if title.is_none() && !c.trim().is_empty() {
-                title = Some(super::text::collapse(c));
-            }
-            if units.is_none() {
-                units = units_in(c).map(|value| Stated { value, line: lineno });
-            }
+            pre.comment(c, lineno, time.first.is_none());
         }
         let mut toks = tokens(content);
         let Some((off_t, tok_t)) = toks.next() else {
@@ -121,11 +173,8 @@ pub(crate) fn read_two_column(file: &str, lines: &[&str], dt_given: bool) -> Res
         };
         let t = match number(tok_t) {
             Ok(t) => t,
-            Err(NumError::NotANumber) if time.first.is_none() && header.is_none() => {
-                header = Some(lineno);
-                if units.is_none() {
-                    units = units_in(content).map(|value| Stated { value, line: lineno });
-                }
+            Err(NumError::NotANumber) if time.first.is_none() && pre.header.is_none() => {
+                pre.header(file, content, lineno)?;
                 continue;
             }
             Err(e) => return Err(number_error(file, lineno, line, off_t, tok_t, e)),
@@ -134,42 +183,56 @@ pub(crate) fn read_two_column(file: &str, lines: &[&str], dt_given: bool) -> Res
         let a = number(tok_a).map_err(|e| number_error(file, lineno, line, off_a, tok_a, e))?;
         let row = values.len() + 1;
         let col_t = super::text::column(line, off_t);
+        time.unit = pre.time_unit.unwrap_or_default();
         time.push(file, lineno, col_t, row, t)?;
         values.push(a);
     }
-    let last = lines.len();
+    let dt = time_step(file, lines.len(), &time, pre.header, values.len(), dt_given)?;
+    Ok(Raw {
+        values,
+        dt,
+        units: pre.units,
+        npts_declared: None,
+        title: pre.title,
+        channel: None,
+        channels: 1,
+        channel_labels: Vec::new(),
+        vertical: None,
+    })
+}
+
+/// The time step \[s\] of a time column of `n` rows: its mean step in seconds; `None` for a
+/// single row when the caller gives the step, an error without one or without rows.
+fn time_step(
+    file: &str,
+    last: usize,
+    time: &TimeColumn,
+    header: Option<usize>,
+    n: usize,
+    dt_given: bool,
+) -> Result<Option<Stated<f64>>, RecordError> {
     let Some((first_line, t0)) = time.first else {
         return Err(match header {
             Some(h) => RecordError::at_line(file, h, "no data rows after the header line"),
             None => RecordError::at_line(file, last, "no data rows (time, acceleration)"),
         });
     };
-    let dt = if values.len() >= 2 {
-        Some(Stated {
+    if n >= 2 {
+        return Ok(Some(Stated {
             // The mean step, rounded to 12 significant digits so that 0.005 reads as 0.005
             // and not one unit in the last place below it.
-            value: round_sig12((time.prev.1 - t0) / (values.len() - 1) as f64),
+            value: round_sig12((time.prev.1 - t0) / (n - 1) as f64 * time.unit.seconds()),
             line: first_line,
-        })
-    } else if dt_given {
-        None
-    } else {
-        return Err(RecordError::at_line(
-            file,
-            first_line,
-            "a single data row: two rows are needed to find the time step (or give --dt-record SECONDS)",
-        ));
-    };
-    Ok(Raw {
-        values,
-        dt,
-        units,
-        npts_declared: None,
-        title,
-        channel: None,
-        channels: 1,
-        channel_labels: Vec::new(),
-    })
+        }));
+    }
+    if dt_given {
+        return Ok(None);
+    }
+    Err(RecordError::at_line(
+        file,
+        first_line,
+        "a single data row: two rows are needed to find the time step (or give --dt-record SECONDS)",
+    ))
 }
 
 fn round_sig12(x: f64) -> f64 {

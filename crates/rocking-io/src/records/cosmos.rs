@@ -11,10 +11,14 @@ use super::error::RecordError;
 use super::text::collapse;
 use super::text::{self, first_integer, fixed_field, shorten, units_in, FortranFormat};
 use super::text::{contains_ci, find_ci};
-use super::{Raw, Stated, Units};
+use super::{orientation, Raw, Stated, Units};
 
 /// The real-header value holding dt \[ms\] (1-based).
 const DT_INDEX: usize = 62;
+
+/// The integer-header value holding the station channel orientation (1-based): an azimuth
+/// of 1 to 360 degrees, or a code (400 up, 401 down, 402 vertical; 500 to 701 horizontal).
+const ORIENTATION_INDEX: usize = 54;
 
 /// The value COSMOS writes for "unknown".
 const UNKNOWN: f64 = -999.0;
@@ -41,6 +45,8 @@ struct Channel {
     units: Option<Units>,
     label: String,
     title: String,
+    /// What says the channel is vertical, if anything does.
+    vertical: Option<String>,
 }
 
 /// The header line `lines[i]`, which must contain `needle`.
@@ -105,14 +111,8 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
         let start = i;
         let first = lines[start];
         let ntext = text_lines(file, first, start)?;
-        let DataHeader {
-            line: data_line,
-            text: data,
-            npts,
-            format,
-            dt,
-        } = data_header(file, lines, start.saturating_add(ntext))?;
-        let j = data_line;
+        let dh = data_header(file, lines, start.saturating_add(ntext))?;
+        let j = dh.line;
         let mut e = j + 1;
         while e < n && !is_section(lines[e]) {
             e += 1;
@@ -124,14 +124,15 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
         if e < n && is_end(lines[e]) {
             e += 1;
         }
-        if contains_ci(data, "accel") && !contains_ci(first, "velocity") && !contains_ci(first, "displacement") {
+        if contains_ci(dh.text, "accel") && !contains_ci(first, "velocity") && !contains_ci(first, "displacement") {
             let title = block_title(lines, start, ntext, &label);
             chans.push(Channel {
-                data_line,
-                npts,
-                format,
-                dt,
-                units: units_in(data),
+                data_line: dh.line,
+                npts: dh.npts,
+                format: dh.format,
+                dt: dh.dt,
+                units: units_in(dh.text),
+                vertical: channel_vertical(lines, start, ntext, &dh, &label),
                 label: if label.is_empty() {
                     format!("channel {}", chans.len() + 1)
                 } else {
@@ -167,7 +168,49 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
         channel: Some(channel),
         channels: total,
         channel_labels: chans.iter().map(|c| c.label.clone()).collect(),
+        vertical: ch.vertical.clone(),
     })
+}
+
+/// What in a block says its channel is vertical: integer-header value #54 (400, 401,
+/// 402), the orientation of text line 9 (`Sta Chan   3: Up   (Rcrdr Chan  3)`), the
+/// channel code of the `End-of-data for ChanHNZ …` label, or that of a `<SCNL>STA.HNZ.NET.LOC`
+/// comment; the first that does.
+fn channel_vertical(lines: &[&str], start: usize, ntext: usize, dh: &DataHeader, label: &str) -> Option<String> {
+    if let Some(why) = dh.orientation.and_then(orientation::cosmos_code_vertical) {
+        return Some(format!("{why} in integer-header value #54"));
+    }
+    let line9 = lines
+        .get(start + 8)
+        .filter(|_| ntext >= 9)
+        .and_then(|l| station_channel(l));
+    if let Some(o) = line9.filter(|o| orientation::label_vertical(o).is_some()) {
+        return Some(format!("orientation `{o}` in text line 9"));
+    }
+    if let Some(why) = orientation::label_vertical(label) {
+        return Some(why);
+    }
+    let scnl = lines[dh.comments.clone()].iter().find_map(|l| scnl_channel(l))?;
+    orientation::seed_code_is_vertical(scnl).then(|| format!("channel code {scnl} in the <SCNL> comment"))
+}
+
+/// The orientation of a `Sta Chan   3: Up   (Rcrdr Chan  3) …` line: the text between the
+/// colon and the bracket (`Up`, `360 deg`, `Other`).
+fn station_channel(line: &str) -> Option<&str> {
+    let p = find_ci(line, "sta chan")?;
+    let rest = &line[p..];
+    let colon = rest.find(':')?;
+    let rest = &rest[colon + 1..];
+    let end = rest.find('(').unwrap_or(rest.len());
+    Some(rest[..end].trim()).filter(|s| !s.is_empty())
+}
+
+/// The channel code of a `|<SCNL>BMR.BNZ.AK.--` comment (station, channel, network,
+/// location).
+fn scnl_channel(line: &str) -> Option<&str> {
+    let p = find_ci(line, "<scnl>")?;
+    let scnl = line[p + 6..].split_whitespace().next()?;
+    scnl.split('.').nth(1)
 }
 
 /// The number of text lines N of the header line `… (Format v01.20 with N text lines)` at
@@ -201,7 +244,9 @@ fn data_header<'a>(file: &str, lines: &[&'a str], mut j: usize) -> Result<DataHe
         "integer-header values follow",
         "`Integer-header values follow`",
     )?;
-    j = j.saturating_add(1).saturating_add(line_count(file, l, j + 1)?);
+    let int_lines = line_count(file, l, j + 1)?;
+    let orientation = int_orientation(lines, j + 1, leading_count(file, l, j + 1)?, int_lines, l);
+    j = j.saturating_add(1).saturating_add(int_lines);
     let l = expect(
         file,
         lines,
@@ -215,7 +260,9 @@ fn data_header<'a>(file: &str, lines: &[&'a str], mut j: usize) -> Result<DataHe
     let dt = real_dt(file, lines, j + 1, n_real, real_lines, real_format)?;
     j = j.saturating_add(1).saturating_add(real_lines);
     let l = expect(file, lines, j, "comment line", "`Comment line(s) follow`")?;
-    j = j.saturating_add(1).saturating_add(leading_count(file, l, j + 1)?);
+    let n_comments = leading_count(file, l, j + 1)?;
+    let comments = (j + 1).min(lines.len())..j.saturating_add(1).saturating_add(n_comments).min(lines.len());
+    j = j.saturating_add(1).saturating_add(n_comments);
     let data = expect(file, lines, j, " pts", "data (`… acceleration pts, … Format=(…)`)")?;
     let npts = leading_count(file, data, j + 1)?;
     if npts == 0 {
@@ -228,6 +275,8 @@ fn data_header<'a>(file: &str, lines: &[&'a str], mut j: usize) -> Result<DataHe
         npts,
         format,
         dt,
+        orientation,
+        comments,
     })
 }
 
@@ -243,6 +292,10 @@ struct DataHeader<'a> {
     format: FortranFormat,
     /// The time step of the real header, if it gives one.
     dt: Option<Stated<f64>>,
+    /// The station channel orientation, integer-header value #54, if the header has it.
+    orientation: Option<i64>,
+    /// 0-based indices of the comment lines.
+    comments: std::ops::Range<usize>,
 }
 
 /// A channel's title: the text lines 2 and 5 of its block (within its `ntext` text lines)
@@ -269,6 +322,39 @@ fn end_label(line: &str) -> String {
     collapse(&rest[..end])
 }
 
+/// Value `index` (1-based) of the header of `n_values` values on `n_lines` lines from
+/// `lines[first]`, laid out as `fmt`: its line's index, its byte offset and its text.
+/// `None` if the header is shorter.
+fn header_field<'a>(
+    lines: &[&'a str],
+    first: usize,
+    n_values: usize,
+    n_lines: usize,
+    fmt: FortranFormat,
+    index: usize,
+) -> Option<(usize, usize, &'a str)> {
+    if n_values < index {
+        return None;
+    }
+    let k = index - 1;
+    if k / fmt.count >= n_lines {
+        return None;
+    }
+    let li = first + k / fmt.count;
+    let line = lines.get(li)?;
+    let a = (k % fmt.count) * fmt.width;
+    Some((li, a, line.get(a..(a + fmt.width).min(line.len())).unwrap_or("")))
+}
+
+/// Integer-header value #54, the station channel orientation, from the header of `n_int`
+/// values on `n_lines` lines from `lines[first]` whose count line is `count_line`; `None`
+/// if it is missing, unknown or not a whole number (the reader needs it for no number).
+fn int_orientation(lines: &[&str], first: usize, n_int: usize, n_lines: usize, count_line: &str) -> Option<i64> {
+    let fmt = find_ci(count_line, "format").and_then(|p| FortranFormat::find(&count_line[p..]))?;
+    let (_, _, field) = header_field(lines, first, n_int, n_lines, fmt, ORIENTATION_INDEX)?;
+    field.trim().parse().ok()
+}
+
 /// dt \[s\] from real-header value #62 \[ms\]; the header's first line is `lines[first]`.
 /// `None` if the header is shorter or the value is the unknown flag −999.
 fn real_dt(
@@ -279,19 +365,10 @@ fn real_dt(
     real_lines: usize,
     fmt: FortranFormat,
 ) -> Result<Option<Stated<f64>>, RecordError> {
-    if n_real < DT_INDEX {
-        return Ok(None);
-    }
-    let k = DT_INDEX - 1;
-    let li = first + k / fmt.count;
-    if k / fmt.count >= real_lines {
-        return Ok(None);
-    }
-    let Some(line) = lines.get(li) else {
+    let Some((li, a, field)) = header_field(lines, first, n_real, real_lines, fmt, DT_INDEX) else {
         return Ok(None);
     };
-    let a = (k % fmt.count) * fmt.width;
-    let field = line.get(a..(a + fmt.width).min(line.len())).unwrap_or("");
+    let line = lines[li];
     match fixed_field(field, fmt.decimals) {
         None => Ok(None),
         Some(Err(e)) => Err(text::number_error(

@@ -113,6 +113,7 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
         channel: Some(channel),
         channels: total,
         channel_labels: chans.iter().map(|c| c.label.clone()).collect(),
+        vertical: super::orientation::label_vertical(&ch.label),
     })
 }
 

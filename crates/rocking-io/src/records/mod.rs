@@ -35,6 +35,7 @@ mod cosmos;
 mod csmip;
 mod detect;
 mod error;
+mod orientation;
 mod peer;
 mod text;
 
@@ -123,6 +124,10 @@ impl FromStr for Format {
         })
     }
 }
+
+/// The time step above which a record is coarse for a structure's response \[s\]: 0.05 s,
+/// 20 samples a second, ten times the step of the usual accelerograms.
+pub const COARSE_DT: f64 = 0.05;
 
 /// Units of the acceleration values in a file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -235,6 +240,10 @@ pub struct GroundRecord {
     /// A label of every channel, as the file names them (`CHAN 1: 90 DEG`), for
     /// multi-channel formats; empty else.
     pub channel_labels: Vec<String>,
+    /// What in the file says that the channel read is vertical (`channel code BNZ`,
+    /// `orientation code 400 (up)`, `label CHAN 2: UP`), or `None` when nothing does; see
+    /// the `orientation` rules in the crate's README.
+    pub vertical: Option<String>,
 }
 
 impl GroundRecord {
@@ -251,6 +260,24 @@ impl GroundRecord {
     /// Intensity measures: PGA and its time, PGV, PGD, Arias intensity, D5-95.
     pub fn intensity(&self) -> Intensity {
         intensity(self.dt, &self.accel)
+    }
+
+    /// A warning when the time step is above [`COARSE_DT`]: coarser than a structure's
+    /// response needs, and most often a time column in another unit than seconds.
+    pub fn coarse_dt_warning(&self) -> Option<String> {
+        if self.dt <= COARSE_DT {
+            return None;
+        }
+        let hint = match self.format {
+            Format::TwoColumn => {
+                "is the time column in seconds? (a header such as `time (ms),acc (g)` names another unit)"
+            }
+            _ => "check the time step the file states",
+        };
+        Some(format!(
+            "sample interval {} s is coarse for a structure's response: {hint}",
+            text::short_num(self.dt)
+        ))
     }
 
     /// A [`rocking::excitation::Record`] of these samples, ready for analysis.
@@ -277,6 +304,7 @@ pub(crate) struct Raw {
     channel: Option<usize>,
     channels: usize,
     channel_labels: Vec<String>,
+    vertical: Option<String>,
 }
 
 /// Reads a ground-acceleration record from `reader`; `source` names it in errors (a path,
@@ -360,6 +388,7 @@ fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<
         channel,
         channels,
         channel_labels,
+        vertical,
     } = raw;
     if channel.is_none() {
         single_channel(format, source, opts)?;
@@ -378,6 +407,7 @@ fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<
         channel,
         channels: channels.max(1),
         channel_labels,
+        vertical,
     })
 }
 

@@ -76,6 +76,7 @@ pub(crate) fn read(file: &str, lines: &[&str]) -> Result<Raw, RecordError> {
         channel: None,
         channels: 1,
         channel_labels: Vec::new(),
+        vertical: None,
     })
 }
 

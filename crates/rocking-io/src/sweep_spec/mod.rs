@@ -11,6 +11,7 @@
 //!
 //! [[motion]]
 //! records = ["elCentro.AT2"]      # relative to the spec; or records_dir = "suite/"
+//! channels = { "CE58667.V2" = 3 } # optional: the channel of a multi-channel file
 //! time_scale = 0.125              # optional, default 1
 //! pga = { from = 0.05, to = 0.5, count = 10 }   # [g]; or scale = [...]; neither: as recorded
 //! tail = 5                        # optional, free vibration after the motion [s], default 5
@@ -178,6 +179,17 @@ pub struct RecordFile {
     pub path: PathBuf,
 }
 
+/// A channel the spec names for one record file of a block.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct NamedChannel {
+    /// The file, as [`RecordFile::name`] shows it.
+    pub file: String,
+    /// The channel, numbered from 1.
+    pub channel: usize,
+    /// Its line in the spec.
+    pub line: usize,
+}
+
 /// How a record is scaled.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Level {
@@ -216,6 +228,10 @@ pub enum Motions {
         format: Option<Format>,
         /// The records' units when a file does not state them.
         units: Option<Units>,
+        /// The channels the spec names (`channels = { "CE58667.V2" = 3 }`); a file of
+        /// several channels not named is read at its first, and a vertical channel is
+        /// taken only when named.
+        channels: Vec<NamedChannel>,
     },
     /// Single pulses.
     Pulse {

@@ -380,9 +380,10 @@ impl<'a> P<'a> {
     }
 
     fn records(&self, keys: &[Key<'a>]) -> Result<Motions, SpecError> {
-        const ALLOWED: [&str; 8] = [
+        const ALLOWED: [&str; 9] = [
             "records",
             "records_dir",
+            "channels",
             "time_scale",
             "pga",
             "scale",
@@ -391,10 +392,11 @@ impl<'a> P<'a> {
             "tail",
         ];
         let (mut files, mut dir, mut time_scale, mut level) = (Vec::new(), None, 1.0, Level::AsRecorded);
-        let (mut format, mut units) = (None, None);
+        let (mut format, mut units, mut channels) = (None, None, Vec::new());
         for k in keys {
             match k.full.as_str() {
                 "motion.records" => files = self.record_files(k)?,
+                "motion.channels" => channels = self.channels(k)?,
                 "motion.records_dir" => dir = Some(self.base.join(self.string(k)?)),
                 "motion.time_scale" => {
                     time_scale = self.number(k, "a finite number > 0")?;
@@ -438,7 +440,33 @@ impl<'a> P<'a> {
             level,
             format,
             units,
+            channels,
         })
+    }
+
+    /// `channels = { "CE58667.V2" = 3 }`: the channel (1-based) to read of each file named.
+    fn channels(&self, k: &Key<'a>) -> Result<Vec<NamedChannel>, SpecError> {
+        let what = "a whole number >= 1 (a channel, numbered from 1)";
+        let prefix = "motion.channels.";
+        let mut out = Vec::new();
+        for e in self.keys(prefix, self.table(k)?, k.line) {
+            let channel = match e.item.as_integer() {
+                Some(c) if c >= 1 => c as usize,
+                _ => return Err(self.expected(&e, what)),
+            };
+            out.push(NamedChannel {
+                file: e.full[prefix.len()..].to_string(),
+                channel,
+                line: e.line,
+            });
+        }
+        if out.is_empty() {
+            return Err(self.expected(
+                k,
+                "a table of file names and channels, as channels = { \"CE58667.V2\" = 3 }",
+            ));
+        }
+        Ok(out)
     }
 
     fn record_files(&self, k: &Key<'a>) -> Result<Vec<RecordFile>, SpecError> {
