@@ -5,6 +5,7 @@ mod common;
 
 use common::*;
 use std::fs;
+use std::path::Path;
 
 /// The hand-computed case of `rocking/tests/fragility.rs` through the binary: at 0.2 g
 /// 1 of 4 cases reach θ/θcr = 0.25, at 0.8 g 3 of 4 (one of them overturned, which
@@ -77,17 +78,27 @@ fn the_hand_computed_case_through_the_binary() {
     assert_eq!(o.status.code(), Some(2));
 }
 
-/// A sweep over the recorded suite (every record of ROCKING_RECORDS_DIR) at PGA levels,
-/// the rigid pier, then its fragility: the median of a higher limit state is higher.
+/// A sweep over the recorded suite (every horizontal record of ROCKING_RECORDS_DIR,
+/// copied to a folder of its own without the vertical BNZ channel, which a sweep refuses)
+/// at PGA levels, the rigid pier, then its fragility: the median of a higher limit state
+/// is higher.
 #[test]
 #[ignore = "needs ROCKING_RECORDS_DIR"]
 fn a_record_suite_sweep_and_its_fragility() {
     let records = std::env::var("ROCKING_RECORDS_DIR").expect("ROCKING_RECORDS_DIR");
     let dir = out_dir("fragility-suite");
-    fs::create_dir_all(&dir).unwrap();
+    let suite = dir.join("horizontal");
+    fs::create_dir_all(&suite).unwrap();
+    for e in fs::read_dir(&records).unwrap() {
+        let name = e.unwrap().file_name().into_string().unwrap();
+        if name != "README.md" && !name.contains(".BNZ.") {
+            fs::copy(Path::new(&records).join(&name), suite.join(&name)).unwrap();
+        }
+    }
     let spec = format!(
-        "[model]\npreset = \"paper-model\"\nkinds = [\"rigid\"]\n[[motion]]\nrecords_dir = \"{records}\"\n\
-         time_scale = 0.125\npga = {{ from = 0.1, to = 1.5, count = 15 }}\n"
+        "[model]\npreset = \"paper-model\"\nkinds = [\"rigid\"]\n[[motion]]\nrecords_dir = \"{}\"\n\
+         time_scale = 0.125\npga = {{ from = 0.1, to = 1.5, count = 15 }}\n",
+        suite.display()
     );
     fs::write(dir.join("suite.toml"), spec).unwrap();
     let out = dir.join("ida");

@@ -230,6 +230,29 @@ fn every_file_in_the_folder_is_in_the_table() {
     }
 }
 
+/// The vertical channels of the folder are the README's: the AK network's BNZ channel
+/// (by its SEED code, its orientation field being 0 and its text `Other`) and channel 2,
+/// `Up`, of both CSMIP files; every other channel says nothing vertical.
+#[test]
+#[ignore = "needs ROCKING_RECORDS_DIR"]
+fn vertical_channels_are_told_by_their_code_and_label() {
+    let dir = records_dir();
+    for x in TABLE {
+        let opts = ReadOptions {
+            channel: Some(x.channel),
+            ..ReadOptions::default()
+        };
+        let r = read(&dir, x.file, &opts);
+        let expected = match (x.file, x.channel) {
+            ("us1000hyfh_akbmrp_AKBMR--n.1000hyfh.BNZ.--.acc.V2c", 1) => Some("channel code BNZ"),
+            ("ce36456p_CE36456.V2", 2) => Some("label `CHAN 2: UP`"),
+            ("CE58667.V2", 2) => Some("label `Chan 2: Up`"),
+            _ => None,
+        };
+        assert_eq!(r.vertical.as_deref(), expected, "{} channel {}", x.file, x.channel);
+    }
+}
+
 #[test]
 #[ignore = "needs ROCKING_RECORDS_DIR"]
 fn the_three_el_centro_versions_peak_near_two_seconds() {
