@@ -21,6 +21,9 @@ fn a_single_vertical_cosmos_channel_is_warned_of() {
         )),
         "{e}"
     );
+    let o = rocking_ok(&["record-info", &f, "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["vertical"], "channel code BNZ");
     let dir = out_dir("channels-simulate-bnz");
     let o = rocking_ok(&[
         "simulate",

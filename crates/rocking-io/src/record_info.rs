@@ -1,6 +1,7 @@
 //! The JSON of `rocking record-info --json`: what a ground-motion record holds and its
 //! intensity measures (PGA in multiples of `g` and in m/s², PGV, PGD, Arias intensity,
-//! D5-95), with the record's format, units, channels and title.
+//! D5-95), with the record's format, units, channels (and what says the channel read is
+//! vertical) and title.
 
 use rocking::units::to_g;
 use serde_json::{json, Value};
@@ -30,6 +31,7 @@ pub fn record_info_json(file: &str, rec: &GroundRecord, g: f64) -> Value {
         "channel": rec.channel,
         "channels": rec.channels,
         "channel_labels": rec.channel_labels,
+        "vertical": rec.vertical,
         "title": rec.title,
         "integration": "trapezoidal, from rest, no baseline correction",
     })

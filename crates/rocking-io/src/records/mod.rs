@@ -3,7 +3,7 @@
 //! | [`Format`] | files | time step | units |
 //! |---|---|---|---|
 //! | `peer-at2` | PEER `.AT2` (NGA-West2, NGA-West1 with filter poles, the old PEER database, `dt=` in lower case, `5372 0.0100 NPTS, DT`, 8 values a line as in the Peknold `elCentro.AT2`) | line 4 | line 3 (`IN UNITS OF G`, `(g)`, `CM/S/S` …) |
-//! | `two-column` | time and acceleration separated by spaces, tabs or commas; `#` comments; one optional header line | from the time column, which must increase and be uniform within 1e-6 relative | a comment or the header (`acc_g`, `(g)`, `(cm/s2)` …) if it says |
+//! | `two-column` | time and acceleration separated by spaces, tabs or commas; `#` comments; one optional header line | from the time column, in seconds or in the unit the header names (`time (ms)`), which must increase and be uniform within 1e-6 relative | a comment or the header (`acc_g`, `(g)`, `(cm/s2)` …) if it says |
 //! | `values` | one or several values a line (the OpenSees `Path` convention) | given by the caller | given by the caller |
 //! | `cosmos-v2` | COSMOS V2 (`.V2c`), one or several channels | real-header value #62, in ms | the data line (`units=cm/sec2`) |
 //! | `csmip-v2` | CSMIP/CGS V2 (`.V2`), three channels stacked | the `points of accel data` line | the same line (cm/s²) |
@@ -14,7 +14,9 @@
 //! by spaces, since fields can touch. Units are never guessed: if the file does not state
 //! them the caller must, and a caller's units or time step that contradict the file are an
 //! error. Every malformed file gives one [`RecordError`] naming the file, the line and,
-//! where it helps, the column.
+//! where it helps, the column. [`GroundRecord::vertical`] says what marks the channel read
+//! as vertical (module `orientation`), [`GroundRecord::coarse_dt_warning`] a time step
+//! above [`COARSE_DT`].
 //!
 //! ```
 //! use rocking_io::records::{read_record, Format, ReadOptions, Units};
@@ -54,7 +56,8 @@ pub use error::RecordError;
 pub enum Format {
     /// PEER `.AT2`, every dialect (`peer-at2`).
     PeerAt2,
-    /// Two columns, time \[s\] and acceleration (`two-column`).
+    /// Two columns, time (\[s\], or \[ms\] when the header says `time (ms)`) and
+    /// acceleration (`two-column`).
     TwoColumn,
     /// Acceleration values only, the time step given by the caller (`values`).
     Values,
