@@ -244,8 +244,10 @@ pub struct GroundRecord {
     /// multi-channel formats; empty else.
     pub channel_labels: Vec<String>,
     /// What in the file says that the channel read is vertical (`channel code BNZ`,
-    /// `orientation code 400 (up)`, `label CHAN 2: UP`), or `None` when nothing does; see
-    /// the `orientation` rules in the crate's README.
+    /// `orientation code 400 (up) in integer-header value #54`, ``label `CHAN 2: UP` ``),
+    /// or `None` when nothing does: a SEED channel code whose third letter is Z, a COSMOS
+    /// orientation code (400 up, 401 down, 402 vertical) or orientation text, a label word
+    /// (`UP`, `DOWN`, `VERT…`, `Z`, `V`).
     pub vertical: Option<String>,
 }
 
