@@ -3,7 +3,7 @@
 //! | [`Format`] | files | time step | units |
 //! |---|---|---|---|
 //! | `peer-at2` | PEER `.AT2` (NGA-West2, NGA-West1 with filter poles, the old PEER database, `dt=` in lower case, `5372 0.0100 NPTS, DT`, 8 values a line as in the Peknold `elCentro.AT2`) | line 4 | line 3 (`IN UNITS OF G`, `(g)`, `CM/S/S` …) |
-//! | `two-column` | time and acceleration separated by spaces, tabs or commas; `#` comments; one optional header line | from the time column, which must increase and be uniform within 1e-6 relative | a comment or the header (`acc_g`, `(g)`, `(cm/s2)` …) if it says |
+//! | `two-column` | time and acceleration separated by spaces, tabs or commas; `#` comments; one optional header line | from the time column, in seconds or in the unit the header names (`time (ms)`), which must increase and be uniform within 1e-6 relative | a comment or the header (`acc_g`, `(g)`, `(cm/s2)` …) if it says |
 //! | `values` | one or several values a line (the OpenSees `Path` convention) | given by the caller | given by the caller |
 //! | `cosmos-v2` | COSMOS V2 (`.V2c`), one or several channels | real-header value #62, in ms | the data line (`units=cm/sec2`) |
 //! | `csmip-v2` | CSMIP/CGS V2 (`.V2`), three channels stacked | the `points of accel data` line | the same line (cm/s²) |
@@ -14,7 +14,9 @@
 //! by spaces, since fields can touch. Units are never guessed: if the file does not state
 //! them the caller must, and a caller's units or time step that contradict the file are an
 //! error. Every malformed file gives one [`RecordError`] naming the file, the line and,
-//! where it helps, the column.
+//! where it helps, the column. [`GroundRecord::vertical`] says what marks the channel read
+//! as vertical (module `orientation`), [`GroundRecord::coarse_dt_warning`] a time step
+//! above [`COARSE_DT`].
 //!
 //! ```
 //! use rocking_io::records::{read_record, Format, ReadOptions, Units};
@@ -35,6 +37,7 @@ mod cosmos;
 mod csmip;
 mod detect;
 mod error;
+mod orientation;
 mod peer;
 mod text;
 
@@ -53,7 +56,8 @@ pub use error::RecordError;
 pub enum Format {
     /// PEER `.AT2`, every dialect (`peer-at2`).
     PeerAt2,
-    /// Two columns, time \[s\] and acceleration (`two-column`).
+    /// Two columns, time (\[s\], or \[ms\] when the header says `time (ms)`) and
+    /// acceleration (`two-column`).
     TwoColumn,
     /// Acceleration values only, the time step given by the caller (`values`).
     Values,
@@ -123,6 +127,10 @@ impl FromStr for Format {
         })
     }
 }
+
+/// The time step above which a record is coarse for a structure's response \[s\]: 0.05 s,
+/// 20 samples a second, ten times the step of the usual accelerograms.
+pub const COARSE_DT: f64 = 0.05;
 
 /// Units of the acceleration values in a file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -235,6 +243,12 @@ pub struct GroundRecord {
     /// A label of every channel, as the file names them (`CHAN 1: 90 DEG`), for
     /// multi-channel formats; empty else.
     pub channel_labels: Vec<String>,
+    /// What in the file says that the channel read is vertical (`channel code BNZ`,
+    /// `orientation code 400 (up) in integer-header value #54`, ``label `CHAN 2: UP` ``),
+    /// or `None` when nothing does: a SEED channel code whose third letter is Z, a COSMOS
+    /// orientation code (400 up, 401 down, 402 vertical) or orientation text, a label word
+    /// (`UP`, `DOWN`, `VERT…`, `Z`, `V`).
+    pub vertical: Option<String>,
 }
 
 impl GroundRecord {
@@ -251,6 +265,24 @@ impl GroundRecord {
     /// Intensity measures: PGA and its time, PGV, PGD, Arias intensity, D5-95.
     pub fn intensity(&self) -> Intensity {
         intensity(self.dt, &self.accel)
+    }
+
+    /// A warning when the time step is above [`COARSE_DT`]: coarser than a structure's
+    /// response needs, and most often a time column in another unit than seconds.
+    pub fn coarse_dt_warning(&self) -> Option<String> {
+        if self.dt <= COARSE_DT {
+            return None;
+        }
+        let hint = match self.format {
+            Format::TwoColumn => {
+                "is the time column in seconds? (a header such as `time (ms),acc (g)` names another unit)"
+            }
+            _ => "check the time step the file states",
+        };
+        Some(format!(
+            "sample interval {} s is coarse for a structure's response: {hint}",
+            text::short_num(self.dt)
+        ))
     }
 
     /// A [`rocking::excitation::Record`] of these samples, ready for analysis.
@@ -277,6 +309,7 @@ pub(crate) struct Raw {
     channel: Option<usize>,
     channels: usize,
     channel_labels: Vec<String>,
+    vertical: Option<String>,
 }
 
 /// Reads a ground-acceleration record from `reader`; `source` names it in errors (a path,
@@ -360,6 +393,7 @@ fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<
         channel,
         channels,
         channel_labels,
+        vertical,
     } = raw;
     if channel.is_none() {
         single_channel(format, source, opts)?;
@@ -378,6 +412,7 @@ fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<
         channel,
         channels: channels.max(1),
         channel_labels,
+        vertical,
     })
 }
 
