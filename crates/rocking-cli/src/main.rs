@@ -13,6 +13,7 @@ mod model_source;
 mod motion;
 mod outdir;
 mod progress;
+mod range;
 mod show;
 mod timestep;
 

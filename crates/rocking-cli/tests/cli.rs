@@ -161,7 +161,7 @@ fn restitution_table_matches_the_notes() {
         rocking_ok(&[
             "restitution",
             "--aspect",
-            "6.25:10:3.75",
+            "6.25:10:2",
             "--weight-ratio",
             &list,
             "--formula",
@@ -297,7 +297,7 @@ fn bad_input_exits_with_2_and_says_why() {
         ),
         (
             vec!["restitution", "--aspect", "2:1:0.5", "--mass-ratio", "10"],
-            "error: --aspect `2:1:0.5`: expected 0 < FROM <= TO and STEP > 0".into(),
+            "error: --aspect `2:1:0.5`: expected FROM <= TO".into(),
         ),
         (vec!["info", "/nonexistent/pier.toml"], "error: /nonexistent/pier.toml: cannot open the model file: No such file or directory (os error 2)".into()),
     ];

@@ -18,7 +18,7 @@ fn defect_01_a_closed_pipe_is_a_normal_end() {
     use std::os::unix::process::ExitStatusExt;
     let csmip = fixture("csmip_v2_1983.V2.txt");
     let cases: Vec<Vec<&str>> = vec![
-        vec!["restitution", "--aspect", "2:900:0.01", "--mass-ratio", "1,10"],
+        vec!["restitution", "--aspect", "2:900:89801", "--mass-ratio", "1,10"],
         vec!["record-info", &csmip, "--channel", "2"],
         vec!["info", "--preset", "paper-model"],
         vec!["preset", "paper-model"],

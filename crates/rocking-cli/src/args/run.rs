@@ -43,8 +43,9 @@ pub struct SimulateArgs {
 
 #[derive(Debug, Args)]
 pub struct RestitutionArgs {
-    /// Aspect ratios h/b: FROM:TO:STEP (inclusive), e.g. 2:12:0.5.
-    #[arg(long, value_name = "FROM:TO:STEP")]
+    /// Aspect ratios h/b: FROM:TO:COUNT, COUNT values evenly spaced from FROM to TO, both
+    /// included (2:12:21 is 2, 2.5, ..., 12).
+    #[arg(long, value_name = "FROM:TO:COUNT")]
     pub aspect: String,
     /// Weight ratios W/P (deck weight over one column's weight), comma-separated
     /// (`--mass-ratio` is an older name).

@@ -2,32 +2,17 @@
 
 use crate::args::RestitutionArgs;
 use crate::error::bad;
+use crate::range::{self, Lowest, RangeOption};
 use anyhow::{Context, Result};
 use rocking::model::{AFrame, Restitution, Structure};
 use std::io::Write;
 
-/// Parses FROM:TO:STEP into the inclusive list of values.
-fn range(spec: &str) -> Result<Vec<f64>> {
-    let parts: Vec<&str> = spec.split(':').collect();
-    let nums: Option<Vec<f64>> = parts
-        .iter()
-        .map(|p| p.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
-        .collect();
-    let (Some(nums), 3) = (nums, parts.len()) else {
-        return Err(bad(format!(
-            "--aspect `{spec}`: expected FROM:TO:STEP, three numbers, e.g. 2:12:0.5"
-        )));
-    };
-    let (from, to, step) = (nums[0], nums[1], nums[2]);
-    if !(from > 0.0 && to >= from && step > 0.0) {
-        return Err(bad(format!("--aspect `{spec}`: expected 0 < FROM <= TO and STEP > 0")));
-    }
-    let n = ((to - from) / step + 1e-9).floor() as usize;
-    if n > 100_000 {
-        return Err(bad(format!("--aspect `{spec}`: more than 100000 rows")));
-    }
-    Ok((0..=n).map(|i| from + i as f64 * step).collect())
-}
+/// `--aspect` (FROM:TO:STEP before).
+const ASPECT_RANGE: RangeOption = RangeOption {
+    name: "--aspect",
+    lowest: Lowest::Positive,
+    was_step: true,
+};
 
 fn ratios(list: &str) -> Result<Vec<f64>> {
     list.split(',')
@@ -49,7 +34,7 @@ fn ratios(list: &str) -> Result<Vec<f64>> {
 /// Prints γ for every h/b of `--aspect` (rows) and W/P of `--weight-ratio` (columns) by the
 /// chosen formula; with `--out`, also writes the table as CSV.
 pub fn run(a: &RestitutionArgs) -> Result<()> {
-    let aspects = range(&a.aspect)?;
+    let aspects = range::values(&ASPECT_RANGE, &a.aspect)?;
     let ratios = ratios(&a.weight_ratio)?;
     // γ depends on h/b and W/P only: take b = 1 m, P = 1 N.
     let gamma = |hb: f64, wp: f64| -> Result<f64> {

@@ -28,7 +28,8 @@
 //! ```
 //!
 //! A list is an array of numbers, one number, or `{ from, to, count }` (`count` values
-//! evenly spaced from `from` to `to`, both included: (from·(n−1−i) + to·i)/(n−1), the ends exact); seeds are whole numbers, a list or
+//! evenly spaced from `from` to `to`, both included, as decimals:
+//! [`rocking::analysis::range`]), the range of the command line's FROM:TO:COUNT; seeds are whole numbers, a list or
 //! `{ from, to }` (every seed from `from` to `to`, both included).
 //!
 //! # Case order

@@ -278,18 +278,7 @@ impl<'a> P<'a> {
                 ),
             ));
         }
-        let n = count as usize;
-        Ok((0..n)
-            .map(|i| {
-                if i == 0 {
-                    from
-                } else if i + 1 == n {
-                    to
-                } else {
-                    (from * (n - 1 - i) as f64 + to * i as f64) / (n - 1) as f64
-                }
-            })
-            .collect())
+        Ok(rocking::analysis::range::evenly_spaced(from, to, count as usize))
     }
 
     /// A list of values each checked by `ok` (its range in words: `> 0 [s]`).

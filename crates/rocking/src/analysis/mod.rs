@@ -9,6 +9,7 @@ pub mod fragility;
 pub mod grid;
 pub mod observer;
 pub mod outcome;
+pub mod range;
 pub mod simulate;
 pub mod spectrum;
 pub mod summary;
