@@ -65,7 +65,7 @@ fn spectra_draw_their_figures() {
         "--ratio",
         "1:3:3",
         "--amplitude",
-        "1:6:0.25",
+        "1:6:21",
         "--out",
         s(&os),
     ]);

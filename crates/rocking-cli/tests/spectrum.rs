@@ -21,21 +21,18 @@ fn overturning_spectrum_files_and_the_long_pulse_limit() {
         "--ratio",
         "0.05:0.05:1",
         "--amplitude",
-        "0.9:2:0.05",
+        "0.9:2:23",
         "--out",
         d,
     ]);
     let (h, rows) = csv(&dir.join("overturning-spectrum.csv"));
-    assert_eq!(
-        h.join(","),
-        "omega_p_over_p,boundary,amplitude_over_g_tan_alpha,direction"
-    );
+    assert_eq!(h.join(","), "omega_p_over_p,boundary,amplitude_over_a_up,direction");
     assert_eq!(rows[0][..2], ["0.05", "1"]);
     assert_eq!(rows[0][3], "overturns");
     // A pulse 126 times 1/p long overturns the block just above its static uplift
     // acceleration g·tanα: the minimum, in units of g·tanα, within 2 % above 1.
     let (h, m) = csv(&dir.join("overturning-minimum.csv"));
-    assert_eq!(h.join(","), "omega_p_over_p,minimum_amplitude_over_g_tan_alpha");
+    assert_eq!(h.join(","), "omega_p_over_p,minimum_amplitude_over_a_up");
     let min: f64 = m[0][1].parse().unwrap();
     assert!(min > 1.0 && min < 1.02, "{min}");
     assert_eq!(rows[0][2].parse::<f64>().unwrap(), min);
@@ -117,7 +114,7 @@ fn bad_spectrum_options_exit_2() {
             "--ratio",
             "1:2:2",
             "--amplitude",
-            "1:2:0.5",
+            "1:2:3",
         ],
     ] {
         let o = rocking(args);

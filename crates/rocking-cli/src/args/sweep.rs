@@ -73,6 +73,10 @@ pub struct BlockArgs {
     /// When the block counts as overturned: fall (default), alpha or theta-cr.
     #[arg(long, value_name = "A", value_parser = named(&OverturnAngle::ALL, OverturnAngle::name))]
     pub overturn_angle: Option<OverturnAngle>,
+    /// Rocking law: nonlinear (the exact rotation; default, or the model's with --preset or
+    /// --model), linear, or housner (Housner's linearised equations, uplift at g·α).
+    #[arg(long, value_parser = named(&Law::ALL, Law::name))]
+    pub law: Option<Law>,
     /// Write the spectrum's CSV files into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -99,7 +103,8 @@ pub struct RockingSpectrumArgs {
     /// Scale the record to this peak ground acceleration [g].
     #[arg(long, value_name = "G")]
     pub pga: Option<f64>,
-    /// Frequency parameters p = √(3g/4R) [rad/s]: FROM:TO:COUNT, evenly spaced, both included.
+    /// Frequency parameters p = √(3g/4R) [rad/s]: FROM:TO:COUNT, COUNT values evenly spaced
+    /// from FROM to TO, both included (1:5:41 is 1, 1.1, ..., 5).
     #[arg(long, value_name = "FROM:TO:COUNT")]
     pub p: String,
     #[command(flatten)]
@@ -120,13 +125,16 @@ pub struct OverturningSpectrumArgs {
     /// The block's frequency parameter p = √(3g/4R) [rad/s].
     #[arg(long, value_name = "P")]
     pub p: f64,
-    /// ωp/p (ωp = 2π/T of the pulse): FROM:TO:COUNT, evenly spaced, both included.
+    /// ωp/p (ωp = 2π/T of the pulse): FROM:TO:COUNT, COUNT values evenly spaced from FROM to
+    /// TO, both included (1:6:26 is 1, 1.2, ..., 6).
     #[arg(long, value_name = "FROM:TO:COUNT")]
     pub ratio: String,
-    /// The amplitude grid to scan, in units of g·tanα: FROM:TO:STEP, both included.
-    #[arg(long, value_name = "FROM:TO:STEP")]
+    /// The amplitude grid to scan, in units of a_up, the block's uplift acceleration from
+    /// rest (g·tanα; g·α under --law housner): FROM:TO:COUNT, COUNT values evenly spaced from
+    /// FROM to TO, both included (1:12:221 is 1, 1.05, ..., 12).
+    #[arg(long, value_name = "FROM:TO:COUNT")]
     pub amplitude: String,
-    /// Each flip is bisected to this, in units of g·tanα (default 1e-4).
+    /// Each flip is bisected to this, in units of a_up (default 1e-4).
     #[arg(long, value_name = "TOL", default_value_t = 1e-4)]
     pub tol: f64,
     #[command(flatten)]

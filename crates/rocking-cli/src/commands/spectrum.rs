@@ -7,17 +7,37 @@ use crate::error::bad;
 use crate::model_source;
 use crate::motion;
 use crate::outdir::write_atomically;
+use crate::range::{self, Lowest, RangeOption};
 use anyhow::{Context, Result};
 use rocking::analysis::spectrum::{
-    block, minimum, overturning_boundaries, rocking_spectrum, rocking_spectrum_scaled, BlockOptions, Boundary,
-    PulseCase, RockingPoint,
+    block, block_system, minimum, overturning_boundaries, rocking_spectrum, rocking_spectrum_scaled, BlockOptions,
+    Boundary, PulseCase, RockingPoint,
 };
 use rocking::excitation::{GroundMotion, Pulse};
-use rocking::model::Restitution;
+use rocking::model::{Law, Restitution};
 use rocking::units::from_g;
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
+
+/// `--p` of `spectrum rocking`.
+const P_RANGE: RangeOption = RangeOption {
+    name: "--p",
+    lowest: Lowest::Positive,
+    was_step: false,
+};
+/// `--ratio` of `spectrum overturning`.
+const RATIO_RANGE: RangeOption = RangeOption {
+    name: "--ratio",
+    lowest: Lowest::Positive,
+    was_step: false,
+};
+/// `--amplitude` of `spectrum overturning` (FROM:TO:STEP before).
+const AMPLITUDE_RANGE: RangeOption = RangeOption {
+    name: "--amplitude",
+    lowest: Lowest::NonNegative,
+    was_step: true,
+};
 
 /// Computes, prints and writes the rocking or the overturning spectrum of the block.
 pub fn run(a: &SpectrumArgs) -> Result<()> {
@@ -53,57 +73,13 @@ fn options(b: &BlockArgs) -> Result<BlockOptions> {
     if let Some(c) = b.overturn_angle {
         o.overturn_angle = c;
     }
+    if let Some(l) = b.law {
+        o.law = l;
+    }
     if let Some(a) = b.alpha {
         block(a, 1.0, o.gravity).map_err(|e| bad(format!("--alpha {a}: {e}")))?;
     }
     Ok(o)
-}
-
-/// FROM:TO:N, three numbers.
-fn three(opt: &str, s: &str, what: &str) -> Result<[f64; 3]> {
-    let v: Vec<Option<f64>> = s
-        .split(':')
-        .map(|x| x.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
-        .collect();
-    match v.as_slice() {
-        [Some(a), Some(b), Some(c)] => Ok([*a, *b, *c]),
-        _ => Err(bad(format!(
-            "{opt} `{s}`: expected {what}, three numbers separated by `:`"
-        ))),
-    }
-}
-
-/// FROM:TO:COUNT: COUNT values > 0, evenly spaced, both ends included.
-fn counted(opt: &str, s: &str) -> Result<Vec<f64>> {
-    let [from, to, count] = three(opt, s, "FROM:TO:COUNT")?;
-    if !(from > 0.0 && to >= from && count >= 1.0 && count.fract() == 0.0 && count <= 1e5)
-        || (count == 1.0 && to != from)
-    {
-        return Err(bad(format!(
-            "{opt} `{s}`: expected 0 < FROM <= TO and a whole COUNT from 1 (FROM = TO) to 100000"
-        )));
-    }
-    let n = count as usize;
-    Ok((0..n)
-        .map(|i| match i {
-            0 => from,
-            _ if i + 1 == n => to,
-            _ => (from * (n - 1 - i) as f64 + to * i as f64) / (n - 1) as f64,
-        })
-        .collect())
-}
-
-/// FROM:TO:STEP: FROM, FROM + STEP, ... up to TO, both included.
-fn stepped(opt: &str, s: &str) -> Result<Vec<f64>> {
-    let [from, to, step] = three(opt, s, "FROM:TO:STEP")?;
-    if !(from >= 0.0 && to > from && step > 0.0) {
-        return Err(bad(format!("{opt} `{s}`: expected 0 <= FROM < TO and STEP > 0")));
-    }
-    let n = ((to - from) / step + 1e-9).floor() as usize;
-    if n > 100_000 {
-        return Err(bad(format!("{opt} `{s}`: more than 100000 amplitudes")));
-    }
-    Ok((0..=n).map(|i| from + i as f64 * step).collect())
 }
 
 /// A record or a pulse as played, and its time scale for the time step \[s\].
@@ -135,7 +111,7 @@ fn spectrum_motion(a: &RockingSpectrumArgs, g: f64) -> Result<(Box<dyn GroundMot
 
 fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
     let o = options(&a.block)?;
-    let ps = counted("--p", &a.p)?;
+    let ps = range::values(&P_RANGE, &a.p)?;
     let points = if a.preset.is_some() || a.model.is_some() {
         let args = ModelArgs {
             preset: a.preset.clone(),
@@ -147,6 +123,9 @@ fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
         }
         if a.block.overturn_angle.is_some() {
             m.analysis.overturn_angle = o.overturn_angle;
+        }
+        if a.block.law.is_some() {
+            m.analysis.law = o.law;
         }
         let (ground, t) = spectrum_motion(a, m.structure.gravity())?;
         rocking_spectrum_scaled(&m.structure, &m.analysis, &ps, &ground, t)?
@@ -178,15 +157,18 @@ fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
 
 fn overturning(a: &OverturningSpectrumArgs) -> Result<()> {
     let o = options(&a.block)?;
-    let ratios = counted("--ratio", &a.ratio)?;
-    let amplitudes = stepped("--amplitude", &a.amplitude)?;
+    let ratios = range::values(&RATIO_RANGE, &a.ratio)?;
+    let amplitudes = range::values(&AMPLITUDE_RANGE, &a.amplitude)?;
     if !(a.tol.is_finite() && a.tol > 0.0) {
         return Err(bad(format!("--tol {}: expected a number > 0", a.tol)));
     }
     let alpha = alpha(&a.block)?;
     block(alpha, a.p, o.gravity).map_err(|e| bad(format!("--p {}: {e}", a.p)))?;
-    let mut csv = String::from("omega_p_over_p,boundary,amplitude_over_g_tan_alpha,direction\n");
-    let mut min_csv = String::from("omega_p_over_p,minimum_amplitude_over_g_tan_alpha\n");
+    print_unit(alpha, a.p, &o)?;
+    let digits = (-a.tol.log10()).ceil().clamp(1.0, 12.0) as usize;
+    // Amplitudes in units of a_up, the block's uplift acceleration under its law.
+    let mut csv = String::from("omega_p_over_p,boundary,amplitude_over_a_up,direction\n");
+    let mut min_csv = String::from("omega_p_over_p,minimum_amplitude_over_a_up\n");
     for &ratio in &ratios {
         let case = PulseCase {
             shape: a.pulse,
@@ -200,7 +182,7 @@ fn overturning(a: &OverturningSpectrumArgs) -> Result<()> {
         }
         let m = minimum(&b);
         writeln!(min_csv, "{ratio},{}", m.map_or(String::new(), |m| m.to_string()))?;
-        print_ratio(ratio, &b, m, &amplitudes);
+        print_ratio(ratio, &b, m, &amplitudes, digits);
     }
     write_out(
         a.block.out.as_deref(),
@@ -208,13 +190,29 @@ fn overturning(a: &OverturningSpectrumArgs) -> Result<()> {
     )
 }
 
-fn print_ratio(ratio: f64, b: &[Boundary], m: Option<f64>, amplitudes: &[f64]) {
+/// The unit of the amplitudes, a_up, in words and in m/s².
+fn print_unit(alpha: f64, p: f64, o: &BlockOptions) -> Result<()> {
+    let a_up = block_system(alpha, p, 1e-3, o)?.a_up_rigid();
+    let formula = match o.law {
+        Law::Housner => "g·α",
+        _ => "g·tanα",
+    };
+    println!(
+        "amplitudes in units of a_up = {formula} = {a_up:.6} m/s², the block's uplift acceleration from rest (law {})",
+        o.law.name()
+    );
+    Ok(())
+}
+
+/// One ratio's line: the least overturning amplitude and every flip, to `digits` decimals
+/// (those of the bisection's tolerance).
+fn print_ratio(ratio: f64, b: &[Boundary], m: Option<f64>, amplitudes: &[f64], digits: usize) {
     let flips: Vec<String> = b
         .iter()
-        .map(|x| format!("{:.4} ({} above)", x.amplitude, x.direction.name()))
+        .map(|x| format!("{:.digits$} ({} above)", x.amplitude, x.direction.name()))
         .collect();
     let min = match m {
-        Some(m) => format!("{m:.4}"),
+        Some(m) => format!("{m:.digits$}"),
         None if b.is_empty() => format!(
             "— (one outcome on the whole grid {}..{})",
             amplitudes[0],

@@ -1,6 +1,7 @@
 //! The rigid block's spectra (`rocking spectrum`): the rocking spectrum, peak θ/α against
 //! the frequency parameter p (`rocking-spectrum.csv`), and the overturning spectrum, the
-//! amplitudes a_p/(g tan α) where the outcome flips against ωp/p, with the least that
+//! amplitudes a_p/a_up (a_up the block's uplift acceleration under its law: g·tanα, or g·α
+//! under Housner's) where the outcome flips against ωp/p, with the least that
 //! overturns (`overturning-spectrum.csv` with `overturning-minimum.csv`).
 
 use std::path::Path;
@@ -63,7 +64,7 @@ pub fn rocking_figure(file: &str, s: &RockingSpectrum) -> Result<(Figure, String
     Ok((fig, svg))
 }
 
-/// An overturning spectrum: the boundaries (ωp/p, a_p/(g tan α), outcome above it) and
+/// An overturning spectrum: the boundaries (ωp/p, a_p/a_up, outcome above it) and
 /// the least overturning amplitude per ωp/p (`None` when none on the grid).
 #[derive(Debug, Clone, PartialEq)]
 pub struct OverturningSpectrum {
@@ -75,13 +76,13 @@ pub struct OverturningSpectrum {
 
 /// Reads `overturning-spectrum.csv` and `overturning-minimum.csv` of folder `dir`.
 pub fn read_overturning(dir: &Path) -> Result<OverturningSpectrum, ResultsError> {
-    let b = Table::read(
+    let b = read_amplitudes(
         &dir.join("overturning-spectrum.csv"),
-        &["omega_p_over_p", "amplitude_over_g_tan_alpha", "direction"],
+        &["omega_p_over_p", "amplitude_over_a_up", "direction"],
     )?;
-    let m = Table::read(
+    let m = read_amplitudes(
         &dir.join("overturning-minimum.csv"),
-        &["omega_p_over_p", "minimum_amplitude_over_g_tan_alpha"],
+        &["omega_p_over_p", "minimum_amplitude_over_a_up"],
     )?;
     let mut s = OverturningSpectrum {
         boundaries: Vec::new(),
@@ -89,14 +90,32 @@ pub fn read_overturning(dir: &Path) -> Result<OverturningSpectrum, ResultsError>
     };
     for i in 0..b.rows.len() {
         let r = b.num(i, "omega_p_over_p")?.unwrap_or(f64::NAN);
-        let a = b.num(i, "amplitude_over_g_tan_alpha")?.unwrap_or(f64::NAN);
+        let a = b.num(i, "amplitude_over_a_up")?.unwrap_or(f64::NAN);
         s.boundaries.push((r, a, b.text(i, "direction") == "overturns"));
     }
     for i in 0..m.rows.len() {
         let r = m.num(i, "omega_p_over_p")?.unwrap_or(f64::NAN);
-        s.minimum.push((r, m.num(i, "minimum_amplitude_over_g_tan_alpha")?));
+        s.minimum.push((r, m.num(i, "minimum_amplitude_over_a_up")?));
     }
     Ok(s)
+}
+
+/// Reads `path` with the columns `needed`, taking an amplitude column also under its name
+/// in the folders of earlier versions (`..._over_g_tan_alpha`: the same unit, a_up, for the
+/// laws they had).
+fn read_amplitudes(path: &Path, needed: &[&str]) -> Result<Table, ResultsError> {
+    Table::read(path, needed).or_else(|e| {
+        let old: Vec<String> = needed
+            .iter()
+            .map(|n| n.replace("_over_a_up", "_over_g_tan_alpha"))
+            .collect();
+        let old: Vec<&str> = old.iter().map(String::as_str).collect();
+        let mut t = Table::read(path, &old).map_err(|_| e)?;
+        for h in &mut t.header {
+            *h = h.replace("_over_g_tan_alpha", "_over_a_up");
+        }
+        Ok(t)
+    })
 }
 
 /// The figure of an overturning spectrum, drawn as `file`.
@@ -110,7 +129,7 @@ pub fn overturning_figure(file: &str, s: &OverturningSpectrum) -> Result<(Figure
             Some("Overturning spectrum of the rigid block under a pulse"),
             x,
             (0.0, y.1 * 1.1),
-            ("pulse frequency over p, ωp/p [-]", "amplitude a_p/(g tan α) [-]"),
+            ("pulse frequency over p, ωp/p [-]", "amplitude a_p/a_up [-]"),
         )?;
         let least: Vec<(f64, f64)> = s.minimum.iter().map(|&(r, m)| (r, m.unwrap_or(f64::NAN))).collect();
         style::line(&mut ch, &least, BLUE, false, Some("least amplitude that overturns"))?;
@@ -135,7 +154,7 @@ pub fn overturning_figure(file: &str, s: &OverturningSpectrum) -> Result<(Figure
         file: file.to_string(),
         title: "Overturning spectrum of the rigid block (amplitude against ωp/p)".into(),
         paper_figure: None,
-        quantities: vec!["amplitude_over_g_tan_alpha".into(), "omega_p_over_p".into()],
+        quantities: vec!["amplitude_over_a_up".into(), "omega_p_over_p".into()],
     };
     Ok((fig, svg))
 }

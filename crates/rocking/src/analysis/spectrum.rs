@@ -9,8 +9,11 @@
 //!   against p, with the cases that overturn marked.
 //! * The **overturning spectrum** of a pulse of circular frequency ωp = 2π/T (T the
 //!   pulse's period, [`crate::excitation::Pulse`]) gives, against ωp/p, the pulse
-//!   amplitudes, in units of g·tanα (the acceleration that uplifts the block from rest),
-//!   at which the outcome flips between safe and overturned. Overturning is not
+//!   amplitudes at which the outcome flips between safe and overturned, in units of
+//!   a_up, the acceleration that uplifts the block from rest under its law
+//!   ([`System::a_up_rigid`]): g·tanα for the laws `nonlinear` and `linear`, g·α for
+//!   Housner's linearised equations (whose response, θ/α, depends on the amplitude through
+//!   a_p/(g·α) alone). Overturning is not
 //!   monotonic in the amplitude (there are safe regions above the lowest overturning
 //!   amplitude), so the amplitude grid is scanned and every flip between two neighbours
 //!   is bisected.
@@ -238,7 +241,8 @@ impl Direction {
 /// An amplitude at which the outcome flips.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Boundary {
-    /// The amplitude \[-\], in units of g·tanα, to the tolerance of the bisection.
+    /// The amplitude \[-\], in units of the block's a_up ([`System::a_up_rigid`]), to the
+    /// tolerance of the bisection.
     pub amplitude: f64,
     /// What happens above it.
     pub direction: Direction,
@@ -263,10 +267,10 @@ impl PulseCase {
         std::f64::consts::TAU / (self.ratio * self.p)
     }
 
-    /// Whether the block overturns under the pulse of amplitude `a`·g·tanα.
+    /// Whether the block `sys` overturns under the pulse of amplitude `a`·a_up (a_up its
+    /// uplift acceleration from rest, [`System::a_up_rigid`]).
     pub fn overturns(&self, sys: &System, a: f64) -> Result<bool, SimError> {
-        let g = sys.gravity();
-        let pulse = Pulse::new(self.shape, a * g * self.alpha.tan(), self.period())?;
+        let pulse = Pulse::new(self.shape, a * sys.a_up_rigid(), self.period())?;
         Ok(matches!(run(sys, self.p, &pulse)?.outcome, Outcome::Overturned { .. }))
     }
 
@@ -276,7 +280,7 @@ impl PulseCase {
     }
 }
 
-/// Every amplitude, on the grid `amplitudes` (in units of g·tanα, increasing), at which
+/// Every amplitude, on the grid `amplitudes` (in units of the block's a_up, increasing), at which
 /// the outcome under the pulse of `case` flips, each bisected to `tol` (> 0), in
 /// increasing order.
 pub fn overturning_boundaries(
