@@ -9,7 +9,7 @@ use std::fs;
 /// The hand-computed case of `rocking/tests/fragility.rs` through the binary: at 0.2 g
 /// 1 of 4 cases reach θ/θcr = 0.25, at 0.8 g 3 of 4 (one of them overturned, which
 /// exceeds every limit). The fit is θ = 0.4 g, β = ln 2/Φ⁻¹(3/4) = 1.0276646. An error row
-/// is left out; the overturned limit (0 of 4, then 1 of 4) is separated: no fit.
+/// is left out; the overturned limit (0 of 4, then 1 of 4) is mixed at 0.8 g only: no fit.
 #[test]
 fn the_hand_computed_case_through_the_binary() {
     let dir = out_dir("fragility-hand");
@@ -47,7 +47,8 @@ fn the_hand_computed_case_through_the_binary() {
         "{fits:?}"
     );
     assert_eq!(fits[1][..3], ["overturned", "", ""]);
-    assert!(String::from_utf8_lossy(&o.stdout).contains("perfectly separated"));
+    assert!(String::from_utf8_lossy(&o.stdout)
+        .contains("mixed at one level only (1 of 4 at pga_g = 0.8; none of the 4 below it)"));
     let (_, table) = csv(&dir.join("fragility.csv"));
     assert_eq!(table[0][..5], ["0.25", "0.2", "4", "1", "0.25"]);
     assert_eq!(table[1][..5], ["0.25", "0.8", "4", "3", "0.75"]);

@@ -11,7 +11,7 @@ use crate::args::FragilityArgs;
 use crate::error::bad;
 use crate::outdir::write_atomically;
 use anyhow::Result;
-use rocking::analysis::fragility::{fit, levels, Fragility, Level};
+use rocking::analysis::fragility::{fit, levels, separation, Fragility, Level};
 use rocking_io::sweep_results::read_columns;
 use std::fmt::Write as _;
 use std::io::Write;
@@ -151,7 +151,9 @@ pub fn run(a: &FragilityArgs) -> Result<()> {
             }
             Err(e) => {
                 writeln!(fits, "{},,,,,{},{},", limit.name(), lv.len(), pairs.len())?;
-                println!("{:>12} no fit: {e}", limit.name());
+                // A separation is said with the intensity measure's column.
+                let why = separation(&lv).map_or_else(|| e.to_string(), |s| s.describe(&a.im));
+                println!("{:>12} no fit: {why}", limit.name());
             }
         }
     }

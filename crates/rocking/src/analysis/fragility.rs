@@ -122,8 +122,84 @@ fn check(levels: &[Level]) -> Result<(), ModelError> {
         ),
         ));
     }
-    // A finite maximum exists only if some exceedance lies below some non-exceedance
-    // (Albert & Anderson 1984, for binary regression).
+    match separation(levels) {
+        Some(sep) => Err(ModelError::inconsistent("fragility", sep.describe("IM"))),
+        None => Ok(()),
+    }
+}
+
+/// Data whose likelihood has no finite maximum although some analyses exceeded and some
+/// did not (Albert & Anderson 1984, for binary regression: a finite maximum exists only if
+/// some exceedance lies below some non-exceedance).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Separation {
+    /// One intensity level only, mixed: any fragility through its fraction fits it.
+    OneLevelOnly(Level),
+    /// None exceeded up to `last_safe`, every one did from `first_exceeding` (the next
+    /// level): the likelihood grows as β → 0 with the median anywhere between them.
+    Complete {
+        /// The highest level at which none exceeded.
+        last_safe: f64,
+        /// The lowest level at which every one exceeded.
+        first_exceeding: f64,
+    },
+    /// Exceedances and non-exceedances together at one level only, `mixed`: none below it,
+    /// every one above it. The likelihood grows as β → 0 with the median at that level.
+    MixedAtOneLevel {
+        /// The level.
+        mixed: Level,
+        /// The analyses below it (none exceeded).
+        below: u64,
+        /// The analyses above it (all exceeded).
+        above: u64,
+    },
+}
+
+impl Separation {
+    /// What is wrong and what to do, the intensity measure named `im` (`pga_g`).
+    pub fn describe(&self, im: &str) -> String {
+        match *self {
+            Separation::OneLevelOnly(l) => format!(
+                "one intensity level only ({} of {} exceeded at {im} = {}): a fragility needs two or more; add levels",
+                l.exceeded, l.count, l.im
+            ),
+            Separation::Complete {
+                last_safe,
+                first_exceeding,
+            } => format!(
+                "the exceedances are perfectly separated by intensity (none up to {im} = {last_safe}, all from \
+                 {first_exceeding}): beta -> 0, no lognormal fragility fits; add intensity levels between \
+                 {last_safe} and {first_exceeding}"
+            ),
+            Separation::MixedAtOneLevel { mixed, below, above } => {
+                let mut around = Vec::new();
+                if below > 0 {
+                    around.push(format!("none of the {below} below it"));
+                }
+                if above > 0 {
+                    around.push(format!("all {above} above it"));
+                }
+                format!(
+                    "the exceedances are mixed at one level only ({} of {} at {im} = {}; {}): beta -> 0 with the \
+                     median at {}, no lognormal fragility fits; add levels around it",
+                    mixed.exceeded,
+                    mixed.count,
+                    mixed.im,
+                    around.join(", "),
+                    mixed.im
+                )
+            }
+        }
+    }
+}
+
+/// How `levels` are separated, if they are; `None` also when none or every one exceeded
+/// (a refusal of its own).
+pub fn separation(levels: &[Level]) -> Option<Separation> {
+    let exceeded: u64 = levels.iter().map(|l| l.exceeded).sum();
+    if exceeded == 0 || exceeded == levels.iter().map(|l| l.count).sum::<u64>() {
+        return None;
+    }
     let lowest_exceeding = levels
         .iter()
         .filter(|l| l.exceeded > 0)
@@ -134,10 +210,22 @@ fn check(levels: &[Level]) -> Result<(), ModelError> {
         .filter(|l| l.exceeded < l.count)
         .map(|l| l.im)
         .fold(0.0, f64::max);
-    if lowest_exceeding >= highest_safe {
-        return Err(separated());
+    if lowest_exceeding < highest_safe {
+        return None;
     }
-    Ok(())
+    let count = |keep: &dyn Fn(f64) -> bool| levels.iter().filter(|l| keep(l.im)).map(|l| l.count).sum::<u64>();
+    match levels.iter().find(|l| l.im == lowest_exceeding && l.im == highest_safe) {
+        Some(&mixed) if levels.iter().all(|l| l.im == mixed.im) => Some(Separation::OneLevelOnly(mixed)),
+        Some(&mixed) => Some(Separation::MixedAtOneLevel {
+            mixed,
+            below: count(&|x| x < mixed.im),
+            above: count(&|x| x > mixed.im),
+        }),
+        None => Some(Separation::Complete {
+            last_safe: highest_safe,
+            first_exceeding: lowest_exceeding,
+        }),
+    }
 }
 
 /// The maximum-likelihood lognormal fragility of `levels`.
@@ -186,9 +274,12 @@ pub fn fit(levels: &[Level]) -> Result<Fragility, ModelError> {
     ))
 }
 
+/// The fit running away to β → 0 on data that [`separation`] let through.
 fn separated() -> ModelError {
-    ModelError::inconsistent("fragility", 
-        "the exceedances are perfectly separated by intensity (beta -> 0): no lognormal fragility fits; add intensity levels between the last safe and the first exceeding one"
+    ModelError::inconsistent(
+        "fragility",
+        "the fit runs away to beta -> 0 (the exceedances are nearly separated by intensity): no lognormal \
+         fragility fits; add intensity levels where exceedances and non-exceedances mix"
             .into(),
     )
 }
@@ -297,6 +388,22 @@ mod tests {
             count: 3,
             exceeded: 1
         }])
-        .is_err());
+        .unwrap_err()
+        .to_string()
+        .contains("one intensity level only (1 of 3 exceeded at IM = 0.1)"));
+    }
+
+    #[test]
+    fn mixed_at_one_level_only() {
+        let l = |im, count, exceeded| Level { im, count, exceeded };
+        let e = fit(&[l(0.1, 14, 0), l(0.2, 14, 12), l(0.3, 14, 14)])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("mixed at one level only (12 of 14 at IM = 0.2; none of the 14 below it, all 14 above it)"),
+            "{e}"
+        );
+        // One safe analysis above the mixed level: a finite maximum.
+        assert!(fit(&[l(0.1, 14, 0), l(0.2, 14, 12), l(0.3, 14, 13)]).is_ok());
     }
 }
