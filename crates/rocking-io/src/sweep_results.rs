@@ -466,7 +466,9 @@ pub fn manifest(spec: &SweepSpec, version: &str, shard: (usize, usize), inputs: 
 }
 
 /// What differs between the manifest `old` (found) and `new` (of this run), in words;
-/// `None` when they describe the same sweep. The shard is compared only if `shard`.
+/// `None` when they describe the same sweep. The shard is compared only if `shard`. The
+/// specs are compared as parsed ([`SweepSpec::same_sweep`]): a comment or the layout is no
+/// change, and the spec's own hash is then not compared either.
 pub fn manifest_change(old: &Value, new: &Value, shard: bool) -> Option<String> {
     if old["version"] != new["version"] {
         return Some(format!(
@@ -474,39 +476,94 @@ pub fn manifest_change(old: &Value, new: &Value, shard: bool) -> Option<String> 
             old["version"], new["version"]
         ));
     }
-    if old["spec"] != new["spec"] {
-        let (a, b) = (old["spec"].as_str().unwrap_or(""), new["spec"].as_str().unwrap_or(""));
-        let (n, la, lb) = first_difference(a, b);
-        return Some(format!("the spec changed at line {n}: `{la}` is now `{lb}`"));
+    if let Some(change) = spec_change(old["spec"].as_str().unwrap_or(""), new["spec"].as_str().unwrap_or("")) {
+        return Some(change);
     }
     if shard && old["shard"] != new["shard"] {
         return Some(format!("it was shard {}, this is shard {}", old["shard"], new["shard"]));
     }
-    if old["inputs"] != new["inputs"] {
-        let empty = vec![];
-        let (a, b) = (
-            old["inputs"].as_array().unwrap_or(&empty),
-            new["inputs"].as_array().unwrap_or(&empty),
-        );
-        for (x, y) in a.iter().zip(b) {
-            if x != y {
-                return Some(format!("the input {} changed (its SHA-256 differs)", y["file"]));
-            }
-        }
-        return Some(format!("the inputs changed: {} files then, {} now", a.len(), b.len()));
-    }
-    None
+    inputs_change(old, new)
 }
 
-fn first_difference<'a>(a: &'a str, b: &'a str) -> (usize, &'a str, &'a str) {
-    let (mut la, mut lb) = (a.lines(), b.lines());
-    let mut n = 1;
-    loop {
-        match (la.next(), lb.next()) {
-            (Some(x), Some(y)) if x == y => n += 1,
-            (x, y) => return (n, x.unwrap_or("(end of file)"), y.unwrap_or("(end of file)")),
+/// What changed between the spec texts `a` (then) and `b` (now), as parsed.
+fn spec_change(a: &str, b: &str) -> Option<String> {
+    if a == b {
+        return None;
+    }
+    let parse = |t: &str| crate::sweep_spec::parse_spec(t, "spec", std::path::Path::new("."));
+    if let (Ok(x), Ok(y)) = (parse(a), parse(b)) {
+        if x.same_sweep(&y) {
+            return None;
         }
     }
+    let (n, la, lb) = first_difference(a, b);
+    Some(format!("the spec changed at line {n}: `{la}` is now `{lb}`"))
+}
+
+/// What changed in the inputs' hashes, the spec's own (first, `spec`) left out: the spec
+/// was compared as parsed.
+fn inputs_change(old: &Value, new: &Value) -> Option<String> {
+    let empty = vec![];
+    let files = |m: &'_ Value| -> Vec<Value> {
+        let all = m["inputs"].as_array().unwrap_or(&empty);
+        let skip = usize::from(all.first().is_some_and(|f| f["file"] == "spec"));
+        all[skip..].to_vec()
+    };
+    let (a, b) = (files(old), files(new));
+    if a == b {
+        return None;
+    }
+    for (x, y) in a.iter().zip(&b) {
+        if x != y {
+            return Some(format!("the input {} changed (its SHA-256 differs)", y["file"]));
+        }
+    }
+    Some(format!(
+        "the inputs changed: {} files then, {} now",
+        a.len() + 1,
+        b.len() + 1
+    ))
+}
+
+/// The line of `text` without its comment, trimmed (a `#` inside quotes is kept).
+fn without_comment(line: &str) -> &str {
+    let mut quote = None;
+    for (i, c) in line.char_indices() {
+        match (quote, c) {
+            (None, '#') => return line[..i].trim(),
+            (None, '"' | '\'') => quote = Some(c),
+            (Some(q), _) if c == q => quote = None,
+            _ => {}
+        }
+    }
+    line.trim()
+}
+
+/// The first line that differs between `a` and `b`, comments and blank lines left out:
+/// its number in `b` (1-based) and the two lines.
+fn first_difference<'a>(a: &'a str, b: &'a str) -> (usize, &'a str, &'a str) {
+    let significant = |t: &'a str| {
+        t.lines()
+            .enumerate()
+            .map(|(i, l)| (i + 1, without_comment(l)))
+            .filter(|(_, l)| !l.is_empty())
+            .collect::<Vec<_>>()
+    };
+    let (la, lb) = (significant(a), significant(b));
+    let end = b.lines().count() + 1;
+    for k in 0..la.len().max(lb.len()) {
+        match (la.get(k), lb.get(k)) {
+            (Some(x), Some(y)) if x.1 == y.1 => {}
+            (x, y) => {
+                return (
+                    y.map_or(end, |y| y.0),
+                    x.map_or("(end of file)", |x| x.1),
+                    y.map_or("(end of file)", |y| y.1),
+                )
+            }
+        }
+    }
+    (end, "(end of file)", "(end of file)")
 }
 
 #[cfg(test)]

@@ -45,6 +45,7 @@
 //! One line, `FILE:LINE: message`, naming the key, the value and what was expected.
 
 mod parse;
+mod same;
 
 pub use parse::parse_spec;
 
