@@ -29,7 +29,8 @@
 //! ```
 //!
 //! A list is an array of numbers, one number, or `{ from, to, count }` (`count` values
-//! evenly spaced from `from` to `to`, both included: (from·(n−1−i) + to·i)/(n−1), the ends exact); seeds are whole numbers, a list or
+//! evenly spaced from `from` to `to`, both included, as decimals:
+//! [`rocking::analysis::range`]), the range of the command line's FROM:TO:COUNT; seeds are whole numbers, a list or
 //! `{ from, to }` (every seed from `from` to `to`, both included).
 //!
 //! # Case order
@@ -45,6 +46,7 @@
 //! One line, `FILE:LINE: message`, naming the key, the value and what was expected.
 
 mod parse;
+mod same;
 
 pub use parse::parse_spec;
 
