@@ -264,7 +264,7 @@ fn bad_input_exits_with_2_and_says_why() {
     let cases: Vec<(Vec<&str>, String)> = vec![
         (
             vec!["info", "--preset", "paper-modle"],
-            "error: unknown preset `paper-modle`: expected one of paper-model, paper-model-wide, paper-prototype".into(),
+            "error: unknown preset `paper-modle`: expected one of paper-model, paper-model-wide, paper-prototype, block".into(),
         ),
         (
             vec!["info", &m],
