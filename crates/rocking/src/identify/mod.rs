@@ -16,7 +16,9 @@ pub mod modes;
 pub mod order;
 pub mod polyfit;
 pub mod prefilter;
+pub mod quality;
 pub mod restitution;
+pub mod rotation;
 pub mod signal;
 pub mod windows;
 
@@ -24,5 +26,5 @@ pub use arx::{fit_arx, ArxFit, ArxOrder};
 pub use error::IdentifyError;
 pub use modes::{Mode, ModeFlag};
 pub use order::{select_order, Candidate, Criterion, OrderSelection};
-pub use restitution::{identify_restitution, Impact, RestitutionEstimate, Signal};
+pub use restitution::{identify_restitution, Impact, Missed, RestitutionEstimate, Signal};
 pub use windows::{sliding_windows, WindowEstimate};

@@ -23,13 +23,18 @@
 //! left out of the statistics (and counted). The half-periods between successive impacts
 //! shorten with the amplitude.
 //!
-//! **From θ** (a rotation record): each impact is a zero of θ; quadratic fits on each side
-//! give the crossing time (their mean) and θ̇⁻, θ̇⁺ as their slopes there.
+//! **From θ** (a rotation record): each impact is a zero of θ, between two arcs each fitted
+//! whole (`rotation`).
+//!
+//! Impacts seen (a θ̇ stretch between zeros, a sign change of θ) but not measured are
+//! counted as missed when they look faster than the slowest taken; the fewest samples of
+//! the fits about each impact are kept. What these say about the record is `quality`'s.
 
 use super::alternation::{balance, Sides};
 use super::chain::{chain_times, Zero};
 use super::halfcycle::odd_fit;
 use super::polyfit::{polyfit, Poly};
+use super::rotation::from_theta;
 use super::signal::check_signal;
 use super::IdentifyError;
 use crate::model::{by_name, UnknownName};
@@ -78,6 +83,8 @@ pub struct Impact {
     pub ratio: f64,
     /// Time to the next impact found (the amplitude-dependent half-period) \[s\], if any.
     pub half_period_after: Option<f64>,
+    /// Samples of the shorter of the two fits either side (θ̇⁻'s and θ̇⁺'s).
+    pub samples: usize,
 }
 
 /// The impacts of a record and their statistics.
@@ -93,6 +100,31 @@ pub struct RestitutionEstimate {
     pub noise: f64,
     /// Impacts found but left out: slower than [`MIN_SPEED_FRACTION`] of the fastest.
     pub skipped: usize,
+    /// Impacts seen but not taken (a fit either side of fewer than [`MIN_FIT_SAMPLES`], or a
+    /// jump lost in the noise) that look at least [`MIN_SPEED_FRACTION`] of the fastest.
+    pub missed: Vec<Missed>,
+    /// Fewest samples in a fit either side of an impact taken (the shortest half-cycle).
+    pub fewest_samples: usize,
+}
+
+/// An impact seen but not taken.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Missed {
+    /// A crude |θ̇⁻| (the largest |θ̇| of its stretch, or the secant of θ across its
+    /// crossing) \[rad/s\].
+    pub speed: f64,
+    /// Samples of the shorter side (the half-cycle before or after).
+    pub samples: usize,
+}
+
+/// What a record's search gives: the impacts measured and the crude speeds |θ̇⁻|
+/// \[rad/s\] of the impacts seen but not measured.
+#[derive(Debug, Clone, Default)]
+pub struct Found {
+    /// The impacts measured, in time order.
+    pub impacts: Vec<Impact>,
+    /// The impacts seen but not measured.
+    pub unmeasured: Vec<Missed>,
 }
 
 /// The impact is looked for this many samples either side of the largest |θ̇|.
@@ -103,6 +135,10 @@ pub const JUMP_NOISES: f64 = 10.0;
 
 /// Fewest samples on each side of an impact.
 pub const MIN_SIDE: usize = 3;
+
+/// Impacts whose shorter fit holds fewer samples are not taken (and counted as missed):
+/// from a θ̇ record at 50 Hz, a half-cycle of 5 samples gave a ratio 0.47 off.
+pub const MIN_FIT_SAMPLES: usize = 6;
 
 /// Impacts with |θ̇⁻| below this fraction of the fastest are left out: near rest they have
 /// few samples between them and the noise dominates, so their ratios are unreliable.
@@ -117,16 +153,32 @@ pub fn identify_restitution(
     name: &str,
 ) -> Result<RestitutionEstimate, IdentifyError> {
     check_record(t, x, name)?;
-    let noise = noise_level(x);
-    let found = match signal {
-        Signal::ThetaDot => from_theta_dot(t, x, noise),
-        Signal::Theta => from_theta(t, x, noise),
+    let (noise, mut found) = match signal {
+        Signal::ThetaDot => {
+            let noise = noise_level(x, 2);
+            (noise, from_theta_dot(t, x, noise))
+        }
+        Signal::Theta => {
+            let noise = noise_level(x, 3);
+            (noise, from_theta(t, x, noise))
+        }
     };
-    let fastest = found.iter().fold(0.0f64, |m, i| m.max(i.theta_dot_before.abs()));
-    let (fast, slow): (Vec<Impact>, Vec<Impact>) = found
-        .into_iter()
-        .partition(|i| i.theta_dot_before.abs() >= MIN_SPEED_FRACTION * fastest);
-    let impacts = fast;
+    let (kept, short): (Vec<Impact>, Vec<Impact>) =
+        found.impacts.into_iter().partition(|i| i.samples >= MIN_FIT_SAMPLES);
+    found.unmeasured.extend(short.iter().map(|i| Missed {
+        speed: i.theta_dot_before.abs(),
+        samples: i.samples,
+    }));
+    found.impacts = with_half_periods(kept);
+    let fastest = found
+        .impacts
+        .iter()
+        .fold(0.0f64, |m, i| m.max(i.theta_dot_before.abs()));
+    let fast_enough = |v: f64| v.abs() >= MIN_SPEED_FRACTION * fastest;
+    let missed: Vec<Missed> = found.unmeasured.into_iter().filter(|m| fast_enough(m.speed)).collect();
+    let (impacts, slow): (Vec<Impact>, Vec<Impact>) =
+        found.impacts.into_iter().partition(|i| fast_enough(i.theta_dot_before));
+    let fewest_samples = impacts.iter().map(|i| i.samples).min().unwrap_or(0);
     if impacts.is_empty() {
         return Err(IdentifyError::NoImpacts {
             signal: name.to_string(),
@@ -134,20 +186,28 @@ pub fn identify_restitution(
             needed: 1,
         });
     }
-    let n = impacts.len() as f64;
-    let mean = impacts.iter().map(|i| i.ratio).sum::<f64>() / n;
-    let var = if impacts.len() > 1 {
-        impacts.iter().map(|i| (i.ratio - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    let (mean_ratio, std_ratio) = mean_std(impacts.iter().map(|i| i.ratio));
+    Ok(RestitutionEstimate {
+        impacts,
+        mean_ratio,
+        std_ratio,
+        noise,
+        skipped: slow.len(),
+        missed,
+        fewest_samples,
+    })
+}
+
+/// The mean and the sample standard deviation (0 for one value) of `v`.
+fn mean_std(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
+    let n = v.clone().count() as f64;
+    let mean = v.clone().sum::<f64>() / n;
+    let var = if n > 1.0 {
+        v.map(|r| (r - mean).powi(2)).sum::<f64>() / (n - 1.0)
     } else {
         0.0
     };
-    Ok(RestitutionEstimate {
-        impacts,
-        mean_ratio: mean,
-        std_ratio: var.sqrt(),
-        noise,
-        skipped: slow.len(),
-    })
+    (mean, var.sqrt())
 }
 
 fn check_record(t: &[f64], x: &[f64], name: &str) -> Result<(), IdentifyError> {
@@ -176,21 +236,31 @@ fn check_record(t: &[f64], x: &[f64], name: &str) -> Result<(), IdentifyError> {
     Ok(())
 }
 
-/// The white noise of a piecewise-smooth record: 1.4826·median|Δ²x|/√6 (Δ²x of white noise
-/// of deviation σ has deviation σ√6; the median ignores the few impacts).
-fn noise_level(x: &[f64]) -> f64 {
-    let mut d: Vec<f64> = x.windows(3).map(|w| (w[2] - 2.0 * w[1] + w[0]).abs()).collect();
+/// The white noise of a piecewise-smooth record from its differences of `order` 2 (θ̇,
+/// nearly linear between impacts) or 3 (θ, nearly parabolic): 1.4826·median|Δᵏx|/√C(2k, k)
+/// (Δᵏx of white noise of deviation σ has deviation σ√C(2k, k), √6 and √20; the median
+/// ignores the few impacts).
+fn noise_level(x: &[f64], order: usize) -> f64 {
+    let (taps, norm): (&[f64], f64) = if order == 3 {
+        (&[-1.0, 3.0, -3.0, 1.0], 20f64.sqrt())
+    } else {
+        (&[1.0, -2.0, 1.0], 6f64.sqrt())
+    };
+    let mut d: Vec<f64> = x
+        .windows(taps.len())
+        .map(|w| w.iter().zip(taps).map(|(a, b)| a * b).sum::<f64>().abs())
+        .collect();
     if d.is_empty() {
         return 0.0;
     }
     let mid = d.len() / 2;
     let (_, m, _) = d.select_nth_unstable_by(mid, f64::total_cmp);
-    1.4826 * *m / 6f64.sqrt()
+    1.4826 * *m / norm
 }
 
 /// Sign changes of x with hysteresis: pairs (last sample beyond −band/+band on one side,
 /// first beyond it on the other).
-fn crossings(x: &[f64], band: f64) -> Vec<(usize, usize)> {
+pub(super) fn crossings(x: &[f64], band: f64) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     let mut last: Option<(usize, bool)> = None;
     for (k, &v) in x.iter().enumerate() {
@@ -312,13 +382,13 @@ fn bracket(t: &[f64], x: &[f64], r: std::ops::Range<usize>, noise: f64) -> Optio
     })
 }
 
-fn from_theta_dot(t: &[f64], x: &[f64], noise: f64) -> Vec<Impact> {
+fn from_theta_dot(t: &[f64], x: &[f64], noise: f64) -> Found {
     let amp = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let band = (0.02 * amp).max(4.0 * noise);
     let zs = zeros(t, x, band);
     if zs.is_empty() {
         // No rotation extremum: no rocking back and forth, no impact to find.
-        return Vec::new();
+        return Found::default();
     }
     let mut bounds = vec![t[0]];
     bounds.extend(zs.iter().map(|z| z.t));
@@ -347,12 +417,30 @@ fn from_theta_dot(t: &[f64], x: &[f64], noise: f64) -> Vec<Impact> {
         })
         .collect();
     balance(&mut sides);
-    let impacts = sides
-        .iter()
-        .flatten()
-        .map(|s| impact(s.t, s.before.value(s.t), s.after.value(s.t)))
-        .collect();
-    with_half_periods(impacts)
+    let sides: Vec<&Sides> = sides.iter().flatten().collect();
+    Found {
+        impacts: sides
+            .iter()
+            .map(|s| impact(s.t, s.before.value(s.t), s.after.value(s.t), s.before.n.min(s.after.n)))
+            .collect(),
+        unmeasured: unmeasured(x, &bounds, &brackets, t),
+    }
+}
+
+/// Each stretch between two θ̇ zeros whose impact was not found: its largest |θ̇| and half
+/// its samples (the stretches at the record's ends may hold no impact, and are not counted).
+fn unmeasured(x: &[f64], bounds: &[f64], brackets: &[Option<Bracket>], t: &[f64]) -> Vec<Missed> {
+    let interior = 1..brackets.len().saturating_sub(1);
+    interior
+        .filter(|&j| brackets[j].is_none())
+        .map(|j| {
+            let r = span(t, bounds[j], bounds[j + 1]);
+            Missed {
+                samples: r.len() / 2,
+                speed: r.fold(0.0f64, |m, k| m.max(x[k].abs())),
+            }
+        })
+        .collect()
 }
 
 /// The odd fit of the half-cycle about θ̇ zero `m` between brackets `j` and `j + 1`: the
@@ -364,13 +452,15 @@ fn half_cycle(t: &[f64], x: &[f64], brackets: &[Option<Bracket>], m: f64, j: usi
     odd_fit(&t[r.clone()], &x[r], m)
 }
 
-fn impact(t: f64, before: f64, after: f64) -> Impact {
+/// The impact at `t` of θ̇⁻ `before` and θ̇⁺ `after`, from fits of at least `samples`.
+pub(super) fn impact(t: f64, before: f64, after: f64, samples: usize) -> Impact {
     Impact {
         t,
         theta_dot_before: before,
         theta_dot_after: after,
         ratio: after / before,
         half_period_after: None,
+        samples,
     }
 }
 
@@ -379,29 +469,4 @@ fn with_half_periods(mut impacts: Vec<Impact>) -> Vec<Impact> {
         impacts[j - 1].half_period_after = Some(impacts[j].t - impacts[j - 1].t);
     }
     impacts
-}
-
-fn from_theta(t: &[f64], x: &[f64], noise: f64) -> Vec<Impact> {
-    let amp = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let band = (1e-3 * amp).max(4.0 * noise);
-    let cs = crossings(x, band);
-    let mid = |(i, k): (usize, usize)| 0.5 * (t[i] + t[k]);
-    let impacts = (0..cs.len())
-        .filter_map(|j| {
-            let c = mid(cs[j]);
-            let before = if j > 0 { mid(cs[j - 1]) } else { t[0] };
-            let after = cs.get(j + 1).map(|&p| mid(p)).unwrap_or(t[t.len() - 1]);
-            let (i, k) = cs[j];
-            let left = side_fit(t, x, span(t, c - 0.25 * (c - before), t[i]))?;
-            let right = side_fit(t, x, span(t, t[k], c + 0.25 * (after - c)))?;
-            if left.n < MIN_SIDE || right.n < MIN_SIDE {
-                return None;
-            }
-            let ts = 0.5 * (left.root_near(c)? + right.root_near(c)?);
-            let (vb, va) = (left.slope(ts), right.slope(ts));
-            let clear = 5.0 * noise / (t[k] - t[i]).max(f64::MIN_POSITIVE);
-            (vb.signum() == va.signum() && vb.abs() > clear).then(|| impact(ts, vb, va))
-        })
-        .collect();
-    with_half_periods(impacts)
 }
