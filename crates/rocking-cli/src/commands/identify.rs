@@ -1,14 +1,13 @@
 //! `rocking identify arx` and `rocking identify restitution`.
 
-use crate::args::{ArxArgs, IdentifyArgs, IdentifyCommand, RestitutionIdArgs};
+use super::arx_warnings::{rocking_share, warnings, ArxWarning};
+use crate::args::{ArxArgs, IdentifyArgs, IdentifyCommand};
 use crate::error::bad;
-use crate::model_source;
 use crate::outdir::write_atomically;
 use anyhow::Result;
 use rocking::identify::prefilter::{decimate, low_pass};
 use rocking::identify::{
-    fit_arx, identify_restitution, select_order, sliding_windows, ArxFit, ArxOrder, IdentifyError, Mode,
-    OrderSelection, Signal, WindowEstimate,
+    fit_arx, select_order, sliding_windows, ArxFit, ArxOrder, IdentifyError, Mode, OrderSelection, WindowEstimate,
 };
 use rocking::model::{Restitution, Structure};
 use rocking_io::records::{read_record, ReadOptions};
@@ -24,7 +23,7 @@ use std::path::Path;
 pub fn run(a: &IdentifyArgs) -> Result<()> {
     match &a.what {
         IdentifyCommand::Arx(x) => arx(x),
-        IdentifyCommand::Restitution(x) => restitution(x),
+        IdentifyCommand::Restitution(x) => super::identify_restitution::run(x),
     }
 }
 
@@ -35,6 +34,8 @@ struct Signals {
     dt: f64,
     source: String,
     notes: Vec<String>,
+    /// The fraction of the time a history.csv's phase was rocking, if it says.
+    rocking_share: Option<f64>,
 }
 
 fn arx(a: &ArxArgs) -> Result<()> {
@@ -55,8 +56,14 @@ fn arx(a: &ArxArgs) -> Result<()> {
             .push(format!("{} windows of {w} s written to {}", est.len(), out.display()));
         s.notes.push(draw_windows(out)?);
     }
+    let warnings = warnings(s.rocking_share, selection.as_ref());
+    for w in &warnings {
+        eprintln!("warning: {}: {}", s.source, w.message);
+    }
     if a.json {
-        emit(&(serde_json::to_string_pretty(&arx_json(&fit, selection.as_ref(), &s))? + "\n"))
+        let mut v = arx_json(&fit, selection.as_ref(), &s);
+        v["warnings"] = warnings.iter().map(ArxWarning::json).collect();
+        emit(&(serde_json::to_string_pretty(&v)? + "\n"))
     } else {
         emit(&arx_text(&fit, selection.as_ref(), &s))
     }
@@ -134,6 +141,7 @@ fn load_signals(a: &ArxArgs) -> Result<Signals> {
             dt: du,
             source,
             notes: Vec::new(),
+            rocking_share: None,
         });
     }
     if !a.resample {
@@ -162,6 +170,7 @@ fn load_signals(a: &ArxArgs) -> Result<Signals> {
         dt,
         source,
         notes: vec![note],
+        rocking_share: None,
     })
 }
 
@@ -215,6 +224,7 @@ fn from_columns(spec: &str) -> Result<Signals> {
         dt,
         source: file.to_string(),
         notes,
+        rocking_share: rocking_share(file, names[0])?,
     })
 }
 
@@ -222,16 +232,26 @@ fn from_columns(spec: &str) -> Result<Signals> {
 /// step Δ, once each: a history.csv adds a row at each event's time between two grid
 /// rows, and repeats it for the state after the event. How many rows were dropped.
 fn on_grid(cols: Vec<Vec<f64>>) -> (Vec<Vec<f64>>, usize) {
-    let t = &cols[0];
+    let keep = grid_mask(&cols[0]);
+    let dropped = keep.iter().filter(|k| !**k).count();
+    let cols = cols
+        .into_iter()
+        .map(|c| c.into_iter().zip(&keep).filter(|(_, k)| **k).map(|(x, _)| x).collect())
+        .collect();
+    (cols, dropped)
+}
+
+/// For each time of `t`, whether it lies on the grid t0 + k·Δ of the median step Δ and is
+/// the first row there.
+pub(super) fn grid_mask(t: &[f64]) -> Vec<bool> {
     let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
     if steps.is_empty() {
-        return (cols, 0);
+        return vec![true; t.len()];
     }
     steps.sort_by(f64::total_cmp);
     let (dt, t0) = (steps[steps.len() / 2], t[0]);
     let mut last = None;
-    let keep: Vec<bool> = t
-        .iter()
+    t.iter()
         .map(|&ti| {
             let k = ((ti - t0) / dt).round();
             let on = dt > 0.0 && ((ti - t0) / dt - k).abs() < 1e-6 && last != Some(k);
@@ -240,13 +260,7 @@ fn on_grid(cols: Vec<Vec<f64>>) -> (Vec<Vec<f64>>, usize) {
             }
             on
         })
-        .collect();
-    let dropped = keep.iter().filter(|k| !**k).count();
-    let cols = cols
-        .into_iter()
-        .map(|c| c.into_iter().zip(&keep).filter(|(_, k)| **k).map(|(x, _)| x).collect())
-        .collect();
-    (cols, dropped)
+        .collect()
 }
 
 /// The time step of a uniform time column (within 1e-6 relative).
@@ -407,96 +421,6 @@ fn arx_text(fit: &ArxFit, sel: Option<&OrderSelection>, s: &Signals) -> String {
     o
 }
 
-fn restitution(a: &RestitutionIdArgs) -> Result<()> {
-    let shown = a.input.display().to_string();
-    let names: Vec<&str> = a.columns.split(',').map(str::trim).collect();
-    if names.len() != 2 {
-        return Err(bad(format!("--columns `{}`: expected TIME,VALUE", a.columns)));
-    }
-    let signal = a
-        .quantity
-        .unwrap_or(if names[1].starts_with("theta") && !names[1].contains("dot") {
-            Signal::Theta
-        } else {
-            Signal::ThetaDot
-        });
-    let f = File::open(&a.input).map_err(|e| bad(format!("{shown}: cannot open: {e}")))?;
-    let cols = read_columns(BufReader::new(f), &shown, &names)?;
-    let (t, x, repeated) = drop_repeated_times(&cols[0], &cols[1]);
-    let est = identify_restitution(&t, &x, signal, &shown)?;
-    let gamma = model_gamma(a)?;
-    if a.json {
-        let impacts: Vec<Value> = est
-            .impacts
-            .iter()
-            .map(|i| {
-                json!({
-                    "t_s": i.t,
-                    "theta_dot_before_rad_s": i.theta_dot_before,
-                    "theta_dot_after_rad_s": i.theta_dot_after,
-                    "ratio": i.ratio,
-                    "half_period_after_s": i.half_period_after,
-                })
-            })
-            .collect();
-        let v = json!({
-            "impacts": impacts,
-            "mean_ratio": est.mean_ratio,
-            "std_ratio": est.std_ratio,
-            "model_gamma": gamma,
-            "skipped_slow": est.skipped,
-            "noise": est.noise,
-            "rows_at_repeated_times_dropped": repeated,
-            "source": shown,
-        });
-        return emit(&(serde_json::to_string_pretty(&v)? + "\n"));
-    }
-    let mut o = String::new();
-    let _ = writeln!(o, "{shown}: {} impacts", est.impacts.len());
-    if repeated > 0 {
-        let _ = writeln!(
-            o,
-            "  {repeated} rows at a repeated time dropped (the after-event rows of history.csv)"
-        );
-    }
-    let _ = writeln!(
-        o,
-        "       t (s)   θ̇⁻ (rad/s)   θ̇⁺ (rad/s)      ratio   half-period after (s)"
-    );
-    for i in &est.impacts {
-        let hp = i.half_period_after.map(|h| format!("{h:.5}")).unwrap_or_default();
-        let _ = writeln!(
-            o,
-            "  {:>10.5}  {:>11.6}  {:>11.6}  {:>9.6}   {hp}",
-            i.t, i.theta_dot_before, i.theta_dot_after, i.ratio
-        );
-    }
-    let _ = writeln!(
-        o,
-        "mean ratio {:.6}, standard deviation {:.6}",
-        est.mean_ratio, est.std_ratio
-    );
-    let _ = writeln!(o, "left out: {} slower than a tenth of the fastest", est.skipped);
-    if let Some(g) = gamma {
-        let _ = writeln!(o, "model γ {g:.6}");
-    }
-    emit(&o)
-}
-
-/// Drops each row whose time equals the previous row's (history.csv writes an event's
-/// state before and after at the same time): the times, the values, and how many dropped.
-fn drop_repeated_times(t: &[f64], x: &[f64]) -> (Vec<f64>, Vec<f64>, usize) {
-    let mut out = (Vec::with_capacity(t.len()), Vec::with_capacity(t.len()));
-    for (&ti, &xi) in t.iter().zip(x) {
-        if out.0.last() != Some(&ti) {
-            out.0.push(ti);
-            out.1.push(xi);
-        }
-    }
-    let dropped = t.len() - out.0.len();
-    (out.0, out.1, dropped)
-}
-
 /// Writes `text` to stdout; a reader that has gone (`| head`) is not an error.
 pub fn emit(text: &str) -> Result<()> {
     let mut out = std::io::stdout().lock();
@@ -506,18 +430,6 @@ pub fn emit(text: &str) -> Result<()> {
         }
         _ => Ok(()),
     }
-}
-
-fn model_gamma(a: &RestitutionIdArgs) -> Result<Option<f64>> {
-    if a.preset.is_none() && a.model.is_none() {
-        return Ok(None);
-    }
-    let args = crate::args::ModelArgs {
-        preset: a.preset.clone(),
-        model: a.model.clone(),
-    };
-    let (m, _) = model_source::load(&args)?;
-    Ok(Some(gamma_of(&m.structure, m.analysis.restitution)))
 }
 
 /// The γ a model uses.

@@ -1,10 +1,12 @@
 //! The commands.
 
+mod arx_warnings;
 mod calibrate;
 mod compare;
 mod demo;
 mod fragility;
 mod identify;
+mod identify_restitution;
 mod info;
 mod merge;
 mod plot;
