@@ -86,14 +86,24 @@ fn noise_free_theta_dot_gives_the_gamma_used() {
     }
 }
 
-/// Noise-free θ at 1 kHz: zero crossings and quadratic side fits give γ: to round-off for
-/// Eq. 5 (θ is exactly parabolic), to 3e-4 for the exact rotation (the fits' truncation).
+/// Noise-free θ at 1 kHz and at 100 Hz: each impact from the two arcs about its zero of θ,
+/// fitted whole, gives γ to round-off for Eq. 5 (θ is exactly parabolic) and to 1e-4 for
+/// the exact rotation (the arcs' truncation; measured below 3e-5 at 100 Hz, README). A
+/// quarter of each side fitted locally gave 0.9276 at 100 Hz (ratios up to 1.075).
 #[test]
 fn noise_free_theta_gives_the_gamma_used() {
-    for (law, tol) in [(Law::Linear, 1e-10), (Law::Nonlinear, 3e-4)] {
-        let (t, th, _, gamma) = free_rocking(0.001, law);
-        let e = identify_restitution(&t, &th, Signal::Theta, "x").unwrap();
-        assert!((e.mean_ratio - gamma).abs() < tol, "{law:?} {}", e.mean_ratio);
+    for (law, tol) in [(Law::Linear, 1e-10), (Law::Nonlinear, 1e-4)] {
+        for dt_s in [0.001, 0.01] {
+            let (t, th, _, gamma) = free_rocking(dt_s, law);
+            let e = identify_restitution(&t, &th, Signal::Theta, "x").unwrap();
+            println!(
+                "{law:?} {dt_s}: {} impacts, err {:.1e}",
+                e.impacts.len(),
+                e.mean_ratio - gamma
+            );
+            assert!((e.mean_ratio - gamma).abs() < tol, "{law:?} {dt_s} {}", e.mean_ratio);
+            assert!(e.impacts.len() >= 20 && e.impacts.iter().all(|i| i.ratio < 1.0));
+        }
     }
 }
 
@@ -135,7 +145,7 @@ fn a_record_without_impacts_is_an_error() {
 fn table_of_errors() {
     for law in [Law::Linear, Law::Nonlinear] {
         for dt_s in [0.01, 0.001] {
-            let (t, _, thd, gamma) = free_rocking(dt_s, law);
+            let (t, th, thd, gamma) = free_rocking(dt_s, law);
             for level in [0.0, 0.0005, 0.002] {
                 for seed in [3, 5, 7] {
                     let e = identify_restitution(&t, &with_noise(&thd, level, seed), Signal::ThetaDot, "x").unwrap();
@@ -148,6 +158,12 @@ fn table_of_errors() {
                     );
                 }
             }
+            let e = identify_restitution(&t, &th, Signal::Theta, "x").unwrap();
+            println!(
+                "{law:?} {dt_s} θ: n {} err {:.2e}",
+                e.impacts.len(),
+                e.mean_ratio - gamma
+            );
         }
     }
 }
