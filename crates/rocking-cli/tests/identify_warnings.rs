@@ -165,6 +165,17 @@ fn a_forced_record_is_warned_of() {
             .any(|i| i["ratio"].as_f64().unwrap() > 1.0);
         assert_eq!(c.contains(&"ratio_above_one".to_string()), above, "{column}: {v}");
     }
+    // A ground column named but absent is bad input, naming the file and the column.
+    let h = dir.join("history.csv");
+    let e = refused(&[
+        "identify",
+        "restitution",
+        "--input",
+        h.to_str().unwrap(),
+        "--ground",
+        "table_g",
+    ]);
+    assert!(e.contains("history.csv") && e.contains("table_g"), "{e}");
     // θ̇ of this run has impacts above 1 (energy from the ground).
     let (v, _) = restitution(&dir.join("history.csv"), "theta_dot_rad_s");
     assert!(codes(&v).contains(&"ratio_above_one".to_string()), "{v}");

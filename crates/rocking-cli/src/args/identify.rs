@@ -76,10 +76,11 @@ pub struct RestitutionIdArgs {
     /// (rotation [rad]); default theta-dot, or theta for a column named theta… without `dot`.
     #[arg(long, value_parser = named(&Signal::ALL, Signal::name))]
     pub quantity: Option<Signal>,
-    /// The ground acceleration column, read when the file has it: a ground that moves is
-    /// a forced record, not free rocking, and is warned of.
-    #[arg(long, value_name = "COLUMN", default_value = "ground_accel_g")]
-    pub ground: String,
+    /// The ground acceleration column (default ground_accel_g, read when the file has it;
+    /// a column named here must be there): a ground that moves is a forced record, not
+    /// free rocking, and is warned of.
+    #[arg(long, value_name = "COLUMN")]
+    pub ground: Option<String>,
     /// A model whose γ is shown for comparison.
     #[arg(long, value_name = "NAME", conflicts_with = "model")]
     pub preset: Option<String>,

@@ -39,10 +39,11 @@ pub fn run(a: &RestitutionIdArgs) -> Result<()> {
         } else {
             Signal::ThetaDot
         });
-    let rec = read(&a.input, &shown, &names, &a.ground)?;
+    let ground = a.ground.as_deref().unwrap_or("ground_accel_g");
+    let rec = read(&a.input, &shown, &names, ground, a.ground.is_some())?;
     let est = identify_restitution(&rec.t, &rec.x, signal, &shown)?;
     let mut warnings = check_estimate(&est, signal, median_step(&rec.t));
-    warnings.extend(rec.ground.as_deref().and_then(|g| ground_moves(g, &a.ground)));
+    warnings.extend(rec.ground.as_deref().and_then(|g| ground_moves(g, ground)));
     for w in &warnings {
         eprintln!("warning: {shown}: {}", w.message);
     }
@@ -54,9 +55,10 @@ pub fn run(a: &RestitutionIdArgs) -> Result<()> {
     emit(&as_text(&est, gamma, &rec, &shown))
 }
 
-/// The columns `names` of `path`, and the ground column `ground` when the header has it.
-fn read(path: &Path, shown: &str, names: &[&str], ground: &str) -> Result<Record> {
-    let with_ground = has_column(path, shown, ground)? && !names.contains(&ground);
+/// The columns `names` of `path`, and the ground column `ground` when the header has it
+/// (or, `required`, always: its absence is then an error naming the file and the column).
+fn read(path: &Path, shown: &str, names: &[&str], ground: &str, required: bool) -> Result<Record> {
+    let with_ground = (required || has_column(path, shown, ground)?) && !names.contains(&ground);
     let mut wanted = names.to_vec();
     if with_ground {
         wanted.push(ground);
