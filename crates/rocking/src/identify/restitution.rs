@@ -26,9 +26,10 @@
 //! **From θ** (a rotation record): each impact is a zero of θ, between two arcs each fitted
 //! whole (`rotation`).
 //!
-//! Impacts seen (a θ̇ stretch between zeros, a sign change of θ) but not measured are
-//! counted as missed when they look faster than the slowest taken; the fewest samples of
-//! the fits about each impact are kept. What these say about the record is `quality`'s.
+//! Impacts whose shorter fit either side holds fewer than [`MIN_FIT_SAMPLES`] samples are
+//! not taken. Impacts seen (a θ̇ stretch between zeros, a sign change of θ) but not taken
+//! are counted as missed when they look at least [`MIN_SPEED_FRACTION`] of the fastest;
+//! the samples of the fits about each impact are kept. What these say about the record is `quality`'s.
 
 use super::alternation::{balance, Sides};
 use super::chain::{chain_times, Zero};
