@@ -6,6 +6,7 @@ pub mod harmonic;
 pub mod intensity;
 pub mod pulse;
 pub mod record;
+pub mod response_spectrum;
 pub mod synthetic;
 
 pub use harmonic::Harmonic;
