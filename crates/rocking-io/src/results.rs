@@ -338,8 +338,9 @@ pub struct Found {
     pub studies: Vec<PathBuf>,
     /// `restitution*.csv` files, sorted.
     pub restitution: Vec<PathBuf>,
-    /// The tables of `rocking spectrum` and `rocking fragility` (`rocking-spectrum.csv`,
-    /// `overturning-spectrum.csv`, `fragility.csv`), sorted.
+    /// The tables of `rocking spectrum`, `rocking fragility` and `rocking record-info
+    /// --spectrum` (`rocking-spectrum.csv`, `overturning-spectrum.csv`, `fragility.csv`,
+    /// `spectrum.csv`), sorted.
     pub curves: Vec<PathBuf>,
 }
 
@@ -400,7 +401,9 @@ fn walk(dir: &Path, found: &mut Found, depth: usize) -> Result<(), ResultsError>
             Some("table.json") => found.compares.push(dir.to_path_buf()),
             Some("study.json") => found.studies.push(dir.to_path_buf()),
             Some(n) if n.starts_with("restitution") && n.ends_with(".csv") => found.restitution.push(path),
-            Some("rocking-spectrum.csv" | "overturning-spectrum.csv" | "fragility.csv") => found.curves.push(path),
+            Some("rocking-spectrum.csv" | "overturning-spectrum.csv" | "fragility.csv" | "spectrum.csv") => {
+                found.curves.push(path)
+            }
             _ => {}
         }
     }

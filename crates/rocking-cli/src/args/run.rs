@@ -75,6 +75,21 @@ pub struct RecordInfoArgs {
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// Also the elastic response spectrum: PSA [g], PSV [m/s], Sd [m] of the linear
+    /// oscillator, exact for the record's linear interpolation (Nigam & Jennings 1969).
+    #[arg(long)]
+    pub spectrum: bool,
+    /// Damping ratio of the spectrum, ζ in [0, 1) [-]; default 0.05 (5 % of critical).
+    #[arg(long, value_name = "ZETA", requires = "spectrum")]
+    pub damping: Option<f64>,
+    /// Periods of the spectrum [s]: FROM:TO:COUNT, COUNT periods log-spaced (evenly in log T)
+    /// with both ends included, e.g. 0.05:5:60; or a comma-separated list, e.g. 0.2,0.5,1.
+    /// Default: 100 log-spaced from 0.01 s to 10 s.
+    #[arg(long, value_name = "FROM:TO:COUNT|LIST", requires = "spectrum")]
+    pub periods: Option<String>,
+    /// Write spectrum.csv and its figure figures/spectrum.svg into DIR (with --spectrum).
+    #[arg(long, value_name = "DIR", requires = "spectrum")]
+    pub out: Option<PathBuf>,
 }
 
 /// The motion of a comparison: exactly one.

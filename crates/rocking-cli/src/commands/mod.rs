@@ -10,6 +10,7 @@ mod merge;
 mod plot;
 mod preset;
 mod record_info;
+mod record_spectrum;
 mod report;
 mod restitution;
 mod scale;

@@ -12,6 +12,7 @@ pub mod history;
 pub mod modes;
 pub mod panels;
 pub mod quantity;
+pub mod response_spectrum;
 pub mod restitution;
 pub mod spectrum;
 pub mod study;
@@ -223,7 +224,8 @@ fn restitution_figures(root: &Path, files: &[PathBuf], d: &mut Drawn) {
     }
 }
 
-/// The figure of a table of `rocking spectrum` or `rocking fragility` (`table`, by name).
+/// The figure of a table of `rocking spectrum`, `rocking fragility` or `rocking record-info
+/// --spectrum` (`table`, by name).
 fn curve_figure(root: &Path, table: &Path, d: &mut Drawn) {
     let folder = table.parent().unwrap_or(root);
     let p = prefix(root, folder);
@@ -240,6 +242,13 @@ fn curve_figure(root: &Path, table: &Path, d: &mut Drawn) {
             let file = p + "overturning-spectrum.svg";
             match spectrum::read_overturning(folder) {
                 Ok(s) => d.add(file.clone(), spectrum::overturning_figure(&file, &s)),
+                Err(e) => d.input_failure(file, &e),
+            }
+        }
+        Some("spectrum.csv") => {
+            let file = p + "spectrum.svg";
+            match response_spectrum::read(table) {
+                Ok(s) => d.add(file.clone(), response_spectrum::figure(&file, &s)),
                 Err(e) => d.input_failure(file, &e),
             }
         }
