@@ -40,7 +40,8 @@ pub enum Command {
     Restitution(RestitutionArgs),
     /// Print a built-in model as a TOML file to start from (no NAME: list them).
     Preset(PresetArgs),
-    /// Describe a ground-motion record: npts, dt, PGA, PGV, PGD, Arias intensity, D5-95.
+    /// Describe a ground-motion record: npts, dt, PGA, PGV, PGD, Arias intensity, D5-95, and
+    /// with --spectrum its elastic response spectrum (PSA, PSV, Sd).
     #[command(allow_negative_numbers = true)]
     RecordInfo(RecordInfoArgs),
     /// The rocking pier against its fixed-base twin at several PGA levels (the paper's Table II).

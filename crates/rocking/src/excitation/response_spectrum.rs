@@ -10,7 +10,7 @@
 //! of a₀, a₁, whatever h/T. The map is written in the scaled state (p, q) = (ω²u, ωu̇)
 //! \[m/s²\], whose coefficients are functions of x = ωh and ζ only and stay bounded as
 //! T → 0 and as T → ∞, so nothing is divided by ω and no coefficient overflows
-//! (docs/model.md, "Elastic response spectrum of a record"). Its three integrals of the
+//! (`docs/model.md#response-spectrum`). Its three integrals of the
 //! impulse response are evaluated in closed form for x ≥ 1 and by their power series for
 //! x < 1, where the closed forms lose digits to cancellation.
 //!
@@ -19,8 +19,8 @@
 //! exact state is found at each, and wherever the velocity changes sign between two of
 //! them the extreme in between is located by Newton's method on the exact solution
 //! (bracketed), when a bound on the response there shows it could raise the peak. Two
-//! velocity zeros within one sub-step, a wiggle of less than about 1 % of the oscillation,
-//! are not looked for.
+//! velocity zeros within one sub-step (an extreme within about 4 % of the free
+//! oscillation's amplitude of the values found) are not looked for.
 //!
 //! The response is followed over the record, 0 ≤ t ≤ (npts − 1)·dt (as is conventional:
 //! no free vibration after it). T = 0 is the rigid limit, PSA = PGA, Sd = PSV = 0, by
@@ -40,8 +40,8 @@ pub const DEFAULT_PERIOD_TO: f64 = 10.0;
 pub const DEFAULT_PERIOD_COUNT: usize = 100;
 /// The largest phase ωh of a sub-step \[rad\]: at least 8 exact states per natural period.
 pub const MAX_SUB_PHASE: f64 = PI / 4.0;
-/// At most this many sub-steps per sample step (reached only for T < dt/8 · 8/64, where the
-/// response follows the ground and PSA is within a small fraction of the PGA).
+/// At most this many sub-steps per sample step: more only for T < dt/8, where the
+/// oscillator follows the ground and its PSA is close to the PGA.
 pub const MAX_SUBSTEPS: usize = 64;
 
 /// The elastic response spectrum of a record at one damping ratio.
