@@ -12,6 +12,7 @@ mod merge;
 mod plot;
 mod preset;
 mod record_info;
+mod record_spectrum;
 mod report;
 mod restitution;
 mod scale;
