@@ -50,16 +50,13 @@ fn compare_plot_draws_the_table_a_twin_per_level_and_every_history() {
             "{f}"
         );
     }
-    // Each pair of bars carries its reduction, as table.json has it, to the percent.
+    // Each pair of bars carries its reduction, as table.json has it (and with its sign), to
+    // the percent.
     let table = json(&dir.join("table.json"));
     let svg = fs::read_to_string(dir.join("figures/table.svg")).unwrap();
     for level in table.as_array().unwrap() {
         let r = level["reduction_percent"]["deck_accel"].as_f64().unwrap();
-        let text = if r >= 0.0 {
-            format!("−{r:.0} %")
-        } else {
-            format!("+{:.0} %", -r)
-        };
+        let text = format!("\n{r:.0} %\n");
         assert!(svg.contains(&text), "{text} missing from the Table II figure");
     }
 }

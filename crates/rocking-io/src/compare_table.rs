@@ -3,8 +3,11 @@
 //!
 //! `table.json` is an array, one object a level: `pga_g`, the `conventional` and `rocking`
 //! peaks (as in `summary.json`; the rocking pier's also with its `outcome` and
-//! `overturn_time_s`) and `reduction_percent`. `table.csv` has one line a row and three
-//! columns a level: conventional, rocking, reduction in percent (empty where undefined).
+//! `overturn_time_s`) and `reduction_percent` (null where undefined, and all null at a
+//! level where the rocking pier overturned). `table.csv` has one line a row and three
+//! columns a level: conventional, rocking, reduction in percent (empty where undefined);
+//! at a level where the rocking pier overturned its rocking cells are empty too, and the
+//! last line, [`OVERTURN_ROW`], holds the time of the overturn in its rocking column.
 
 use rocking::analysis::{Level, Peaks, Reductions};
 use serde_json::{json, Value};
@@ -106,6 +109,15 @@ fn level_json<O>(l: &Level<O>) -> Value {
     })
 }
 
+/// The label of the last line of `table.csv`: the time \[s\] at which the rocking pier
+/// overturned, in a level's rocking column (empty where it did not).
+pub const OVERTURN_ROW: &str = "RPS overturn time (s)";
+
+/// The time \[s\] at which the rocking pier of a level overturned, if it did.
+pub fn overturned_at<O>(l: &Level<O>) -> Option<f64> {
+    l.rocking.summary.outcome.overturn_time()
+}
+
 /// The text of `table.csv` for the levels of a comparison.
 pub fn table_csv<O>(results: &[Level<O>]) -> String {
     let mut csv = String::from("quantity");
@@ -117,14 +129,27 @@ pub fn table_csv<O>(results: &[Level<O>]) -> String {
     for row in &ROWS {
         csv += row.label;
         for l in results {
-            for x in row.cells(l) {
-                csv.push(',');
-                if let Some(x) = x {
-                    csv += &x.to_string();
-                }
-            }
+            let [c, r, red] = row.cells(l);
+            // An overturned pier's peaks are those of its collapse: no value to compare.
+            let r = r.filter(|_| overturned_at(l).is_none());
+            csv_cells(&mut csv, [c, r, red]);
         }
         csv.push('\n');
     }
+    csv += OVERTURN_ROW;
+    for l in results {
+        csv_cells(&mut csv, [None, overturned_at(l), None]);
+    }
+    csv.push('\n');
     csv
+}
+
+/// Appends `,x` for each cell (`,` alone for an empty one).
+fn csv_cells(csv: &mut String, cells: [Option<f64>; 3]) {
+    for x in cells {
+        csv.push(',');
+        if let Some(x) = x {
+            *csv += &x.to_string();
+        }
+    }
 }

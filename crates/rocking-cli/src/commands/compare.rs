@@ -9,16 +9,16 @@ use crate::error::bad;
 use crate::history::{Csv, HistoryPlan};
 use crate::progress::{self, Ticked};
 use crate::timestep::{self, Step};
-use crate::{model_source, motion, outdir, show};
+use crate::{model_source, motion, outdir};
 use anyhow::{Context, Result};
 use rocking::analysis::convergence::peak_changes;
 use rocking::analysis::timestep::{at_dt, ExcitationScales};
-use rocking::analysis::{compare, fixed_twin, Level, NoHistory, Outcome, Twin, TwinRun};
+use rocking::analysis::{compare, fixed_twin, Level, NoHistory, Twin, TwinRun};
 use rocking::dynamics::System;
 use rocking::excitation::{GroundMotion, Record};
 use rocking::model::Kind;
 use rocking::units::from_g;
-use rocking_io::compare_table::{table_csv, table_json, ROWS};
+use rocking_io::compare_table::{table_csv, table_json};
 use rocking_io::model_file::ModelFile;
 use rocking_io::output::summary_json;
 use serde_json::{json, Value};
@@ -326,43 +326,7 @@ where
 }
 
 fn print_table(name: &str, what: &str, time_scale: f64, sys: &System, results: &[Level<Option<Csv>>]) {
-    println!(
-        "{name} under {what}{}: fixed-base twin (Conventional) against the rocking pier (RPS, kind {}, law {}, dt {} s)",
-        if time_scale != 1.0 { format!(", time scale {time_scale}") } else { String::new() },
-        sys.analysis().kind.name(),
-        sys.analysis().law.name(),
-        show::num(sys.analysis().dt)
-    );
-    let mut head = format!("{:<22}", "");
-    let mut sub = format!("{:<22}", "");
-    for l in results {
-        head += &format!("| {:^30}", format!("PGA = {} g", l.level));
-        sub += &format!("| {:>8} {:>8} {:>12}", "Conv.", "RPS", "Reduct. (%)");
-    }
-    println!("{head}");
-    println!("{sub}");
-    let cell = |x: Option<f64>, width: usize, digits: usize| match x {
-        Some(x) => format!("{x:>width$.digits$}"),
-        None => format!("{:>width$}", "—"),
-    };
-    for row in &ROWS {
-        if results.iter().all(|l| row.cells(l)[..2].iter().all(Option::is_none)) {
-            continue;
-        }
-        let mut line = format!("{:<22}", row.label);
-        for l in results {
-            let [c, r, red] = row.cells(l);
-            line += &format!("| {} {} {}", cell(c, 8, 3), cell(r, 8, 3), cell(red, 12, 1));
-        }
+    for line in super::compare_print::lines(name, what, time_scale, sys, results) {
         println!("{line}");
     }
-    let mut line = format!("{:<22}", "RPS outcome");
-    for l in results {
-        let o = match l.rocking.summary.outcome {
-            Outcome::Overturned { t } => format!("OVERTURNED at {t:.3} s"),
-            _ => "not overturned".to_string(),
-        };
-        line += &format!("| {o:^30}");
-    }
-    println!("{line}");
 }

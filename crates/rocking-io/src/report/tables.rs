@@ -81,7 +81,8 @@ pub fn summaries(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
     h + "</table>\n"
 }
 
-/// A comparison's `table.json` in the layout of the paper's Table II.
+/// A comparison's `table.json` in the layout of the paper's Table II (at a level where the
+/// rocking pier overturned, its column reads `overturned at T s`).
 pub fn comparison(table: &Value) -> String {
     // (label, key, whether the conventional pier has it, key of its reduction); the column
     // forces as changes from the static force N0, as the console table shows them.
@@ -112,7 +113,12 @@ pub fn comparison(table: &Value) -> String {
                 "—".into()
             };
             let r = red.map_or("—".into(), |k| cell(&l["reduction_percent"][k]));
-            let _ = write!(h, "<td>{conv}</td><td>{}</td><td>{r}</td>", cell(&l["rocking"][key]));
+            // An overturned pier's peaks are those of its collapse, as the console says.
+            let rps = match l["rocking"]["overturn_time_s"].as_f64() {
+                Some(t) => format!("overturned at {t:.3} s"),
+                None => cell(&l["rocking"][key]),
+            };
+            let _ = write!(h, "<td>{conv}</td><td>{rps}</td><td>{r}</td>");
         }
         h += "</tr>\n";
     }

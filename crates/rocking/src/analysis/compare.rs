@@ -44,7 +44,7 @@ pub struct Level<O> {
     pub conventional: TwinRun<O>,
     /// The rocking pier.
     pub rocking: TwinRun<O>,
-    /// 100·(1 − rocking/conventional) \[%\].
+    /// 100·(1 − rocking/conventional) \[%\]; all `None` when the rocking pier overturned.
     pub reductions: Reductions,
 }
 
@@ -117,9 +117,11 @@ where
     Ok(out)
 }
 
-/// Reductions 100·(1 − rocking/conventional) \[%\] of the Table II rows; `None` where a row
-/// is not defined for either run (or the conventional value is 0).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Reductions 100·(1 − rocking/conventional) \[%\] of the Table II rows (any real number;
+/// negative where the rocking pier's peak is the larger); `None` where a row is not defined
+/// for either run, the conventional value is 0, or the rocking pier overturned (its peaks
+/// are those of a collapse, not of a response to compare).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Reductions {
     /// Peak deck acceleration.
     pub deck_accel: Option<f64>,
@@ -141,8 +143,12 @@ fn both(c: Option<f64>, r: Option<f64>) -> Option<f64> {
     reduction(c?, r?)
 }
 
-/// The reductions of the rocking run against the conventional one.
+/// The reductions of the rocking run against the conventional one: none at all when the
+/// rocking pier overturned.
 pub fn reductions(conventional: &Summary, rocking: &Summary) -> Reductions {
+    if rocking.outcome.overturn_time().is_some() {
+        return Reductions::default();
+    }
     let (c, r) = (&conventional.peaks, &rocking.peaks);
     Reductions {
         deck_accel: reduction(c.deck_accel_g, r.deck_accel_g),
