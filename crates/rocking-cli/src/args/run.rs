@@ -81,13 +81,28 @@ pub struct RecordInfoArgs {
 #[derive(Debug, Args)]
 #[group(required = true, multiple = false)]
 pub struct MotionArgs {
-    /// A recorded accelerogram.
+    /// A recorded accelerogram, scaled to each --pga level.
     #[arg(long, value_name = "FILE")]
     pub record: Option<PathBuf>,
     /// A synthetic Clough-Penzien motion (default duration 20 s); each --pga level sets its
     /// PGA, so the spec gives none.
     #[arg(long, value_name = "SEED[,,DURATION_S]", value_parser = parse_synthetic, allow_hyphen_values = true)]
     pub synthetic: Option<SyntheticSpec>,
+    /// Harmonic ground acceleration A·g·sin(2πft + φ) for 0 ≤ t ≤ duration; A is its PGA:
+    /// compared at A, or at each --pga level in place of A.
+    #[arg(long, value_name = "AMP_G,FREQ_HZ,DURATION_S[,PHASE_RAD]", value_parser = parse_harmonic, allow_hyphen_values = true)]
+    pub harmonic: Option<HarmonicSpec>,
+    /// A single pulse (one-sine, one-cosine or Ricker) of amplitude A [g], its PGA:
+    /// compared at A, or at each --pga level in place of A.
+    #[arg(long, value_name = "sine|cosine|ricker,AMP_G,PERIOD_S", value_parser = parse_pulse)]
+    pub pulse: Option<PulseSpec>,
+    /// Refused: free rocking has no comparison (the fixed-base twin cannot be released
+    /// from a rocking rotation); use `rocking simulate --free`.
+    #[arg(long, value_name = "RATIO", allow_hyphen_values = true)]
+    pub free: Option<f64>,
+    /// Refused, as --free.
+    #[arg(long, value_name = "THETA0", allow_hyphen_values = true)]
+    pub free_rad: Option<f64>,
 }
 
 #[derive(Debug, Args)]
@@ -98,9 +113,11 @@ pub struct CompareArgs {
     pub motion: MotionArgs,
     #[command(flatten)]
     pub record: RecordArgs,
-    /// The PGA levels [g], comma-separated, e.g. 0.2,0.34,0.5.
-    #[arg(long, value_name = "LIST", value_parser = parse_pga_list, required = true, allow_hyphen_values = true)]
-    pub pga: PgaList,
+    /// The PGA levels [g], comma-separated, e.g. 0.2,0.34,0.5: required with --record and
+    /// --synthetic; with --harmonic or --pulse each replaces the amplitude (default: the
+    /// amplitude given, one level).
+    #[arg(long, value_name = "LIST", value_parser = parse_pga_list, allow_hyphen_values = true)]
+    pub pga: Option<PgaList>,
     #[command(flatten)]
     pub analysis: AnalysisArgs,
     /// Write table.csv, table.json and every run's files into this folder (the files and

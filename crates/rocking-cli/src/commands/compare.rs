@@ -1,7 +1,7 @@
 //! `rocking compare`: the rocking pier against its fixed-base twin at several PGA levels,
 //! in parallel, in the layout of the paper's Table II.
 
-use crate::applies::{self, Excitation};
+use super::compare_motion::{self, Motion};
 use crate::args::CompareArgs;
 use crate::budget::{self, Estimate};
 use crate::commands::simulate::{warn_capacity, warn_if_coarse};
@@ -12,16 +12,14 @@ use crate::timestep::{self, Step};
 use crate::{model_source, motion, outdir};
 use anyhow::{Context, Result};
 use rocking::analysis::convergence::peak_changes;
-use rocking::analysis::timestep::{at_dt, ExcitationScales};
+use rocking::analysis::timestep::at_dt;
 use rocking::analysis::{compare, fixed_twin, Level, NoHistory, Twin, TwinRun};
 use rocking::dynamics::System;
-use rocking::excitation::{GroundMotion, Record};
 use rocking::model::Kind;
-use rocking::units::from_g;
 use rocking_io::compare_table::{table_csv, table_json};
 use rocking_io::model_file::ModelFile;
 use rocking_io::output::summary_json;
-use serde_json::{json, Value};
+use serde_json::json;
 use std::collections::HashMap;
 use std::fs;
 use std::io::Write;
@@ -40,44 +38,14 @@ fn run_files(dir: &Path, plan: &HistoryPlan, g: f64) -> Result<Csv> {
     Ok(plan.observer(h, e, g))
 }
 
-/// Refuses the options that do not apply to the motion.
-fn check_options(a: &CompareArgs) -> Result<()> {
-    let e = if a.motion.record.is_some() {
-        Excitation::Record
-    } else {
-        Excitation::Synthetic
-    };
-    applies::check(e, &applies::record_options(&a.record))?;
-    if let Some(spec) = a.motion.synthetic.filter(|s| s.pga_given) {
-        return Err(bad(format!(
-            "--synthetic {},{}: the PGA of a comparison is each --pga level; give --synthetic SEED[,,DURATION_S]",
-            spec.seed, spec.pga_g
-        )));
-    }
+/// Refuses `--history-*` without `--out`.
+fn check_history(a: &CompareArgs) -> Result<()> {
     if a.out.is_none() && (a.history.history_every.is_some() || a.history.history_columns.is_some()) {
         return Err(bad(
             "--history-every and --history-columns apply to the histories written with --out DIR",
         ));
     }
     Ok(())
-}
-
-/// The unscaled motion, read once (each level rescales it), a description and its details.
-fn base_motion(a: &CompareArgs, g: f64) -> Result<(Record, String, Value)> {
-    match (&a.motion.record, &a.motion.synthetic) {
-        (Some(path), _) => {
-            let (gr, rec, d) = motion::record(path, &a.record, g)?;
-            let what = format!("{} ({}, {})", path.display(), gr.format.name(), gr.units.name());
-            Ok((motion::play(rec, &a.record, None, None)?, what, d))
-        }
-        (None, Some(spec)) => {
-            let rec = motion::synthetic(spec, from_g(spec.pga_g, g))?;
-            let what = format!("synthetic motion, seed {}", spec.seed);
-            let d = json!({"type": "synthetic", "seed": spec.seed, "duration_s": spec.duration_s});
-            Ok((motion::play(rec, &a.record, None, None)?, what, d))
-        }
-        (None, None) => Err(bad("give --record FILE or --synthetic SEED")),
-    }
 }
 
 /// Drops the progress bar's wrapper of a run's observer.
@@ -155,80 +123,54 @@ pub fn run(a: &CompareArgs) -> Result<()> {
 
 /// Runs the comparison and writes its files; `show` prints the table and what was written.
 pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
-    check_options(a)?;
+    let e = compare_motion::excitation(a)?;
+    compare_motion::check_options(a, e)?;
+    check_history(a)?;
     let (m, name, sys) = rocking_system(a)?;
     let g = sys.gravity();
-    let levels = &a.pga.0;
     let tail = motion::tail(&a.record)?;
-    let history = a.history.plan()?;
     let time_scale = a.record.time_scale.unwrap_or(1.0);
     if let Some(spec) = &a.motion.synthetic {
         // The size check before the motion is generated (a long one takes time and memory).
-        let e = Estimate::new(
-            2 * levels.len(),
-            spec.duration_s * time_scale + tail,
-            sys.analysis().dt,
-            0.0,
-            1,
-        );
+        let n = a.pga.as_ref().map_or(1, |l| l.0.len());
+        let e = Estimate::new(2 * n, spec.duration_s * time_scale + tail, sys.analysis().dt, 0.0, 1);
         budget::check(&e, &a.budget, "this comparison")?;
     }
-    let (base, what, mut details) = base_motion(a, g)?;
-    details["time_scale"] = json!(time_scale);
-    details["end_s"] = json!(base.end_time());
-    details["tail_s"] = json!(tail);
-    let scales = ExcitationScales::sampled(base.dt());
-    let (sys, step) = timestep::resolve_twins(&sys, &scales, a.analysis.dt, m.dt.as_ref())?;
-    let conventional = fixed_twin(&sys)?;
+    let mo = compare_motion::build(a, e, g, tail)?;
+    let (sys, step) = timestep::resolve_twins(&sys, &mo.scales, a.analysis.dt, m.dt.as_ref())?;
     eprintln!("{}", step.line());
+    let history = a.history.plan()?;
     let row_bytes = if a.out.is_some() { history.row_bytes() } else { 0.0 };
     let estimate = Estimate::new(
-        2 * levels.len(),
-        base.end_time() + tail,
+        2 * mo.levels.len(),
+        mo.end_s + tail,
         sys.analysis().dt,
         row_bytes,
         history.every,
     );
     budget::check(&estimate, &a.budget, "this comparison")?;
-    let motion_at = |pga_g: f64| base.clone().scaled_to_pga(from_g(pga_g, g));
     warn_if_coarse(&sys);
-
-    let observers = open_runs(a.out.as_deref(), levels, &history, g)?;
-    let take = |i: usize, twin: Twin| observers.get(&(i, twin)).and_then(|m| m.lock().ok()?.take());
-    let results = match progress::bar(estimate.steps) {
-        None => compare(&sys, levels, motion_at, tail, take),
-        Some(b) => {
-            let dt = sys.analysis().dt;
-            let r = compare(&sys, levels, motion_at, tail, |i, t| {
-                Ticked::new(take(i, t), b.clone(), dt)
-            });
-            b.finish_and_clear();
-            r.map(|v| v.into_iter().map(unticked).collect())
-        }
+    let run = Runs {
+        sys: &sys,
+        motion: &mo,
+        tail,
+        history: &history,
+        steps: estimate.steps,
     };
-    let mut results = match results {
-        Ok(r) => r,
-        Err(e) => {
-            discard_runs(a.out.as_deref(), levels);
-            return Err(e.into());
-        }
-    };
-    if let Err(e) = close_runs(&mut results) {
-        discard_runs(a.out.as_deref(), levels);
-        return Err(e);
-    }
+    let results = run.all(a.out.as_deref())?;
+    let conventional = fixed_twin(&sys)?;
     // The files first: printing may meet a closed pipe, which ends the program.
     if let Some(out) = &a.out {
-        write_outputs(out, &sys, &conventional, &results, &details, &step)?;
+        write_outputs(out, &sys, &conventional, &results, &mo, &step)?;
         if a.plot {
             crate::commands::plot::plot_after_run(out)?;
         }
     }
     if show {
-        print_table(&name, &what, time_scale, &sys, &results);
+        print_table(&name, &mo.what, time_scale, &sys, &results);
     }
     if a.check_convergence {
-        check_convergence(&sys, &results, levels, motion_at, tail)?;
+        check_convergence(&sys, &results, &mo, tail)?;
     }
     warn_capacities(&sys, &conventional, &results);
     if let (Some(out), true) = (&a.out, show) {
@@ -238,6 +180,51 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// The runs of a comparison: the pier, its motion and what each run records.
+struct Runs<'a> {
+    sys: &'a System,
+    motion: &'a Motion,
+    tail: f64,
+    history: &'a HistoryPlan,
+    /// The steps of all runs, for the progress bar.
+    steps: f64,
+}
+
+impl Runs<'_> {
+    /// Every run, its files under `out` closed (none without it); on a failure, no partial
+    /// file is left.
+    fn all(&self, out: Option<&Path>) -> Result<Vec<Level<Option<Csv>>>> {
+        let levels = &self.motion.levels;
+        let g = self.sys.gravity();
+        let motion_at = |level: f64| compare_motion::at(&self.motion.shape, level, g);
+        let observers = open_runs(out, levels, self.history, g)?;
+        let take = |i: usize, twin: Twin| observers.get(&(i, twin)).and_then(|m| m.lock().ok()?.take());
+        let results = match progress::bar(self.steps) {
+            None => compare(self.sys, levels, motion_at, self.tail, take),
+            Some(b) => {
+                let dt = self.sys.analysis().dt;
+                let r = compare(self.sys, levels, motion_at, self.tail, |i, t| {
+                    Ticked::new(take(i, t), b.clone(), dt)
+                });
+                b.finish_and_clear();
+                r.map(|v| v.into_iter().map(unticked).collect())
+            }
+        };
+        let mut results = match results {
+            Ok(r) => r,
+            Err(e) => {
+                discard_runs(out, levels);
+                return Err(e.into());
+            }
+        };
+        if let Err(e) = close_runs(&mut results) {
+            discard_runs(out, levels);
+            return Err(e);
+        }
+        Ok(results)
+    }
 }
 
 /// Finishes every run's history and events files (still partial until `write_outputs`).
@@ -271,7 +258,7 @@ fn write_outputs(
     sys: &System,
     conventional: &System,
     results: &[Level<Option<Csv>>],
-    details: &Value,
+    motion: &Motion,
     step: &Step,
 ) -> Result<()> {
     for l in results {
@@ -281,9 +268,7 @@ fn write_outputs(
         ] {
             let dir = level_dir(out, l.level, twin);
             let mut value = summary_json(&run.summary, s);
-            let mut ex = details.clone();
-            ex["pga_g"] = json!(l.level);
-            value["excitation"] = ex;
+            value["excitation"] = motion.details_at(l.level);
             value["time_step"] = step.json();
             value["command_line"] = json!(crate::commands::command_line());
             let text = serde_json::to_string_pretty(&value)?;
@@ -299,19 +284,11 @@ fn write_outputs(
 }
 
 /// Runs every level again at dt/2 and prints each run's peaks at both steps.
-fn check_convergence<M>(
-    sys: &System,
-    results: &[Level<Option<Csv>>],
-    levels: &[f64],
-    motion_at: M,
-    tail: f64,
-) -> Result<()>
-where
-    M: Fn(f64) -> Result<Record, rocking::ModelError> + Sync,
-{
+fn check_convergence(sys: &System, results: &[Level<Option<Csv>>], motion: &Motion, tail: f64) -> Result<()> {
     let dt = sys.analysis().dt;
     let half = at_dt(sys, dt / 2.0)?;
-    let fine = compare(&half, levels, motion_at, tail, |_, _| None::<NoHistory>)?;
+    let motion_at = |level: f64| compare_motion::at(&motion.shape, level, sys.gravity());
+    let fine = compare(&half, &motion.levels, motion_at, tail, |_, _| None::<NoHistory>)?;
     for (l, f) in results.iter().zip(&fine) {
         for (twin, coarse, fine) in [
             (Twin::Conventional, &l.conventional.summary, &f.conventional.summary),

@@ -2,6 +2,7 @@
 
 mod calibrate;
 mod compare;
+mod compare_motion;
 mod compare_print;
 mod demo;
 mod fragility;
