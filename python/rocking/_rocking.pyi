@@ -83,4 +83,5 @@ def sweep(cases: Sequence[Tuple[Model, Motion]], threads: Optional[int] = None) 
 def compare(model: Model, motion: Motion, pga: Sequence[float], tail: float = 5.0) -> List[Dict[str, Any]]:
     """The table.json of `rocking compare`: the fixed-base twin against the rocking pier
     (kind flexible or rigid) under a Record or Synthetic scaled to each PGA [g], then tail
-    [s] at rest. Releases the GIL."""
+    [s] at rest; at a level where the rocking pier overturned every reduction is None.
+    Releases the GIL."""

@@ -31,6 +31,18 @@ def test_compare_synthetic_equals_table_json(tmp_path):
     same_table(rocking.compare(model, rocking.Synthetic(3, 0.3, 4.0), pga=[0.3]), cli)
 
 
+def test_compare_overturned_level_has_no_reductions_as_table_json(tmp_path):
+    # Real time, 10 s of seed 1: the pier stands at 0.15 g and overturns at 0.3 g.
+    out = tmp_path / "cmp"
+    run_binary("compare", "--preset", "paper-model", "--synthetic", "1,,10", "--pga", "0.15,0.3", "--out", out)
+    cli = json.loads((out / "table.json").read_text())
+    py = rocking.compare(rocking.Model.preset("paper-model"), rocking.Synthetic(1, 0.3, 10.0), pga=[0.15, 0.3])
+    same_table(py, cli)
+    assert py[0]["rocking"]["outcome"] != "overturned" and py[1]["rocking"]["outcome"] == "overturned"
+    assert all(v is None for v in py[1]["reduction_percent"].values())
+    assert all(v is not None for v in py[0]["reduction_percent"].values())
+
+
 def cases():
     m = rocking.Model.preset("paper-model")
     motion = rocking.Synthetic(11, pga_g=0.3, duration_s=4.0)

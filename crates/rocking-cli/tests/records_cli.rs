@@ -58,7 +58,13 @@ fn compare_on_a_synthetic_motion() {
         for (key, red) in [("deck_accel_g", "deck_accel"), ("om_over_om_cr", "om_over_om_cr")] {
             let (cv, rv) = (c["peaks"][key].as_f64().unwrap(), r["peaks"][key].as_f64().unwrap());
             let expect = 100.0 * (1.0 - rv / cv);
-            let got = levels[i]["reduction_percent"][red].as_f64().unwrap();
+            let got = levels[i]["reduction_percent"][red].as_f64();
+            // An overturned pier has no reduction (its peaks are those of the collapse).
+            if r["outcome"] == "overturned" {
+                assert_eq!(got, None, "{pga} g overturned: {key}");
+                continue;
+            }
+            let got = got.unwrap();
             assert!((got - expect).abs() < 1e-12, "{key}: {got} vs {expect}");
         }
         assert_eq!(levels[i]["rocking"]["outcome"], r["outcome"]);

@@ -13,7 +13,8 @@ use rocking::units::from_g;
 use rocking_io::compare_table::table_value;
 
 /// The table of `rocking compare` for `model` (flexible or rigid) under `motion` (a Record
-/// or Synthetic) scaled to each PGA in `pga` \[g\] (finite, > 0), followed by `tail` \[s\] at rest.
+/// or Synthetic) scaled to each PGA in `pga` \[g\] (finite, > 0), followed by `tail` \[s\] at rest;
+/// at a level where the rocking pier overturned every reduction is None.
 #[pyfunction]
 #[pyo3(signature = (model, motion, pga, tail=crate::motion::DEFAULT_TAIL))]
 pub fn compare<'py>(

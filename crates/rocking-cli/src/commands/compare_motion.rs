@@ -69,7 +69,7 @@ pub fn excitation(a: &CompareArgs) -> Result<Excitation> {
              under --harmonic, --pulse, --record or --synthetic"
         )));
     }
-    Ok([
+    [
         (m.record.is_some(), Excitation::Record),
         (m.synthetic.is_some(), Excitation::Synthetic),
         (m.harmonic.is_some(), Excitation::Harmonic),
@@ -77,7 +77,7 @@ pub fn excitation(a: &CompareArgs) -> Result<Excitation> {
     ]
     .into_iter()
     .find_map(|(given, e)| given.then_some(e))
-    .ok_or_else(|| bad("give --record FILE, --synthetic SEED, --harmonic or --pulse"))?)
+    .ok_or_else(|| bad("give --record FILE, --synthetic SEED, --harmonic or --pulse"))
 }
 
 /// The levels \[g\]: `--pga LIST`, or for a harmonic or a pulse without it, its amplitude.
