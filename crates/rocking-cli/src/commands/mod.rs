@@ -3,6 +3,8 @@
 mod arx_warnings;
 mod calibrate;
 mod compare;
+mod compare_motion;
+mod compare_print;
 mod demo;
 mod fragility;
 mod identify;
