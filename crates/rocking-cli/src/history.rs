@@ -18,7 +18,7 @@ pub struct HistoryArgs {
     /// Write every N-th grid row of history.csv (the rows at events and the last row always).
     #[arg(long, value_name = "N")]
     pub history_every: Option<u64>,
-    /// The columns of history.csv, comma-separated names of its header (default: all).
+    /// The columns of history.csv, comma-separated names of its header (default: all; t_s is always kept).
     #[arg(long, value_name = "a,b,...")]
     pub history_columns: Option<String>,
 }
@@ -39,10 +39,19 @@ impl HistoryArgs {
         }
         let columns = match &self.history_columns {
             None => ALL.to_vec(),
-            Some(list) => parse_columns(list).map_err(|e| bad(format!("--history-columns: {e}")))?,
+            Some(list) => with_time(parse_columns(list).map_err(|e| bad(format!("--history-columns: {e}")))?),
         };
         Ok(HistoryPlan { every, columns })
     }
+}
+
+/// `columns` with `t_s` first when it is not among them: every reader of history.csv (the
+/// figures, the report, `identify`) needs the time.
+fn with_time(mut columns: Vec<Column>) -> Vec<Column> {
+    if !columns.contains(&Column::Time) {
+        columns.insert(0, Column::Time);
+    }
+    columns
 }
 
 impl HistoryPlan {

@@ -12,7 +12,8 @@ use std::path::{Path, PathBuf};
 use rocking::dynamics::{Phase, Side};
 use serde_json::Value;
 
-use crate::output::{EVENTS_HEADER, HISTORY_HEADER, SUMMARY_FORMAT_VERSION};
+use crate::history_columns::{Column, ALL as ALL_COLUMNS};
+use crate::output::{EVENTS_HEADER, SUMMARY_FORMAT_VERSION};
 
 /// A file of a run's outputs that cannot be read or does not hold what it should.
 #[derive(Debug, Clone, PartialEq)]
@@ -53,9 +54,12 @@ fn err(file: &Path, line: Option<u64>, message: impl Into<String>) -> ResultsErr
 
 /// A run's `history.csv`, column by column; empty fields are NaN. Units as written:
 /// time \[s\], accelerations \[g\], angles \[rad\], rates \[rad/s\], lengths \[m\], forces \[N\],
-/// moment \[N·m\].
+/// moment \[N·m\]. A column the file does not have (`--history-columns`) is NaN
+/// throughout, and no phase at all; [`History::columns`] says which it has.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct History {
+    /// The columns of the file, in its order (always `t_s`).
+    pub columns: Vec<Column>,
     /// t \[s\].
     pub t: Vec<f64>,
     /// Ground acceleration \[g\].
@@ -95,21 +99,28 @@ impl History {
         self.t.is_empty()
     }
 
-    fn columns_mut(&mut self) -> [&mut Vec<f64>; 12] {
-        [
-            &mut self.t,
-            &mut self.ground_accel_g,
-            &mut self.theta,
-            &mut self.theta_dot,
-            &mut self.u1,
-            &mut self.u2,
-            &mut self.v,
-            &mut self.deck_disp,
-            &mut self.deck_accel_g,
-            &mut self.axial_left,
-            &mut self.axial_right,
-            &mut self.om,
-        ]
+    /// Whether the file has column `c`.
+    pub fn has(&self, c: Column) -> bool {
+        self.columns.contains(&c)
+    }
+
+    /// The values of a numeric column (`None` for the phase).
+    fn column_mut(&mut self, c: Column) -> Option<&mut Vec<f64>> {
+        Some(match c {
+            Column::Time => &mut self.t,
+            Column::GroundAccel => &mut self.ground_accel_g,
+            Column::Phase => return None,
+            Column::Theta => &mut self.theta,
+            Column::ThetaDot => &mut self.theta_dot,
+            Column::U1 => &mut self.u1,
+            Column::U2 => &mut self.u2,
+            Column::V => &mut self.v,
+            Column::DeckDisp => &mut self.deck_disp,
+            Column::DeckAccel => &mut self.deck_accel_g,
+            Column::AxialLeft => &mut self.axial_left,
+            Column::AxialRight => &mut self.axial_right,
+            Column::OverturningMoment => &mut self.om,
+        })
     }
 }
 
@@ -170,22 +181,21 @@ fn field(path: &Path, line: u64, name: &str, s: &str) -> Result<f64, ResultsErro
         .map_err(|_| err(path, Some(line), format!("{name} = `{s}` is not a number")))
 }
 
-/// Reads a CSV file with exactly `header`, handing each record (and its line) to `row`.
-/// A file that does not end in a newline was cut short: an error.
-fn read_csv(
+/// The error of a header that is not `expected`.
+fn header_error(path: &Path, first: &str, expected: &str) -> ResultsError {
+    err(path, Some(1), format!("the header is `{first}`; expected `{expected}`"))
+}
+
+/// Reads a CSV file whose first line `header` accepts (and reads into its columns),
+/// handing the columns, each record and its line to `row`; returns the columns. A file
+/// that does not end in a newline was cut short: an error.
+fn read_csv<C>(
     path: &Path,
-    header: &str,
-    mut row: impl FnMut(u64, &csv::StringRecord) -> Result<(), ResultsError>,
-) -> Result<(), ResultsError> {
+    header: impl FnOnce(&str) -> Result<C, ResultsError>,
+    mut row: impl FnMut(&C, u64, &csv::StringRecord) -> Result<(), ResultsError>,
+) -> Result<C, ResultsError> {
     let text = read_text(path)?;
-    let first = text.lines().next().unwrap_or("");
-    if first != header {
-        return Err(err(
-            path,
-            Some(1),
-            format!("the header is `{first}`; expected `{header}`"),
-        ));
-    }
+    let columns = header(text.lines().next().unwrap_or(""))?;
     if !text.ends_with('\n') {
         let n = text.lines().count() as u64;
         return Err(err(path, Some(n), "the last line has no end: the file was cut short"));
@@ -201,9 +211,9 @@ fn read_csv(
             )
         })?;
         let line = rec.position().map_or(0, |p| p.line());
-        row(line, &rec)?;
+        row(&columns, line, &rec)?;
     }
-    Ok(())
+    Ok(columns)
 }
 
 /// The phase written as `name` ([`Phase::name`]).
@@ -219,40 +229,88 @@ fn parse_phase(name: &str) -> Option<Phase> {
     .find(|p| p.name() == name)
 }
 
-/// Reads `history.csv` (header [`HISTORY_HEADER`]).
-pub fn read_history(path: &Path) -> Result<History, ResultsError> {
-    let names: Vec<&str> = HISTORY_HEADER.split(',').collect();
-    let mut h = History::default();
-    read_csv(path, HISTORY_HEADER, |line, rec| {
-        let mut numeric = 0;
-        for (i, s) in rec.iter().enumerate() {
-            if i == 2 {
-                let p = parse_phase(s).ok_or_else(|| {
-                    err(
-                        path,
-                        Some(line),
-                        format!("phase = `{s}`; expected stick, rock+, rock-, rest or overturned"),
-                    )
-                })?;
-                h.phase.push(p);
-                continue;
+/// The columns of a `history.csv` header: names of the full header, each at most once, in
+/// any order, `t_s` among them.
+fn history_columns(path: &Path, first: &str) -> Result<Vec<Column>, ResultsError> {
+    let full: Vec<&str> = ALL_COLUMNS.iter().map(|c| c.name()).collect();
+    let mut columns: Vec<Column> = Vec::new();
+    for name in first.split(',') {
+        let c = ALL_COLUMNS.iter().copied().find(|c| c.name() == name);
+        match c {
+            Some(c) if !columns.contains(&c) => columns.push(c),
+            Some(_) => return Err(err(path, Some(1), format!("the column `{name}` appears twice in the header"))),
+            None => {
+                return Err(err(
+                    path,
+                    Some(1),
+                    format!(
+                        "the header is `{first}`; expected `{}` or some of these columns, `t_s` among them (`{name}` is not one)",
+                        full.join(",")
+                    ),
+                ))
             }
-            let x = field(path, line, names[i], s)?;
-            h.columns_mut()[numeric].push(x);
-            numeric += 1;
         }
-        Ok(())
-    })?;
+    }
+    if !columns.contains(&Column::Time) {
+        return Err(err(
+            path,
+            Some(1),
+            format!("the header `{first}` has no column `t_s` (the time, needed to draw anything)"),
+        ));
+    }
+    Ok(columns)
+}
+
+/// Reads `history.csv`: all the columns of the full header
+/// ([`crate::output::HISTORY_HEADER`]) or some of them (`--history-columns`), `t_s` always.
+pub fn read_history(path: &Path) -> Result<History, ResultsError> {
+    let mut h = History::default();
+    let columns = read_csv(
+        path,
+        |first| history_columns(path, first),
+        |columns, line, rec| {
+            for (c, s) in columns.iter().zip(rec.iter()) {
+                if *c == Column::Phase {
+                    let p = parse_phase(s).ok_or_else(|| {
+                        err(
+                            path,
+                            Some(line),
+                            format!("phase = `{s}`; expected stick, rock+, rock-, rest or overturned"),
+                        )
+                    })?;
+                    h.phase.push(p);
+                    continue;
+                }
+                let x = field(path, line, c.name(), s)?;
+                h.column_mut(*c).expect("a numeric column").push(x);
+            }
+            Ok(())
+        },
+    )?;
     if h.t.iter().any(|t| !t.is_finite()) {
         return Err(err(path, None, "a row has no time t_s"));
     }
+    let n = h.len();
+    for c in ALL_COLUMNS.iter().filter(|c| !columns.contains(c)) {
+        if let Some(v) = h.column_mut(*c) {
+            *v = vec![f64::NAN; n];
+        }
+    }
+    h.columns = columns;
     Ok(h)
 }
 
 /// Reads `events.csv` (header [`EVENTS_HEADER`]).
 pub fn read_events(path: &Path) -> Result<Vec<Event>, ResultsError> {
     let mut out = Vec::new();
-    read_csv(path, EVENTS_HEADER, |line, r| {
+    let header = |first: &str| {
+        if first == EVENTS_HEADER {
+            Ok(())
+        } else {
+            Err(header_error(path, first, EVENTS_HEADER))
+        }
+    };
+    read_csv(path, header, |_, line, r| {
         out.push(Event {
             t: field(path, line, "t_s", &r[0])?,
             kind: r[1].to_string(),

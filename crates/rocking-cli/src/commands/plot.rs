@@ -22,6 +22,9 @@ pub fn draw_and_write(dir: &Path) -> Result<Drawn> {
     let figures: Vec<Figure> = drawn.figures.iter().map(|(f, _)| f.clone()).collect();
     let index = serde_json::to_string_pretty(&index_json(&figures))?;
     write_atomically(&out.join("index.json"), |w| writeln!(w, "{index}"))?;
+    for (file, note) in &drawn.left_out {
+        eprintln!("note: figure {file}: {note}");
+    }
     for f in &drawn.failures {
         eprintln!("figure {} not drawn: {}", f.figure, f.error);
     }

@@ -9,8 +9,8 @@ use super::style::{PlotError, BLUE, ORANGE};
 use super::Figure;
 use crate::results::Run;
 
-/// The history figure of `run` (named `file`), with `twin` overlaid when given.
-pub fn figure(file: &str, name: &str, run: &Run, twin: Option<&Run>) -> Result<(Figure, String), PlotError> {
+/// The runs of the figure: `run`, and `twin` dashed when given.
+fn traces<'a>(run: &'a Run, twin: Option<&'a Run>) -> Vec<Trace<'a>> {
     let kind = run.kind();
     let mut traces = vec![Trace {
         run,
@@ -30,9 +30,23 @@ pub fn figure(file: &str, name: &str, run: &Run, twin: Option<&Run>) -> Result<(
             dashed: true,
         });
     }
+    traces
+}
+
+/// What the figure of `run` leaves out for want of columns in `history.csv`, as a
+/// sentence; `None` when nothing.
+pub fn left_out(run: &Run, twin: Option<&Run>) -> Option<String> {
+    let traces = traces(run, twin);
+    panels::left_out_note(&traces, &panels::left_out(&traces, &Quantity::ALL))
+}
+
+/// The history figure of `run` (named `file`), with `twin` overlaid when given.
+pub fn figure(file: &str, name: &str, run: &Run, twin: Option<&Run>) -> Result<(Figure, String), PlotError> {
+    let kind = run.kind();
+    let traces = traces(run, twin);
     let qs = panels::drawable(&traces, &Quantity::ALL);
     let title = format!("Time histories: {name} ({kind}; rocking shaded, uplifts green, impacts grey)");
-    let svg = panels::stacked(&title, &traces, &qs)?;
+    let svg = panels::stacked(&title, &traces, &Quantity::ALL)?;
     let fig = Figure {
         file: file.to_string(),
         title: format!("Time histories of {name}"),

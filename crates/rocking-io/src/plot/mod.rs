@@ -7,6 +7,7 @@
 //! still drawn. The caller writes the SVG texts and [`index_json`] into `DIR/figures/`.
 
 pub mod csv_table;
+pub mod fine_line;
 pub mod fragility;
 pub mod history;
 pub mod modes;
@@ -59,6 +60,8 @@ pub struct Drawn {
     pub failures: Vec<Failure>,
     /// The runs that could be read, by folder.
     pub runs: BTreeMap<PathBuf, Run>,
+    /// What a figure left out for want of columns in `history.csv`, by figure file.
+    pub left_out: BTreeMap<String, String>,
 }
 
 /// `figures/index.json`: a list of `{file, title, paper_figure, quantities}`.
@@ -161,6 +164,9 @@ pub fn plot_folder(dir: &Path) -> Result<Drawn, ResultsError> {
         let run = &d.runs[r];
         let twin = twin_of(r).and_then(|t| d.runs.get(&t));
         let res = history::figure(&file, &run_name(dir, r), run, twin);
+        if let (Ok(_), Some(note)) = (&res, history::left_out(run, twin)) {
+            d.left_out.insert(file.clone(), note);
+        }
         d.add(file, res);
     }
     Ok(d)

@@ -5,6 +5,7 @@ use plotters::prelude::*;
 
 use super::quantity::Quantity;
 use super::style::{self, Mark, PlotError, FONT, PANEL_HEIGHT};
+use crate::history_columns::Column;
 use crate::results::Run;
 
 /// One run of a stacked figure.
@@ -22,19 +23,83 @@ pub struct Trace<'a> {
 
 /// The height of the title and legend rows \[px\].
 const HEADER: u32 = 56;
+/// The height of a line naming what was left out \[px\].
+const NOTE_LINE: u32 = 18;
+/// The characters of a line of the note (13 px text across the 800 px figure).
+const NOTE_CHARS: usize = 105;
 
-/// The height of a figure of `n` panels and a header \[px\].
-fn height(n: usize) -> u32 {
-    HEADER + PANEL_HEIGHT * n as u32 + 18
+/// The last time of a trace \[s\].
+fn end(tr: &Trace) -> f64 {
+    tr.run.history.t.last().copied().unwrap_or(0.0)
 }
 
-/// The time span of the traces \[s\].
-fn time_span(traces: &[Trace]) -> (f64, f64) {
-    let end = traces
-        .iter()
-        .filter_map(|tr| tr.run.history.t.last().copied())
-        .fold(0.0_f64, f64::max);
+/// The time span of the traces \[s\]: from 0 to the end of the longest.
+pub fn time_span(traces: &[Trace]) -> (f64, f64) {
+    let end = traces.iter().map(end).fold(0.0_f64, f64::max);
     (0.0, if end > 0.0 { end } else { 1.0 })
+}
+
+/// The runs whose series a panel of `q` draws: every run that defines it, but the ground
+/// of one only, the longest run's (the first of the longest), so that the ground panel
+/// spans the time axis when a run ended early (an overturned pier); and the column forces
+/// of the first run only, as four series would hide each other.
+pub fn shown<'a, 'b>(q: Quantity, traces: &'b [Trace<'a>]) -> Vec<&'b Trace<'a>> {
+    let defined: Vec<&Trace> = traces.iter().filter(|tr| q.applies(tr.run)).collect();
+    match q {
+        Quantity::GroundAccel => {
+            let longest = defined
+                .iter()
+                .copied()
+                .reduce(|a, b| if end(b) > end(a) { b } else { a });
+            longest.into_iter().collect()
+        }
+        Quantity::AxialForces => defined.into_iter().take(1).collect(),
+        _ => defined,
+    }
+}
+
+/// The quantities of `wanted` that no trace draws because a run's `history.csv` lacks
+/// their columns (`--history-columns`).
+pub fn left_out(traces: &[Trace], wanted: &[Quantity]) -> Vec<Quantity> {
+    let drawn = drawable(traces, wanted);
+    wanted
+        .iter()
+        .copied()
+        .filter(|q| !drawn.contains(q) && traces.iter().any(|tr| q.left_out(tr.run)))
+        .collect()
+}
+
+/// The sentence naming what `history.csv` left out: the quantities `left` and the shading
+/// of the rocking phases without `phase`; `None` when nothing was.
+pub fn left_out_note(traces: &[Trace], left: &[Quantity]) -> Option<String> {
+    let mut parts: Vec<String> = left
+        .iter()
+        .map(|q| {
+            let cols: Vec<&str> = q.columns().iter().map(|c| c.name()).collect();
+            format!("{} ({})", q.label().split(" [").next().unwrap_or(""), cols.join(", "))
+        })
+        .collect();
+    let first = traces.first()?.run;
+    if first.kind() != "fixed" && !first.history.has(Column::Phase) {
+        parts.push("the shading of the rocking phases (phase)".into());
+    }
+    (!parts.is_empty()).then(|| format!("Left out, their columns not in history.csv: {}", parts.join("; ")))
+}
+
+/// `text` broken at spaces into lines of at most `width` characters (a longer word on a
+/// line of its own).
+pub fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for word in text.split(' ') {
+        match lines.last_mut() {
+            Some(l) if l.chars().count() + 1 + word.chars().count() <= width => {
+                l.push(' ');
+                l.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    lines
 }
 
 /// The quantities of `wanted` that at least one trace defines.
@@ -47,23 +112,34 @@ pub fn drawable(traces: &[Trace], wanted: &[Quantity]) -> Vec<Quantity> {
 }
 
 /// The SVG of the stacked figure, titled `title`, with a panel for each of `quantities`
-/// that a trace defines (an error if none does).
+/// that a trace defines (an error if none does, naming the columns missing), and a line
+/// naming those left out for want of their columns in `history.csv`.
 pub fn stacked(title: &str, traces: &[Trace], quantities: &[Quantity]) -> Result<String, PlotError> {
     let qs = drawable(traces, quantities);
+    let note = left_out_note(traces, &left_out(traces, quantities));
     if qs.is_empty() || traces.is_empty() {
-        return Err(PlotError::nothing("none of the quantities is defined for these runs"));
+        let why = note.map_or(String::new(), |n| format!(" ({n})"));
+        return Err(PlotError::nothing(format!(
+            "none of the quantities is defined for these runs{why}"
+        )));
     }
     let x = time_span(traces);
-    style::svg(height(qs.len()), |root| {
-        let (top, body) = root.split_vertically(HEADER);
+    let note = note.map_or_else(Vec::new, |n| wrap(&n, NOTE_CHARS));
+    let header = HEADER + NOTE_LINE * note.len() as u32;
+    style::svg(header + PANEL_HEIGHT * qs.len() as u32 + 18, |root| {
+        let (top, body) = root.split_vertically(header);
         let (body, _) = body.split_vertically(PANEL_HEIGHT * qs.len() as u32 + 18);
         top.draw(&Text::new(title, (20, 8), (FONT, 17).into_font()))?;
+        for (k, line) in note.iter().enumerate() {
+            let y = (HEADER + NOTE_LINE * k as u32) as i32;
+            top.draw(&Text::new(line.as_str(), (20, y), (FONT, 13).into_font().color(&style::GREY)))?;
+        }
         let mark = |d: bool| if d { Mark::Dashed } else { Mark::Line };
         let mut entries: Vec<(String, RGBColor, Mark)> = traces
             .iter()
             .map(|t| (t.label.to_string(), t.color, mark(t.dashed)))
             .collect();
-        if traces[0].run.kind() != "fixed" {
+        if traces[0].run.kind() != "fixed" && traces[0].run.history.has(Column::Phase) {
             entries.push((format!("rocking ({})", traces[0].label), style::BLUE, Mark::Shade));
         }
         style::header_legend(&top, &entries, (24, 40))?;
@@ -88,17 +164,8 @@ fn panel(
     bottom: bool,
 ) -> Result<(), PlotError> {
     let mut lines = Vec::new();
-    // The ground and the column forces of the first run that has them only: the ground is
-    // the same for all, and four force series would hide each other.
-    let only_first = matches!(q, Quantity::GroundAccel | Quantity::AxialForces);
-    let defined: Vec<&Trace> = traces.iter().filter(|tr| q.applies(tr.run)).collect();
-    let shown = if only_first {
-        &defined[..defined.len().min(1)]
-    } else {
-        &defined[..]
-    };
     let legend = q == Quantity::AxialForces;
-    for tr in shown {
+    for tr in shown(q, traces) {
         for (i, (name, y)) in q.series(tr.run).into_iter().enumerate() {
             let label = format!("{name} column");
             // The second series of a run (the right column) in the next colour.
@@ -127,4 +194,62 @@ fn panel(
         style::legend(&mut ch)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::history_columns::ALL;
+    use crate::results::History;
+
+    /// A run of `kind` whose history ends at `end` s, with a ground motion.
+    fn run(kind: &str, end: f64) -> Run {
+        let t: Vec<f64> = (0..=10).map(|k| end * f64::from(k) / 10.0).collect();
+        let ones = vec![1.0; t.len()];
+        Run {
+            dir: "run".into(),
+            history: History {
+                columns: ALL.to_vec(),
+                ground_accel_g: ones.clone(),
+                axial_left: ones,
+                t,
+                ..History::default()
+            },
+            events: Vec::new(),
+            summary: serde_json::json!({"kind": kind, "structure": "a-frame", "excitation": {"type": "synthetic"}}),
+        }
+    }
+
+    fn trace(run: &Run) -> Trace<'_> {
+        Trace {
+            run,
+            label: "",
+            color: style::BLUE,
+            dashed: false,
+        }
+    }
+
+    #[test]
+    fn the_ground_is_that_of_the_longest_run_and_spans_the_time_axis() {
+        // A rocking pier that overturned at 1.07 s beside its twin that ran 11 s.
+        let (rk, cv) = (run("flexible", 1.07), run("fixed", 11.0));
+        let traces = [trace(&rk), trace(&cv)];
+        let ground = shown(Quantity::GroundAccel, &traces);
+        assert_eq!(ground.len(), 1);
+        assert_eq!(ground[0].run.kind(), "fixed");
+        assert_eq!(time_span(&traces), (0.0, 11.0));
+        // Equal lengths: the first run's, as before.
+        let (a, b) = (run("flexible", 5.0), run("fixed", 5.0));
+        let traces = [trace(&a), trace(&b)];
+        assert_eq!(shown(Quantity::GroundAccel, &traces)[0].run.kind(), "flexible");
+        // The column forces of the first run only; the deck of both.
+        assert_eq!(shown(Quantity::AxialForces, &traces).len(), 1);
+        assert_eq!(shown(Quantity::DeckAccel, &traces).len(), 2);
+    }
+
+    #[test]
+    fn a_long_note_is_wrapped_at_spaces() {
+        let lines = wrap("aa bb cc dddd e", 5);
+        assert_eq!(lines, ["aa bb", "cc", "dddd", "e"]);
+    }
 }

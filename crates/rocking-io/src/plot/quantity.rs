@@ -1,6 +1,7 @@
 //! The quantities a time-history panel can show, each with its axis label, its unit and
 //! how it is computed from a run's `history.csv` and `summary.json`.
 
+use crate::history_columns::Column;
 use crate::results::Run;
 
 /// A quantity of a time history.
@@ -70,18 +71,56 @@ impl Quantity {
         }
     }
 
-    /// Whether a run of this kind defines the quantity (the fixed-base pier does not rock;
-    /// a rigid frame has no column forces or elongation; free rocking has no ground motion).
-    pub fn applies(self, run: &Run) -> bool {
+    /// The columns of `history.csv` it is computed from.
+    pub fn columns(self) -> &'static [Column] {
+        match self {
+            Quantity::ThetaRatio => &[Column::Theta],
+            Quantity::ThetaDot => &[Column::ThetaDot],
+            Quantity::DeckAccel => &[Column::DeckAccel],
+            Quantity::DeckDisp => &[Column::DeckDisp],
+            Quantity::Elongation => &[Column::V],
+            Quantity::AxialForces => &[Column::AxialLeft, Column::AxialRight],
+            Quantity::OmRatio => &[Column::OverturningMoment],
+            Quantity::GroundAccel => &[Column::GroundAccel],
+        }
+    }
+
+    /// Whether the run's kind, structure and excitation have the quantity at all (the
+    /// fixed-base pier does not rock; a rigid frame or a block has no column forces, only
+    /// the flexible frame an elongation; free rocking has no ground motion).
+    pub fn relevant(self, run: &Run) -> bool {
         let kind = run.kind();
         match self {
             Quantity::ThetaRatio | Quantity::ThetaDot => kind != "fixed",
             Quantity::Elongation => kind == "flexible",
-            Quantity::AxialForces => run.history.axial_left.iter().any(|x| x.is_finite()),
-            // Free rocking: the ground is at rest throughout.
-            Quantity::GroundAccel => run.history.ground_accel_g.iter().any(|x| *x != 0.0),
+            Quantity::AxialForces => kind != "rigid" && run.summary["structure"].as_str() != Some("block"),
+            Quantity::GroundAccel => run.summary["excitation"]["type"].as_str() != Some("free"),
             _ => true,
         }
+    }
+
+    /// Whether the run's `history.csv` has the columns of the quantity.
+    pub fn recorded(self, run: &Run) -> bool {
+        self.columns().iter().all(|c| run.history.has(*c))
+    }
+
+    /// Whether the quantity is relevant to the run but left out of its `history.csv`.
+    pub fn left_out(self, run: &Run) -> bool {
+        self.relevant(run) && !self.recorded(run)
+    }
+
+    /// Whether the run defines the quantity: relevant, recorded and with values (the column
+    /// forces of a rigid frame are empty; free rocking's ground is at rest throughout).
+    pub fn applies(self, run: &Run) -> bool {
+        let kind = run.kind();
+        let defined = match self {
+            Quantity::ThetaRatio | Quantity::ThetaDot => kind != "fixed",
+            Quantity::Elongation => kind == "flexible",
+            Quantity::AxialForces => run.history.axial_left.iter().any(|x| x.is_finite()),
+            Quantity::GroundAccel => run.history.ground_accel_g.iter().any(|x| *x != 0.0),
+            _ => true,
+        };
+        defined && self.recorded(run)
     }
 
     /// The series of the run (one, or two for the column forces: left, right), with the

@@ -89,11 +89,13 @@ pub fn svg(
         root.present()?;
     }
     let dashed = format!("stroke-width=\"{DASHED_WIDTH}\"");
-    Ok(text.replace(&dashed, &format!("{dashed} stroke-dasharray=\"7 4\"")))
+    let text = text.replace(&dashed, &format!("{dashed} stroke-dasharray=\"7 4\""));
+    Ok(super::fine_line::expand(&text))
 }
 
 /// `(t, y)` pairs of a series reduced to the minimum and the maximum of each of `BUCKETS`
-/// time buckets, in time order, so that peaks survive; NaN values are left out (a series
+/// time buckets, in time order, so that peaks survive, and the last point; NaN values are
+/// left out (a series
 /// with gaps is drawn as separate pieces by [`pieces`]).
 pub fn decimate(t: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
     let n = t.len().min(y.len());
@@ -131,6 +133,11 @@ pub fn decimate(t: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
                 out.push((t[c], y[c]));
             }
         }
+    }
+    // The last point, so that a line ends where its series does (a flat tail keeps only
+    // the first point of each bucket).
+    if y[n - 1].is_finite() && out.last().is_none_or(|p| p.0 < t[n - 1]) {
+        out.push((t[n - 1], y[n - 1]));
     }
     out
 }
@@ -225,7 +232,8 @@ pub fn mark_events(chart: &mut Chart, events: &[Event]) -> Result<(), PlotError>
 /// is drawn with this width.
 const DASHED_WIDTH: u32 = 2;
 
-/// A line series; `dashed` draws it in dashes (the second model of a pair).
+/// A line series at sub-pixel precision ([`super::fine_line`]); `dashed` draws it in
+/// dashes (the second model of a pair); `label` is its entry in the chart's legend.
 pub fn line(
     chart: &mut Chart,
     points: &[(f64, f64)],
@@ -233,15 +241,16 @@ pub fn line(
     dashed: bool,
     label: Option<&str>,
 ) -> Result<(), PlotError> {
-    let style = color.stroke_width(if dashed { DASHED_WIDTH } else { 1 });
-    for (k, piece) in pieces(points).into_iter().enumerate() {
-        let anno = chart.draw_series(LineSeries::new(piece, style))?;
-        if k == 0 {
-            if let Some(l) = label {
-                anno.label(l)
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
-            }
-        }
+    let width = if dashed { DASHED_WIDTH } else { 1 };
+    let style = color.stroke_width(width);
+    for piece in pieces(points) {
+        super::fine_line::draw(chart, &piece, color, width, dashed)?;
+    }
+    if let Some(l) = label {
+        chart
+            .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())?
+            .label(l)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
     }
     Ok(())
 }

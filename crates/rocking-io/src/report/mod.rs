@@ -132,9 +132,14 @@ fn figures_section(drawn: &Drawn, keep: &[String]) -> String {
             .as_deref()
             .map(|p| format!(" ({})", esc(p)))
             .unwrap_or_default();
+        let left_out = drawn
+            .left_out
+            .get(&f.file)
+            .map(|n| format!(". {}", esc(n)))
+            .unwrap_or_default();
         let _ = writeln!(
             h,
-            "<figure>{}<figcaption>{}{paper}: <code>figures/{}</code></figcaption></figure>",
+            "<figure>{}<figcaption>{}{paper}: <code>figures/{}</code>{left_out}</figcaption></figure>",
             svg.trim_start_matches(r#"<?xml version="1.0" encoding="UTF-8"?>"#),
             esc(&f.title),
             esc(&f.file)
