@@ -138,3 +138,52 @@ fn the_ground_panel_of_a_twin_figure_runs_to_the_end_of_the_longer_run() {
     // Within a pixel of the right edge of the plotting area, where the longer run ends.
     assert!(right - end < 1.0, "the ground ends at x = {end}, the axis at {right} (starts at {left})");
 }
+
+/// The text of the SVG's `<text>` elements, joined by newlines.
+fn texts(svg: &str) -> String {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| Some(t.split_once('>')?.1.split("</text>").next()?.trim().to_string()))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn the_rocking_spectrum_title_states_the_pulse_and_alpha() {
+    let dir = out_dir("panels-rocking-spectrum");
+    let d = dir.display().to_string();
+    rocking_ok(&["spectrum", "rocking", "--pulse", "sine,0.3,0.5", "--alpha", "0.2", "--p", "1:3:3", "--out", &d]);
+    let t = texts(&svg(&dir, "rocking-spectrum.svg"));
+    assert!(t.contains("one-sine pulse 0.3 g, T = 0.5 s") && t.contains("α = 0.2 rad"), "{t}");
+    // p is the x-axis.
+    assert!(t.contains("frequency parameter p [rad/s]"), "{t}");
+}
+
+#[test]
+fn the_overturning_spectrum_title_states_the_pulse_alpha_and_p() {
+    let dir = out_dir("panels-overturning-spectrum");
+    let d = dir.display().to_string();
+    rocking_ok(&[
+        "spectrum", "overturning", "--pulse", "cosine", "--alpha", "0.2", "--p", "2", "--ratio", "2:3:2", "--amplitude",
+        "1:3:0.5", "--out", &d,
+    ]);
+    let t = texts(&svg(&dir, "overturning-spectrum.svg"));
+    assert!(
+        t.contains("one-cosine pulse") && t.contains("α = 0.2 rad") && t.contains("p = 2 rad/s"),
+        "{t}"
+    );
+}
+
+#[test]
+fn the_fragility_axis_names_the_intensity_measure_and_its_unit() {
+    let dir = out_dir("panels-fragility");
+    std::fs::create_dir_all(&dir).unwrap();
+    let rows = "case,kind,pga_g,outcome,theta_over_theta_cr,message\n\
+        0,rigid,0.2,at_rest,0.3,\n1,rigid,0.2,at_rest,0.1,\n2,rigid,0.8,at_rest,0.3,\n3,rigid,0.8,at_rest,0.1,\n";
+    std::fs::write(dir.join("results.csv"), rows).unwrap();
+    let d = dir.display().to_string();
+    rocking_ok(&["fragility", &d, "--im", "pga_g", "--edp", "theta_over_theta_cr", "--limits", "0.25"]);
+    let t = texts(&svg(&dir, "fragility.svg"));
+    assert!(t.lines().any(|l| l == "PGA [g]"), "{t}");
+    assert!(!t.contains("intensity measure IM"), "{t}");
+}

@@ -159,10 +159,14 @@ pub fn run(a: &FragilityArgs) -> Result<()> {
     std::fs::create_dir_all(&out).map_err(|e| anyhow::anyhow!("cannot create {}: {e}", out.display()))?;
     write_atomically(&out.join("fragility.csv"), |w| w.write_all(table.as_bytes()))?;
     write_atomically(&out.join("fragility-fit.csv"), |w| w.write_all(fits.as_bytes()))?;
+    // What the curves are of, for the figure's axis.
+    let about = serde_json::to_string_pretty(&serde_json::json!({"im": a.im, "edp": a.edp}))?;
+    write_atomically(&out.join("fragility.json"), |w| writeln!(w, "{about}"))?;
     println!(
-        "wrote {}, {}",
+        "wrote {}, {}, {}",
         out.join("fragility.csv").display(),
-        out.join("fragility-fit.csv").display()
+        out.join("fragility-fit.csv").display(),
+        out.join("fragility.json").display()
     );
     crate::commands::plot::plot_after_run(&out)
 }

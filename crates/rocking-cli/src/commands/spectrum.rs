@@ -15,6 +15,7 @@ use rocking::analysis::spectrum::{
 use rocking::excitation::{GroundMotion, Pulse};
 use rocking::model::Restitution;
 use rocking::units::from_g;
+use serde_json::{json, Value};
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
@@ -133,9 +134,25 @@ fn spectrum_motion(a: &RockingSpectrumArgs, g: f64) -> Result<(Box<dyn GroundMot
     }
 }
 
+/// What a rocking spectrum was computed for, for its figure's title
+/// (`rocking-spectrum.json`): the motion, α \[rad\], the model if one was given, and the
+/// range of p \[rad/s\].
+fn rocking_about(a: &RockingSpectrumArgs, alpha: f64, ps: &[f64]) -> String {
+    let motion = match (&a.motion.record, &a.motion.pulse) {
+        (Some(path), _) => json!({"record": path.display().to_string(), "pga_g": a.pga}),
+        (None, Some(p)) => json!({"pulse": {"shape": p.shape.name(), "amplitude_g": p.amp_g, "period_s": p.period_s}}),
+        (None, None) => Value::Null,
+    };
+    let model = a.preset.clone().or_else(|| a.model.as_ref().map(|m| m.display().to_string()));
+    let v = json!({"motion": motion, "alpha_rad": alpha, "model": model,
+        "p_rad_s": [ps.first(), ps.last()]});
+    serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"
+}
+
 fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
     let o = options(&a.block)?;
     let ps = counted("--p", &a.p)?;
+    let mut alpha_rad = a.block.alpha.unwrap_or(f64::NAN);
     let points = if a.preset.is_some() || a.model.is_some() {
         let args = ModelArgs {
             preset: a.preset.clone(),
@@ -149,6 +166,7 @@ fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
             m.analysis.overturn_angle = o.overturn_angle;
         }
         let (ground, t) = spectrum_motion(a, m.structure.gravity())?;
+        alpha_rad = m.structure.alpha();
         rocking_spectrum_scaled(&m.structure, &m.analysis, &ps, &ground, t)?
     } else {
         let alpha = alpha(&a.block)?;
@@ -173,7 +191,11 @@ fn rocking(a: &RockingSpectrumArgs) -> Result<()> {
             println!("{p:>10.4} {size_r_m:>10.4} {theta_max_over_alpha:>10.4}");
         }
     }
-    write_out(a.block.out.as_deref(), &[("rocking-spectrum.csv", csv)])
+    let about = rocking_about(a, alpha_rad, &ps);
+    write_out(
+        a.block.out.as_deref(),
+        &[("rocking-spectrum.csv", csv), ("rocking-spectrum.json", about)],
+    )
 }
 
 fn overturning(a: &OverturningSpectrumArgs) -> Result<()> {
@@ -202,9 +224,16 @@ fn overturning(a: &OverturningSpectrumArgs) -> Result<()> {
         writeln!(min_csv, "{ratio},{}", m.map_or(String::new(), |m| m.to_string()))?;
         print_ratio(ratio, &b, m, &amplitudes);
     }
+    // What it was computed for, for the figure's title.
+    let about = json!({"motion": {"pulse": {"shape": a.pulse.name()}}, "alpha_rad": alpha, "p_rad_s": a.p});
+    let about = serde_json::to_string_pretty(&about)? + "\n";
     write_out(
         a.block.out.as_deref(),
-        &[("overturning-spectrum.csv", csv), ("overturning-minimum.csv", min_csv)],
+        &[
+            ("overturning-spectrum.csv", csv),
+            ("overturning-minimum.csv", min_csv),
+            ("overturning-spectrum.json", about),
+        ],
     )
 }
 

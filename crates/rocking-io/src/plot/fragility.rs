@@ -6,6 +6,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 use rocking::analysis::fragility::normal_cdf;
+use serde_json::Value;
 
 use super::csv_table::{range, Table};
 use super::style::{self, series_color, PlotError};
@@ -53,18 +54,22 @@ pub fn read(dir: &Path) -> Result<Vec<Curve>, ResultsError> {
     Ok(curves)
 }
 
-/// The figure of the curves, drawn as `file`.
-pub fn figure(file: &str, curves: &[Curve]) -> Result<(Figure, String), PlotError> {
+/// The figure of the curves, drawn as `file`, the x-axis named by the intensity measure of
+/// `about` (`fragility.json`) when known.
+pub fn figure(file: &str, curves: &[Curve], about: Option<&Value>) -> Result<(Figure, String), PlotError> {
     let x = range(curves.iter().flat_map(|c| c.observed.iter().map(|p| p.0)))
         .ok_or_else(|| PlotError::nothing("the fragility table has no level"))?;
     let x = (0.0_f64.min(x.0), x.1);
+    let im = about
+        .and_then(|a| a["im"].as_str())
+        .map_or_else(|| "intensity measure IM".to_string(), super::about::im_label);
     let svg = style::svg(480, |root| {
         let mut ch = style::chart(
             root,
             Some("Fragility: probability of exceeding each limit"),
             x,
             (0.0, 1.05),
-            ("intensity measure IM", "probability of exceedance [-]"),
+            (im.as_str(), "probability of exceedance [-]"),
         )?;
         for (i, c) in curves.iter().enumerate() {
             let color = series_color(i);

@@ -6,6 +6,7 @@
 //! module. A figure that cannot be drawn is reported as a [`Failure`] and the others are
 //! still drawn. The caller writes the SVG texts and [`index_json`] into `DIR/figures/`.
 
+pub mod about;
 pub mod csv_table;
 pub mod fine_line;
 pub mod fragility;
@@ -237,22 +238,25 @@ fn curve_figure(root: &Path, table: &Path, d: &mut Drawn) {
     match name.as_deref() {
         Some("rocking-spectrum.csv") => {
             let file = p + "rocking-spectrum.svg";
-            match spectrum::read_rocking(table) {
-                Ok(s) => d.add(file.clone(), spectrum::rocking_figure(&file, &s)),
+            let about = about::read(&folder.join("rocking-spectrum.json"));
+            match spectrum::read_rocking(table).and_then(|s| Ok((s, about?))) {
+                Ok((s, a)) => d.add(file.clone(), spectrum::rocking_figure(&file, &s, a.as_ref())),
                 Err(e) => d.input_failure(file, &e),
             }
         }
         Some("overturning-spectrum.csv") => {
             let file = p + "overturning-spectrum.svg";
-            match spectrum::read_overturning(folder) {
-                Ok(s) => d.add(file.clone(), spectrum::overturning_figure(&file, &s)),
+            let about = about::read(&folder.join("overturning-spectrum.json"));
+            match spectrum::read_overturning(folder).and_then(|s| Ok((s, about?))) {
+                Ok((s, a)) => d.add(file.clone(), spectrum::overturning_figure(&file, &s, a.as_ref())),
                 Err(e) => d.input_failure(file, &e),
             }
         }
         _ => {
             let file = p + "fragility.svg";
-            match fragility::read(folder) {
-                Ok(c) => d.add(file.clone(), fragility::figure(&file, &c)),
+            let about = about::read(&folder.join("fragility.json"));
+            match fragility::read(folder).and_then(|c| Ok((c, about?))) {
+                Ok((c, a)) => d.add(file.clone(), fragility::figure(&file, &c, a.as_ref())),
                 Err(e) => d.input_failure(file, &e),
             }
         }

@@ -6,7 +6,9 @@
 use std::path::Path;
 
 use plotters::prelude::*;
+use serde_json::Value;
 
+use super::about::spectrum_words;
 use super::csv_table::{range, Table};
 use super::style::{self, PlotError, BLUE, GREY, RED};
 use super::Figure;
@@ -29,14 +31,19 @@ pub fn read_rocking(path: &Path) -> Result<RockingSpectrum, ResultsError> {
     Ok(RockingSpectrum(out))
 }
 
-/// The figure of a rocking spectrum, drawn as `file`.
-pub fn rocking_figure(file: &str, s: &RockingSpectrum) -> Result<(Figure, String), PlotError> {
+/// The figure of a rocking spectrum, drawn as `file`, titled with what it was computed for
+/// (`about`, `rocking-spectrum.json`) when known.
+pub fn rocking_figure(file: &str, s: &RockingSpectrum, about: Option<&Value>) -> Result<(Figure, String), PlotError> {
     let x = range(s.0.iter().map(|p| p.0)).ok_or_else(|| PlotError::nothing("the spectrum has no point"))?;
     let top = s.0.iter().filter_map(|p| p.1).fold(1.0_f64, f64::max) * 1.08;
+    let title = match spectrum_words(about) {
+        Some(w) => format!("Rocking spectrum, {w}: peak θ/α against p"),
+        None => "Rocking spectrum of the rigid block: peak θ/α against p".into(),
+    };
     let svg = style::svg(480, |root| {
         let mut ch = style::chart(
             root,
-            Some("Rocking spectrum of the rigid block: peak θ/α against p"),
+            Some(&title),
             x,
             (0.0, top),
             ("frequency parameter p [rad/s]", "peak θ/α [-]"),
@@ -56,7 +63,7 @@ pub fn rocking_figure(file: &str, s: &RockingSpectrum) -> Result<(Figure, String
     })?;
     let fig = Figure {
         file: file.to_string(),
-        title: "Rocking spectrum of the rigid block (peak θ/α against p)".into(),
+        title,
         paper_figure: None,
         quantities: vec!["theta_max_over_alpha".into(), "p_rad_s".into()],
     };
@@ -99,15 +106,24 @@ pub fn read_overturning(dir: &Path) -> Result<OverturningSpectrum, ResultsError>
     Ok(s)
 }
 
-/// The figure of an overturning spectrum, drawn as `file`.
-pub fn overturning_figure(file: &str, s: &OverturningSpectrum) -> Result<(Figure, String), PlotError> {
+/// The figure of an overturning spectrum, drawn as `file`, titled with what it was
+/// computed for (`about`, `overturning-spectrum.json`) when known.
+pub fn overturning_figure(
+    file: &str,
+    s: &OverturningSpectrum,
+    about: Option<&Value>,
+) -> Result<(Figure, String), PlotError> {
     let x = range(s.minimum.iter().map(|m| m.0).chain(s.boundaries.iter().map(|b| b.0)))
         .ok_or_else(|| PlotError::nothing("the spectrum has no point"))?;
     let y = range(s.boundaries.iter().map(|b| b.1)).unwrap_or((0.0, 1.0));
+    let title = match spectrum_words(about) {
+        Some(w) => format!("Overturning spectrum of the rigid block, {w}"),
+        None => "Overturning spectrum of the rigid block under a pulse".into(),
+    };
     let svg = style::svg(480, |root| {
         let mut ch = style::chart(
             root,
-            Some("Overturning spectrum of the rigid block under a pulse"),
+            Some(&title),
             x,
             (0.0, y.1 * 1.1),
             ("pulse frequency over p, ωp/p [-]", "amplitude a_p/(g tan α) [-]"),
@@ -133,7 +149,7 @@ pub fn overturning_figure(file: &str, s: &OverturningSpectrum) -> Result<(Figure
     })?;
     let fig = Figure {
         file: file.to_string(),
-        title: "Overturning spectrum of the rigid block (amplitude against ωp/p)".into(),
+        title,
         paper_figure: None,
         quantities: vec!["amplitude_over_g_tan_alpha".into(), "omega_p_over_p".into()],
     };
