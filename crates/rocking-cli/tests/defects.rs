@@ -341,8 +341,9 @@ fn defect_12_cosmetics() {
     let out = stdout(&o);
     assert!(!out.contains("//"), "{out}");
     assert!(out.contains("dt 2e-11 s") && !out.contains("0.0000000000"), "{out}");
-    assert!(out.contains("end of excitation"), "{out}");
-    assert_eq!(json(&dir.join("summary.json"))["outcome"], "end_of_excitation");
+    // Free rocking cut short: its duration was reached (it has no excitation to end).
+    assert!(out.contains("duration reached at"), "{out}");
+    assert_eq!(json(&dir.join("summary.json"))["outcome"], "duration_reached");
     let o = rocking_ok(&[
         "simulate",
         "--preset",

@@ -207,6 +207,20 @@ fn plot_needs_out() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
 
+/// The `dt_s` of every summary.json under `dir`.
+fn summaries_dt(dir: &Path) -> Vec<f64> {
+    let mut out = Vec::new();
+    for e in fs::read_dir(dir).unwrap().flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            out.extend(summaries_dt(&p));
+        } else if p.file_name().is_some_and(|n| n == "summary.json") {
+            out.push(json(&p)["dt_s"].as_f64().unwrap());
+        }
+    }
+    out
+}
+
 #[test]
 fn demo_draws_the_papers_figures_and_a_report() {
     let dir = out_dir("demo");
@@ -217,6 +231,16 @@ fn demo_draws_the_papers_figures_and_a_report() {
         assert!(out.contains(&format!("[{k}/6]")), "{out}");
     }
     assert!(out.trim_end().ends_with("index.html"), "{out}");
+    // Each study with runs names their time steps, as their summary.json files give them.
+    for (k, sub) in [(2, "2-free-decay"), (3, "3-free-rocking"), (4, "4-harmonic"), (5, "5-overturning"), (6, "6-table2")] {
+        let line = out.lines().find(|l| l.starts_with(&format!("[{k}/6]"))).unwrap();
+        let (_, dts) = line.rsplit_once(", dt ").unwrap_or_else(|| panic!("no dt in {line}"));
+        for dt in summaries_dt(&dir.join(sub)) {
+            let shown = if dt < 1e-3 { format!("{dt:e}") } else { format!("{dt}") };
+            assert!(dts.contains(&format!("{shown} s")), "{line} lacks dt {shown} s");
+        }
+    }
+    assert!(!out.lines().next().unwrap().contains(", dt "), "the restitution study has no run");
     let papers: Vec<String> = index(&dir)
         .iter()
         .filter_map(|f| f["paper_figure"].as_str().map(String::from))

@@ -490,7 +490,7 @@ fn summary_json_of_a_run_that_is_cut_short() {
     let (sys, theta0) = free_rocking_system();
     let summary = simulate(&sys, &Quiet, Initial::Free { theta0 }, 1.0, &mut NoHistory).unwrap();
     let j = summary_json(&summary, &sys);
-    assert_eq!(j["outcome"], "end_of_excitation");
+    assert_eq!(j["outcome"], "duration_reached");
     assert!(j["rest_time_s"].is_null());
     assert!(j["overturn_time_s"].is_null());
 }

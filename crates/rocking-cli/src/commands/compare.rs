@@ -218,10 +218,11 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
         return Err(e);
     }
     // The files first: printing may meet a closed pipe, which ends the program.
+    let mut drawn = None;
     if let Some(out) = &a.out {
         write_outputs(out, &sys, &conventional, &results, &details, &step)?;
         if a.plot {
-            crate::commands::plot::plot_after_run(out)?;
+            drawn = Some(crate::commands::plot::draw_and_write(out)?);
         }
     }
     if show {
@@ -236,6 +237,10 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
         println!(
             "wrote {shown}/{{table.csv, table.json}} and each run's files under {shown}/<pga>/<conventional|rocking>/"
         );
+    }
+    // The figures' line after the table.
+    if let (Some(out), Some(d)) = (&a.out, &drawn) {
+        crate::commands::plot::say_drawn(out, d)?;
     }
     Ok(())
 }

@@ -318,6 +318,41 @@ fn table2(dir: &Path, record: Option<&PathBuf>) -> Result<String> {
     Ok(what)
 }
 
+/// The time steps of the runs under `dir`, as their `summary.json` files give them:
+/// `, dt 2.5e-4 s`; with several, each with its kinds of model (`, dt 3.125e-4 s
+/// (flexible) and 0.01 s (rigid)`); nothing without a run.
+fn time_steps(dir: &Path) -> String {
+    let mut steps: Vec<(f64, String)> = rocking_io::results::find_runs(dir)
+        .map(|f| f.runs)
+        .unwrap_or_default()
+        .iter()
+        .filter_map(|r| {
+            let s = rocking_io::results::read_summary(&r.join("summary.json")).ok()?;
+            Some((s["dt_s"].as_f64()?, s["kind"].as_str()?.to_string()))
+        })
+        .collect();
+    steps.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    steps.dedup();
+    let mut dts: Vec<(f64, Vec<String>)> = Vec::new();
+    for (dt, kind) in steps {
+        match dts.last_mut() {
+            Some((d, kinds)) if *d == dt => kinds.push(kind),
+            _ => dts.push((dt, vec![kind])),
+        }
+    }
+    match dts.as_slice() {
+        [] => String::new(),
+        [(dt, _)] => format!(", dt {} s", crate::show::num(*dt)),
+        _ => {
+            let each: Vec<String> = dts
+                .iter()
+                .map(|(dt, kinds)| format!("{} s ({})", crate::show::num(*dt), kinds.join(", ")))
+                .collect();
+            format!(", dt {}", each.join(" and "))
+        }
+    }
+}
+
 /// A progress line on stdout; a closed pipe (`| head`) does not stop the demo, whose files
 /// are still written complete.
 fn say(line: &str) {
@@ -342,7 +377,8 @@ pub fn run(a: &DemoArgs) -> Result<()> {
     for (i, (sub, step)) in studies.iter().enumerate() {
         let t = Instant::now();
         let what = step(&out.join(sub))?;
-        say(&format!("[{}/6] {what}: {:.2} s", i + 1, t.elapsed().as_secs_f64()));
+        let secs = t.elapsed().as_secs_f64();
+        say(&format!("[{}/6] {what}{}: {secs:.2} s", i + 1, time_steps(&out.join(sub))));
     }
     let t = Instant::now();
     let drawn = plot::draw_and_write(out)?;

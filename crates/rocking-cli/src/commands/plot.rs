@@ -50,15 +50,21 @@ pub fn failures(drawn: &Drawn) -> Result<()> {
     }
 }
 
-/// `--plot` of simulate and compare: draws the figures of the folder just written.
-pub fn plot_after_run(dir: &Path) -> Result<()> {
-    let drawn = draw_and_write(dir)?;
+/// The line of `--plot` saying what was drawn into `dir/figures/`, then the error for the
+/// figures that failed, if any.
+pub fn say_drawn(dir: &Path, drawn: &Drawn) -> Result<()> {
     println!(
         "drew {} figure(s) into {}",
         drawn.figures.len(),
         dir.join("figures").display()
     );
-    failures(&drawn)
+    failures(drawn)
+}
+
+/// Draws the figures of the folder just written and says so (`spectrum`, `fragility`).
+pub fn plot_after_run(dir: &Path) -> Result<()> {
+    let drawn = draw_and_write(dir)?;
+    say_drawn(dir, &drawn)
 }
 
 /// Draws every figure that DIR's outputs support into DIR/figures/ with its index.json; an

@@ -11,7 +11,7 @@ use anyhow::{Context, Result};
 use indicatif::ProgressBar;
 use rocking::analysis::convergence::peak_changes;
 use rocking::analysis::timestep::{at_dt, ExcitationScales};
-use rocking::analysis::{simulate, Initial, NoHistory, Observer, Outcome, Peaks, Summary};
+use rocking::analysis::{simulate, Initial, NoHistory, Observer, Peaks, Summary};
 use rocking::dynamics::System;
 use rocking::excitation::{GroundMotion, Harmonic, Pulse, PulseShape, Quiet};
 use rocking::model::{Kind, Structure};
@@ -362,10 +362,12 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         bar: progress::bar(estimate.steps),
     };
     let summary = run_and_write(&sys, &ex, duration, plan)?;
-    // The figures before anything is printed: printing may meet a closed pipe.
-    if let (Some(dir), true) = (&a.out, a.plot) {
-        crate::commands::plot::plot_after_run(dir)?;
-    }
+    // The figures before anything is printed, as printing may meet a closed pipe; their
+    // line after the run's summary.
+    let drawn = match (&a.out, a.plot) {
+        (Some(dir), true) => Some(crate::commands::plot::draw_and_write(dir)?),
+        _ => None,
+    };
     print_summary(&name, &sys, &ex.description, &summary);
     warn_capacity(&sys, &summary.peaks, "the pier");
     if a.check_convergence {
@@ -378,6 +380,9 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     }
     if let Some(dir) = &a.out {
         println!("wrote {}/{{history.csv, events.csv, summary.json}}", outdir::shown(dir));
+        if let Some(d) = &drawn {
+            crate::commands::plot::say_drawn(dir, d)?;
+        }
     }
     Ok(())
 }
@@ -414,15 +419,10 @@ fn print_summary(name: &str, sys: &System, excitation: &str, s: &Summary) {
         show::num(an.dt),
     );
     println!("excitation: {excitation}; simulated {:.4} s", s.simulated_time_s);
-    let outcome = match s.outcome {
-        Outcome::EndOfExcitation => "end of excitation: standing when the run ended".to_string(),
-        Outcome::DurationReached => {
-            "duration reached before the end of the excitation: standing when the run ended".to_string()
-        }
-        Outcome::AtRest { t } => format!("came to rest at t = {t:.6} s"),
-        Outcome::Overturned { t } => format!("OVERTURNED at t = {t:.6} s"),
-    };
-    println!("outcome: {outcome}");
+    println!(
+        "outcome: {}",
+        s.outcome.describe(s.simulated_time_s, s.excitation_end_s > 0.0)
+    );
     if an.kind != Kind::Fixed {
         println!(
             "uplifts {}, impacts {}, rocking {:.1} % of the time",

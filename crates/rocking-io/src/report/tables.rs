@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use rocking::analysis::Outcome;
 use serde_json::Value;
 
 use crate::results::Run;
@@ -49,6 +50,24 @@ fn rel(root: &Path, dir: &Path) -> String {
 /// A field of a summary.
 type Field = fn(&Value) -> &Value;
 
+/// How the run of `summary` ended, in the words of `rocking simulate`'s `outcome:` line
+/// ([`Outcome::describe`]); the name as written when it is not one.
+pub fn outcome_words(summary: &Value) -> String {
+    let name = summary["outcome"].as_str().unwrap_or("");
+    let t = summary["rest_time_s"].as_f64().or(summary["overturn_time_s"].as_f64());
+    let end = summary["simulated_time_s"].as_f64().unwrap_or(f64::NAN);
+    let excited = summary["excitation_end_s"].as_f64().is_some_and(|e| e > 0.0);
+    Outcome::from_name(name, t).map_or_else(|| name.to_string(), |o| o.describe(end, excited))
+}
+
+/// The rocking pier's outcome in a comparison, in the words of `rocking compare`'s table.
+fn compare_outcome(rocking: &Value) -> String {
+    match (rocking["outcome"].as_str(), rocking["overturn_time_s"].as_f64()) {
+        (Some("overturned"), Some(t)) => format!("OVERTURNED at {t:.3} s"),
+        _ => "not overturned".into(),
+    }
+}
+
 /// One row per run: kind, outcome, events, peaks.
 pub fn summaries(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
     let cols: [(&str, Field); 12] = [
@@ -73,8 +92,13 @@ pub fn summaries(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
     h += "</tr>\n";
     for (dir, run) in runs {
         let _ = write!(h, "<tr><td>{}</td>", esc(&rel(root, dir)));
-        for (_, f) in &cols {
-            let _ = write!(h, "<td>{}</td>", cell(f(&run.summary)));
+        for (name, f) in &cols {
+            let text = if *name == "outcome" {
+                esc(&outcome_words(&run.summary))
+            } else {
+                cell(f(&run.summary))
+            };
+            let _ = write!(h, "<td>{text}</td>");
         }
         h += "</tr>\n";
     }
@@ -118,7 +142,7 @@ pub fn comparison(table: &Value) -> String {
     }
     h += "<tr><td>RPS outcome</td>";
     for l in &levels {
-        let _ = write!(h, "<td colspan=\"3\">{}</td>", cell(&l["rocking"]["outcome"]));
+        let _ = write!(h, "<td colspan=\"3\">{}</td>", esc(&compare_outcome(&l["rocking"])));
     }
     h + "</tr></table>\n"
 }

@@ -175,8 +175,9 @@ where
     };
     let mut outcome = run_steps(&mut run, &mut c, (ground, &trig, &bounds), &mut clock)?;
     bounds.check(sys, c.t, &c.st, c.impulse)?;
-    // Cut short by more than half a step before the excitation's end.
-    if outcome == Outcome::EndOfExcitation && c.t + 0.5 * dt < c.quiet_from {
+    // Cut short by more than half a step before the excitation's end, or, without any
+    // excitation (free rocking), before the structure came to rest.
+    if outcome == Outcome::EndOfExcitation && (c.t + 0.5 * dt < c.quiet_from || c.quiet_from <= 0.0) {
         outcome = Outcome::DurationReached;
     }
     let simulated = c.t;
