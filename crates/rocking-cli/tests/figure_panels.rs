@@ -55,19 +55,35 @@ fn the_readme_history_columns_give_the_theta_panel_and_name_the_rest() {
     let o = rocking(&["plot", &d]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let e = stderr(&o);
-    assert!(e.contains("history.svg") && e.contains("theta_dot_rad_s") && e.contains("ground_accel_g"), "{e}");
+    assert!(
+        e.contains("history.svg") && e.contains("theta_dot_rad_s") && e.contains("ground_accel_g"),
+        "{e}"
+    );
     let s = svg(&dir, "history.svg");
     assert!(s.contains("θ/θcr [-]"), "the θ panel is drawn");
     assert!(!s.contains("deck accel. [g]"), "no panel without its column");
-    for col in ["theta_dot_rad_s", "deck_accel_g", "deck_disp_m", "v_m", "overturning_moment_n_m", "ground_accel_g"] {
+    for col in [
+        "theta_dot_rad_s",
+        "deck_accel_g",
+        "deck_disp_m",
+        "v_m",
+        "overturning_moment_n_m",
+        "ground_accel_g",
+    ] {
         assert!(s.contains(col), "the figure names the left-out column {col}");
     }
     assert!(!polylines(&s, BLUE).is_empty(), "θ/θcr is drawn");
     let o = rocking(&["report", &d]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
-    assert!(html.contains("<svg") && html.contains("θ/θcr [-]"), "the report shows the figure");
-    assert!(html.contains("Left out") && html.contains("theta_dot_rad_s"), "and names what is left out");
+    assert!(
+        html.contains("<svg") && html.contains("θ/θcr [-]"),
+        "the report shows the figure"
+    );
+    assert!(
+        html.contains("Left out") && html.contains("theta_dot_rad_s"),
+        "and names what is left out"
+    );
 }
 
 #[test]
@@ -80,19 +96,27 @@ fn history_columns_without_the_time_keep_t_s_first() {
     rocking_ok(&["plot", &dir.display().to_string()]);
     let s = svg(&dir, "history.svg");
     assert!(s.contains("θ/θcr [-]") && s.contains("deck accel. [g]"), "both panels");
-    assert!(s.contains("the shading of the rocking phases (phase)"), "no phase, no shading: said");
+    assert!(
+        s.contains("the shading of the rocking phases (phase)"),
+        "no phase, no shading: said"
+    );
 }
 
 #[test]
 fn a_history_header_with_an_unknown_column_is_bad_input_naming_it() {
     let dir = harmonic_run("panels-bad-header", &["--history-columns", "t_s,theta_rad"]);
     let h = dir.join("history.csv");
-    let text = std::fs::read_to_string(&h).unwrap().replacen("t_s,theta_rad", "t_s,angle", 1);
+    let text = std::fs::read_to_string(&h)
+        .unwrap()
+        .replacen("t_s,theta_rad", "t_s,angle", 1);
     std::fs::write(&h, text).unwrap();
     let o = rocking(&["plot", &dir.display().to_string()]);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
-    assert!(e.contains("history.csv, line 1") && e.contains("`angle` is not one"), "{e}");
+    assert!(
+        e.contains("history.csv, line 1") && e.contains("`angle` is not one"),
+        "{e}"
+    );
     assert!(!e.contains("panicked"), "{e}");
 }
 
@@ -104,7 +128,11 @@ fn data_lines_are_drawn_at_sub_pixel_precision() {
     assert!(pts.len() > 1000, "{} points", pts.len());
     // Whole pixels everywhere would be the staircase of a zoomed figure.
     let fractional = pts.iter().filter(|(x, y)| x.fract() != 0.0 || y.fract() != 0.0).count();
-    assert!(fractional > pts.len() / 2, "{fractional} of {} points off the pixel grid", pts.len());
+    assert!(
+        fractional > pts.len() / 2,
+        "{fractional} of {} points off the pixel grid",
+        pts.len()
+    );
 }
 
 #[test]
@@ -114,12 +142,25 @@ fn the_ground_panel_of_a_twin_figure_runs_to_the_end_of_the_longer_run() {
     let dir = out_dir("panels-twin-ground");
     let d = dir.display().to_string();
     rocking_ok(&[
-        "compare", "--preset", "paper-model", "--synthetic", "1,,6", "--pga", "1", "--overturn-angle", "alpha", "--out", &d,
+        "compare",
+        "--preset",
+        "paper-model",
+        "--synthetic",
+        "1,,6",
+        "--pga",
+        "1",
+        "--overturn-angle",
+        "alpha",
+        "--out",
+        &d,
         "--plot",
     ]);
     let rk = json(&dir.join("1/rocking/summary.json"));
     let cv = json(&dir.join("1/conventional/summary.json"));
-    let (t_rk, t_cv) = (rk["simulated_time_s"].as_f64().unwrap(), cv["simulated_time_s"].as_f64().unwrap());
+    let (t_rk, t_cv) = (
+        rk["simulated_time_s"].as_f64().unwrap(),
+        cv["simulated_time_s"].as_f64().unwrap(),
+    );
     assert_eq!(rk["outcome"], "overturned");
     assert!(t_rk < 0.5 * t_cv, "the rocking run {t_rk} s, the conventional {t_cv} s");
     let s = svg(&dir, "1-twin.svg");
@@ -136,7 +177,10 @@ fn the_ground_panel_of_a_twin_figure_runs_to_the_end_of_the_longer_run() {
     let ground = lines.iter().max_by(|a, b| mean_y(a).total_cmp(&mean_y(b))).unwrap();
     let end = ground.iter().map(|p| p.0).fold(f64::MIN, f64::max);
     // Within a pixel of the right edge of the plotting area, where the longer run ends.
-    assert!(right - end < 1.0, "the ground ends at x = {end}, the axis at {right} (starts at {left})");
+    assert!(
+        right - end < 1.0,
+        "the ground ends at x = {end}, the axis at {right} (starts at {left})"
+    );
 }
 
 /// The text of the SVG's `<text>` elements, joined by newlines.
@@ -152,9 +196,23 @@ fn texts(svg: &str) -> String {
 fn the_rocking_spectrum_title_states_the_pulse_and_alpha() {
     let dir = out_dir("panels-rocking-spectrum");
     let d = dir.display().to_string();
-    rocking_ok(&["spectrum", "rocking", "--pulse", "sine,0.3,0.5", "--alpha", "0.2", "--p", "1:3:3", "--out", &d]);
+    rocking_ok(&[
+        "spectrum",
+        "rocking",
+        "--pulse",
+        "sine,0.3,0.5",
+        "--alpha",
+        "0.2",
+        "--p",
+        "1:3:3",
+        "--out",
+        &d,
+    ]);
     let t = texts(&svg(&dir, "rocking-spectrum.svg"));
-    assert!(t.contains("one-sine pulse 0.3 g, T = 0.5 s") && t.contains("α = 0.2 rad"), "{t}");
+    assert!(
+        t.contains("one-sine pulse 0.3 g, T = 0.5 s") && t.contains("α = 0.2 rad"),
+        "{t}"
+    );
     // p is the x-axis.
     assert!(t.contains("frequency parameter p [rad/s]"), "{t}");
 }
@@ -164,8 +222,20 @@ fn the_overturning_spectrum_title_states_the_pulse_alpha_and_p() {
     let dir = out_dir("panels-overturning-spectrum");
     let d = dir.display().to_string();
     rocking_ok(&[
-        "spectrum", "overturning", "--pulse", "cosine", "--alpha", "0.2", "--p", "2", "--ratio", "2:3:2", "--amplitude",
-        "1:3:0.5", "--out", &d,
+        "spectrum",
+        "overturning",
+        "--pulse",
+        "cosine",
+        "--alpha",
+        "0.2",
+        "--p",
+        "2",
+        "--ratio",
+        "2:3:2",
+        "--amplitude",
+        "1:3:0.5",
+        "--out",
+        &d,
     ]);
     let t = texts(&svg(&dir, "overturning-spectrum.svg"));
     assert!(
@@ -182,7 +252,16 @@ fn the_fragility_axis_names_the_intensity_measure_and_its_unit() {
         0,rigid,0.2,at_rest,0.3,\n1,rigid,0.2,at_rest,0.1,\n2,rigid,0.8,at_rest,0.3,\n3,rigid,0.8,at_rest,0.1,\n";
     std::fs::write(dir.join("results.csv"), rows).unwrap();
     let d = dir.display().to_string();
-    rocking_ok(&["fragility", &d, "--im", "pga_g", "--edp", "theta_over_theta_cr", "--limits", "0.25"]);
+    rocking_ok(&[
+        "fragility",
+        &d,
+        "--im",
+        "pga_g",
+        "--edp",
+        "theta_over_theta_cr",
+        "--limits",
+        "0.25",
+    ]);
     let t = texts(&svg(&dir, "fragility.svg"));
     assert!(t.lines().any(|l| l == "PGA [g]"), "{t}");
     assert!(!t.contains("intensity measure IM"), "{t}");

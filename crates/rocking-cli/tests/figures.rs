@@ -232,7 +232,13 @@ fn demo_draws_the_papers_figures_and_a_report() {
     }
     assert!(out.trim_end().ends_with("index.html"), "{out}");
     // Each study with runs names their time steps, as their summary.json files give them.
-    for (k, sub) in [(2, "2-free-decay"), (3, "3-free-rocking"), (4, "4-harmonic"), (5, "5-overturning"), (6, "6-table2")] {
+    for (k, sub) in [
+        (2, "2-free-decay"),
+        (3, "3-free-rocking"),
+        (4, "4-harmonic"),
+        (5, "5-overturning"),
+        (6, "6-table2"),
+    ] {
         let line = out.lines().find(|l| l.starts_with(&format!("[{k}/6]"))).unwrap();
         let (_, dts) = line.rsplit_once(", dt ").unwrap_or_else(|| panic!("no dt in {line}"));
         for dt in summaries_dt(&dir.join(sub)) {
@@ -240,7 +246,10 @@ fn demo_draws_the_papers_figures_and_a_report() {
             assert!(dts.contains(&format!("{shown} s")), "{line} lacks dt {shown} s");
         }
     }
-    assert!(!out.lines().next().unwrap().contains(", dt "), "the restitution study has no run");
+    assert!(
+        !out.lines().next().unwrap().contains(", dt "),
+        "the restitution study has no run"
+    );
     let papers: Vec<String> = index(&dir)
         .iter()
         .filter_map(|f| f["paper_figure"].as_str().map(String::from))

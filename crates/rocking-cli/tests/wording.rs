@@ -20,7 +20,10 @@ fn simulate(name: &str, extra: &[&str]) -> (PathBuf, String) {
 }
 
 fn outcome_line(out: &str) -> String {
-    out.lines().find(|l| l.starts_with("outcome: ")).unwrap_or("").to_string()
+    out.lines()
+        .find(|l| l.starts_with("outcome: "))
+        .unwrap_or("")
+        .to_string()
 }
 
 fn report(dir: &Path) -> String {
@@ -68,5 +71,9 @@ fn the_plot_line_comes_after_the_runs_summary() {
     assert!(at("drew 1 figure(s)") > at("outcome: "), "{out}");
     assert!(at("drew 1 figure(s)") > at("peak deck acceleration"), "{out}");
     assert!(at("drew 1 figure(s)") > at("wrote "), "{out}");
-    assert!(out.trim_end().ends_with(&format!("into {}", dir.join("figures").display())), "{out}");
+    assert!(
+        out.trim_end()
+            .ends_with(&format!("into {}", dir.join("figures").display())),
+        "{out}"
+    );
 }

@@ -218,13 +218,13 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
         return Err(e);
     }
     // The files first: printing may meet a closed pipe, which ends the program.
-    let mut drawn = None;
-    if let Some(out) = &a.out {
-        write_outputs(out, &sys, &conventional, &results, &details, &step)?;
-        if a.plot {
-            drawn = Some(crate::commands::plot::draw_and_write(out)?);
+    let drawn = match &a.out {
+        Some(out) => {
+            write_outputs(out, &sys, &conventional, &results, &details, &step)?;
+            a.plot.then(|| crate::commands::plot::draw_and_write(out)).transpose()?
         }
-    }
+        None => None,
+    };
     if show {
         print_table(&name, &what, time_scale, &sys, &results);
     }
@@ -232,17 +232,20 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
         check_convergence(&sys, &results, levels, motion_at, tail)?;
     }
     warn_capacities(&sys, &conventional, &results);
-    if let (Some(out), true) = (&a.out, show) {
+    say_written(a.out.as_deref(), show, drawn.as_ref())
+}
+
+/// The lines of what was written into `out`: its files when the table is shown, then the
+/// figures of `--plot`.
+fn say_written(out: Option<&Path>, show: bool, drawn: Option<&rocking_io::plot::Drawn>) -> Result<()> {
+    let Some(out) = out else { return Ok(()) };
+    if show {
         let shown = outdir::shown(out);
         println!(
             "wrote {shown}/{{table.csv, table.json}} and each run's files under {shown}/<pga>/<conventional|rocking>/"
         );
     }
-    // The figures' line after the table.
-    if let (Some(out), Some(d)) = (&a.out, &drawn) {
-        crate::commands::plot::say_drawn(out, d)?;
-    }
-    Ok(())
+    drawn.map_or(Ok(()), |d| crate::commands::plot::say_drawn(out, d))
 }
 
 /// Finishes every run's history and events files (still partial until `write_outputs`).

@@ -378,7 +378,11 @@ pub fn run(a: &DemoArgs) -> Result<()> {
         let t = Instant::now();
         let what = step(&out.join(sub))?;
         let secs = t.elapsed().as_secs_f64();
-        say(&format!("[{}/6] {what}{}: {secs:.2} s", i + 1, time_steps(&out.join(sub))));
+        say(&format!(
+            "[{}/6] {what}{}: {secs:.2} s",
+            i + 1,
+            time_steps(&out.join(sub))
+        ));
     }
     let t = Instant::now();
     let drawn = plot::draw_and_write(out)?;

@@ -143,7 +143,10 @@ fn rocking_about(a: &RockingSpectrumArgs, alpha: f64, ps: &[f64]) -> String {
         (None, Some(p)) => json!({"pulse": {"shape": p.shape.name(), "amplitude_g": p.amp_g, "period_s": p.period_s}}),
         (None, None) => Value::Null,
     };
-    let model = a.preset.clone().or_else(|| a.model.as_ref().map(|m| m.display().to_string()));
+    let model = a
+        .preset
+        .clone()
+        .or_else(|| a.model.as_ref().map(|m| m.display().to_string()));
     let v = json!({"motion": motion, "alpha_rad": alpha, "model": model,
         "p_rad_s": [ps.first(), ps.last()]});
     serde_json::to_string_pretty(&v).unwrap_or_default() + "\n"

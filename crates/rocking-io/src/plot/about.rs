@@ -44,7 +44,9 @@ fn motion(m: &Value) -> Option<String> {
         return Some(s);
     }
     let path = m["record"].as_str()?;
-    let name = Path::new(path).file_name().map_or(path.into(), |n| n.to_string_lossy().into_owned());
+    let name = Path::new(path)
+        .file_name()
+        .map_or(path.into(), |n| n.to_string_lossy().into_owned());
     Some(match m["pga_g"].as_f64() {
         Some(g) => format!("record {name} at PGA {} g", num(g)),
         None => format!("record {name}"),
@@ -118,7 +120,10 @@ mod tests {
             "one-cosine pulse, α = 0.2 rad, p = 2 rad/s"
         );
         let a = json!({"motion": {"pulse": {"shape": "sine", "amplitude_g": 0.3, "period_s": 0.5}}, "alpha_rad": 0.2});
-        assert_eq!(spectrum_words(Some(&a)).unwrap(), "one-sine pulse 0.3 g, T = 0.5 s, α = 0.2 rad");
+        assert_eq!(
+            spectrum_words(Some(&a)).unwrap(),
+            "one-sine pulse 0.3 g, T = 0.5 s, α = 0.2 rad"
+        );
         assert_eq!(spectrum_words(None), None);
     }
 }

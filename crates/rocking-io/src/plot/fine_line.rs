@@ -44,7 +44,13 @@ fn pixels(chart: &Chart, points: &[(f64, f64)]) -> String {
 
 /// Draws the polyline through `points` (finite, in the chart's values) in `color`, `width`
 /// pixels wide, dashed or not.
-pub fn draw(chart: &mut Chart, points: &[(f64, f64)], color: RGBColor, width: u32, dashed: bool) -> Result<(), PlotError> {
+pub fn draw(
+    chart: &mut Chart,
+    points: &[(f64, f64)],
+    color: RGBColor,
+    width: u32,
+    dashed: bool,
+) -> Result<(), PlotError> {
     if points.is_empty() {
         return Ok(());
     }
@@ -55,7 +61,9 @@ pub fn draw(chart: &mut Chart, points: &[(f64, f64)], color: RGBColor, width: u3
         pixels(chart, points)
     );
     let at = (chart.x_range().start, chart.y_range().start);
-    chart.plotting_area().draw(&Text::new(text, at, ("sans-serif", 10).into_font()))?;
+    chart
+        .plotting_area()
+        .draw(&Text::new(text, at, ("sans-serif", 10).into_font()))?;
     Ok(())
 }
 

@@ -132,7 +132,11 @@ pub fn stacked(title: &str, traces: &[Trace], quantities: &[Quantity]) -> Result
         top.draw(&Text::new(title, (20, 8), (FONT, 17).into_font()))?;
         for (k, line) in note.iter().enumerate() {
             let y = (HEADER + NOTE_LINE * k as u32) as i32;
-            top.draw(&Text::new(line.as_str(), (20, y), (FONT, 13).into_font().color(&style::GREY)))?;
+            top.draw(&Text::new(
+                line.as_str(),
+                (20, y),
+                (FONT, 13).into_font().color(&style::GREY),
+            ))?;
         }
         let mark = |d: bool| if d { Mark::Dashed } else { Mark::Line };
         let mut entries: Vec<(String, RGBColor, Mark)> = traces
