@@ -168,14 +168,16 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
     let (results, replacement) = run.all(a.out.as_deref())?;
     let conventional = fixed_twin(&sys)?;
     // The files first: printing may meet a closed pipe, which ends the program.
-    if let Some(out) = &a.out {
-        write_outputs(out, &sys, &conventional, &results, &mo, &step)?;
-        // The folder's lock kept until the figures are drawn.
-        let _lock = replacement.map(Replacement::finish).transpose()?;
-        if a.plot {
-            crate::commands::plot::plot_after_run(out)?;
+    // The folder's lock kept until the figures are drawn.
+    let mut _lock = None;
+    let drawn = match &a.out {
+        Some(out) => {
+            write_outputs(out, &sys, &conventional, &results, &mo, &step)?;
+            _lock = replacement.map(Replacement::finish).transpose()?;
+            a.plot.then(|| crate::commands::plot::draw_and_write(out)).transpose()?
         }
-    }
+        None => None,
+    };
     if show {
         print_table(&name, &mo.what, time_scale, &sys, &results);
     }
@@ -183,13 +185,20 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
         check_convergence(&sys, &results, &mo, tail)?;
     }
     warn_capacities(&sys, &conventional, &results);
-    if let (Some(out), true) = (&a.out, show) {
+    say_written(a.out.as_deref(), show, drawn.as_ref())
+}
+
+/// The lines of what was written into `out`: its files when the table is shown, then the
+/// figures of `--plot`.
+fn say_written(out: Option<&Path>, show: bool, drawn: Option<&rocking_io::plot::Drawn>) -> Result<()> {
+    let Some(out) = out else { return Ok(()) };
+    if show {
         let shown = outdir::shown(out);
         println!(
             "wrote {shown}/{{table.csv, table.json}} and each run's files under {shown}/<pga>/<conventional|rocking>/"
         );
     }
-    Ok(())
+    drawn.map_or(Ok(()), |d| crate::commands::plot::say_drawn(out, d))
 }
 
 /// The runs of a comparison: the pier, its motion and what each run records.

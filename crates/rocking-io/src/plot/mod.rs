@@ -6,7 +6,9 @@
 //! module. A figure that cannot be drawn is reported as a [`Failure`] and the others are
 //! still drawn. The caller writes the SVG texts and [`index_json`] into `DIR/figures/`.
 
+pub mod about;
 pub mod csv_table;
+pub mod fine_line;
 pub mod fragility;
 pub mod history;
 pub mod modes;
@@ -60,6 +62,8 @@ pub struct Drawn {
     pub failures: Vec<Failure>,
     /// The runs that could be read, by folder.
     pub runs: BTreeMap<PathBuf, Run>,
+    /// What a figure left out for want of columns in `history.csv`, by figure file.
+    pub left_out: BTreeMap<String, String>,
 }
 
 /// `figures/index.json`: a list of `{file, title, paper_figure, quantities}`.
@@ -162,6 +166,9 @@ pub fn plot_folder(dir: &Path) -> Result<Drawn, ResultsError> {
         let run = &d.runs[r];
         let twin = twin_of(r).and_then(|t| d.runs.get(&t));
         let res = history::figure(&file, &run_name(dir, r), run, twin);
+        if let (Ok(_), Some(note)) = (&res, history::left_out(run, twin)) {
+            d.left_out.insert(file.clone(), note);
+        }
         d.add(file, res);
     }
     Ok(d)
@@ -233,15 +240,17 @@ fn curve_figure(root: &Path, table: &Path, d: &mut Drawn) {
     match name.as_deref() {
         Some("rocking-spectrum.csv") => {
             let file = p + "rocking-spectrum.svg";
-            match spectrum::read_rocking(table) {
-                Ok(s) => d.add(file.clone(), spectrum::rocking_figure(&file, &s)),
+            let about = about::read(&folder.join("rocking-spectrum.json"));
+            match spectrum::read_rocking(table).and_then(|s| Ok((s, about?))) {
+                Ok((s, a)) => d.add(file.clone(), spectrum::rocking_figure(&file, &s, a.as_ref())),
                 Err(e) => d.input_failure(file, &e),
             }
         }
         Some("overturning-spectrum.csv") => {
             let file = p + "overturning-spectrum.svg";
-            match spectrum::read_overturning(folder) {
-                Ok(s) => d.add(file.clone(), spectrum::overturning_figure(&file, &s)),
+            let about = about::read(&folder.join("overturning-spectrum.json"));
+            match spectrum::read_overturning(folder).and_then(|s| Ok((s, about?))) {
+                Ok((s, a)) => d.add(file.clone(), spectrum::overturning_figure(&file, &s, a.as_ref())),
                 Err(e) => d.input_failure(file, &e),
             }
         }
@@ -254,8 +263,9 @@ fn curve_figure(root: &Path, table: &Path, d: &mut Drawn) {
         }
         _ => {
             let file = p + "fragility.svg";
-            match fragility::read(folder) {
-                Ok(c) => d.add(file.clone(), fragility::figure(&file, &c)),
+            let about = about::read(&folder.join("fragility.json"));
+            match fragility::read(folder).and_then(|c| Ok((c, about?))) {
+                Ok((c, a)) => d.add(file.clone(), fragility::figure(&file, &c, a.as_ref())),
                 Err(e) => d.input_failure(file, &e),
             }
         }
