@@ -261,7 +261,7 @@ fn folder_commands<'a>(d: &'a str, sweep: &'a str, spec: &'a str) -> Vec<Vec<&'a
             "--ratio",
             "0.5:1:2",
             "--amplitude",
-            "0.9:2:0.5",
+            "0.9:1.9:3",
             "--out",
             d,
         ],
