@@ -233,7 +233,7 @@ fn the_overturning_spectrum_title_states_the_pulse_alpha_and_p() {
         "--ratio",
         "2:3:2",
         "--amplitude",
-        "1:3:0.5",
+        "1:3:5",
         "--out",
         &d,
     ]);
