@@ -10,12 +10,13 @@ use std::io::{self, Write};
 
 use rocking::analysis::{EventRecord, Observer, Outcome, Peaks, Summary};
 use rocking::dynamics::{Sample, System};
+use rocking::model::restitution::ENDS_ROCKING_NOTE;
 use rocking::model::Structure;
 use rocking::units::to_g;
 
 mod constants;
 
-pub use constants::{constants, constants_json, constants_table, six_digits, Constant};
+pub use constants::{constants, constants_json, constants_table, restitution_note, six_digits, Constant};
 
 use crate::history_columns::{Column, Field, ALL};
 use serde_json::{json, Value};
@@ -295,7 +296,9 @@ impl<H: Write, E: Write> Observer for CsvObserver<H, E> {
 /// Keys: `outcome` ([`Outcome::name`]), `overturn_time_s` \[s\] (null if it did not overturn),
 /// `rest_time_s` \[s\] (null unless at rest), `impacts`, `uplifts`, `peaks` (every field of
 /// [`rocking::analysis::Peaks`] under its own name, null where `None`),
-/// `rocking_time_fraction` \[-\], `support_tension_flag`, `restitution` \[-\],
+/// `rocking_time_fraction` \[-\], `support_tension_flag`, `restitution` \[-\] (the rule's
+/// value), `impact_ends_rocking` (γ ≤ 0: every impact ended the rocking,
+/// docs/model.md#restitution-nonpositive) with `restitution_note` (its sentence, or null),
 /// `simulated_time_s` \[s\], `excitation_end_s` \[s\], `structure` (`a-frame` or `block`),
 /// `kind`, `law`, `overturn_angle` (their names), `overturn_angle_rad` \[rad\],
 /// `theta_cr_rad` \[rad\], `alpha_rad` \[rad\], `alpha_passed_first_s` \[s\] (the first time |θ|
@@ -324,6 +327,8 @@ pub fn summary_json(summary: &Summary, sys: &System) -> Value {
         "rocking_time_fraction": summary.rocking_time_fraction,
         "support_tension_flag": summary.support_tension_flag,
         "restitution": summary.restitution,
+        "impact_ends_rocking": summary.impact_ends_rocking,
+        "restitution_note": summary.impact_ends_rocking.then_some(ENDS_ROCKING_NOTE),
         "simulated_time_s": summary.simulated_time_s,
         "excitation_end_s": summary.excitation_end_s,
         "structure": structure,

@@ -4,7 +4,7 @@
 use crate::applies::{self, Excitation};
 use crate::args::CompareArgs;
 use crate::budget::{self, Estimate};
-use crate::commands::simulate::{warn_capacity, warn_if_coarse};
+use crate::commands::simulate::{warn_capacity, warn_if_coarse, warn_if_impact_ends_rocking};
 use crate::error::bad;
 use crate::history::{Csv, HistoryPlan};
 use crate::progress::{self, Ticked};
@@ -109,6 +109,7 @@ fn rocking_system(a: &CompareArgs) -> Result<(ModelFile, String, System)> {
             "model {name}: the fixed-base twin needs an elastic A-frame with a column stiffness ({e})"
         ))
     })?;
+    warn_if_impact_ends_rocking(&sys, &name);
     Ok((m, name, sys))
 }
 

@@ -3,6 +3,7 @@
 use crate::args::RestitutionArgs;
 use crate::error::bad;
 use anyhow::{Context, Result};
+use rocking::model::restitution::{ends_rocking, ENDS_ROCKING_NOTE};
 use rocking::model::{AFrame, Restitution, Structure};
 use std::io::Write;
 
@@ -94,12 +95,20 @@ pub fn run(a: &RestitutionArgs) -> Result<()> {
             .map(|r| format!("{:>10}", format!("W/P={r}")))
             .collect::<String>()
     );
+    // γ ≤ 0 (docs/model.md#restitution-nonpositive): marked `*`, with a note.
+    let mark = |g: f64| if ends_rocking(g) { "*" } else { " " };
     for row in &rows {
         println!(
             "{:>9.4} {}",
             row[0],
-            row[1..].iter().map(|g| format!("{g:>10.6}")).collect::<String>()
+            row[1..]
+                .iter()
+                .map(|g| format!("{g:>10.6}{}", mark(*g)))
+                .collect::<String>()
         );
+    }
+    if rows.iter().any(|r| r[1..].iter().any(|g| ends_rocking(*g))) {
+        println!("* {ENDS_ROCKING_NOTE}");
     }
     Ok(())
 }

@@ -252,6 +252,18 @@ pub fn warn_if_coarse(sys: &System) {
     }
 }
 
+/// Warns on stderr, once, when the restitution rule gives γ ≤ 0, so that every impact ends
+/// the rocking (docs/model.md#restitution-nonpositive).
+pub fn warn_if_impact_ends_rocking(sys: &System, name: &str) {
+    if sys.impact_ends_rocking() {
+        eprintln!(
+            "warning: {name}: the restitution rule gives γ = {:.6} <= 0 for this structure: every impact ends the rocking \
+             (θ̇⁺ = 0: a flexible frame sticks at rest, a rigid one comes to rest)",
+            sys.restitution()
+        );
+    }
+}
+
 /// Runs `sys` with `obs`, with a progress bar when one is given.
 pub fn simulate_with<O: Observer>(
     sys: &System,
@@ -352,6 +364,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     let estimate = Estimate::new(1, duration, sys.analysis().dt, row_bytes, history.every);
     budget::check(&estimate, &a.budget, "this run")?;
     warn_if_coarse(&sys);
+    warn_if_impact_ends_rocking(&sys, &name);
     if let Some(dir) = &a.out {
         outdir::prepare(dir)?;
     }
@@ -404,6 +417,11 @@ fn print_summary(name: &str, sys: &System, excitation: &str, s: &Summary) {
     // A fixed-base pier never impacts: no γ to show.
     let gamma = if an.kind == Kind::Fixed {
         String::new()
+    } else if s.impact_ends_rocking {
+        format!(
+            ", restitution γ = {:.6} (<= 0: an impact ends the rocking)",
+            s.restitution
+        )
     } else {
         format!(", restitution γ = {:.6}", s.restitution)
     };

@@ -4,6 +4,7 @@
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
+use rocking::model::restitution::{ends_rocking, ENDS_ROCKING_NOTE};
 use rocking::model::{AFrame, Block, Structure};
 use rocking::units::to_g;
 use serde_json::{json, Map, Value};
@@ -201,6 +202,28 @@ pub fn constants_json(structure: &Structure) -> Value {
         .map(|k| (k.key.to_string(), json!(k.value)))
         .collect();
     Value::Object(map)
+}
+
+/// The note on a structure whose restitution rules give γ ≤ 0 (docs/model.md#restitution-nonpositive):
+/// `restitution_momentum = -0.0153846 <= 0: an impact ends the rocking (...)`, naming each
+/// rule (`restitution_momentum`, `restitution_paper`) at or below 0; `None` when both are
+/// positive.
+pub fn restitution_note(structure: &Structure) -> Option<String> {
+    let rules = [
+        ("restitution_momentum", Some(structure.restitution_momentum())),
+        ("restitution_paper", structure.restitution_paper()),
+    ];
+    let low: Vec<String> = rules
+        .iter()
+        .filter_map(|(key, v)| {
+            v.filter(|g| ends_rocking(*g))
+                .map(|g| format!("{key} = {}", six_digits(g)))
+        })
+        .collect();
+    (!low.is_empty()).then(|| {
+        let note = ENDS_ROCKING_NOTE.trim_start_matches("gamma <= 0: ");
+        format!("{} <= 0: with that rule {note}", low.join(", "))
+    })
 }
 
 /// `x` with 6 significant digits: fixed notation for 1e-4 <= |x| < 1e6, otherwise

@@ -60,8 +60,12 @@ pub struct Summary {
     /// Whether the supporting column's foot force went negative while rocking (the model
     /// does not cover lift-off of both feet).
     pub support_tension_flag: bool,
-    /// The coefficient of restitution used \[-\].
+    /// The coefficient of restitution used \[-\]: the rule's value, ≤ 0 where
+    /// `impact_ends_rocking`.
     pub restitution: f64,
+    /// Whether every impact ended the rocking because γ ≤ 0 (θ̇⁺ = 0: sticking or rest;
+    /// docs/model.md#restitution-nonpositive); false for the fixed-base kind.
+    pub impact_ends_rocking: bool,
     /// Simulated time \[s\].
     pub simulated_time_s: f64,
     /// Time at which the ground came to rest for good \[s\].

@@ -43,6 +43,9 @@ pub struct System {
     pub(crate) axial: Option<Axial>,
     /// γ \[-\].
     pub(crate) gamma: f64,
+    /// Whether γ ≤ 0, so that every impact ends the rocking with θ̇⁺ = 0: the flexible frame
+    /// sticks, a rigid structure comes to rest (docs/model.md#restitution-nonpositive).
+    pub(crate) impact_ends_rocking: bool,
     /// Overturning angle θ_ov \[rad\]: α, θcr, or π/2 for the `fall` criterion.
     pub(crate) theta_ov: f64,
     /// α \[rad\].
@@ -123,6 +126,26 @@ pub(crate) struct FlexConstants {
     pub cos_theta_cr: f64,
     /// P_cr \[N\]: the axial capacity of one column, if given (docs/model.md#normalisation).
     pub capacity: Option<f64>,
+    /// τ1 = C1/(2ks) \[s\]: the columns' share of the horizontal modal damping force per unit
+    /// k, on u̇1; 0 undamped (docs/model.md#outputs).
+    pub damping_lag_u1: f64,
+    /// τ2 = C2/(2kc) \[s\]: the same for the vertical mode, on u̇2; 0 undamped
+    /// (docs/model.md#outputs).
+    pub damping_lag_u2: f64,
+}
+
+impl FlexConstants {
+    /// The sticking frame's total foot-end deformations (e_L, e_R) \[m\] at (u1, u2) = `q`,
+    /// (u̇1, u̇2) = `qd`: `e_L = d_L + τ1 u̇1 + τ2 u̇2`, `e_R = d_R − τ1 u̇1 + τ2 u̇2`, so that the
+    /// total column forces, damping included, are `N_j = k(u_c − e_j)` (docs/model.md#outputs),
+    /// and a foot lifts when its e_j reaches u_c (docs/model.md#uplift). Undamped, e_j = d_j
+    /// to the bit.
+    #[inline(always)]
+    pub fn foot_deformations(&self, q: &[f64; 2], qd: &[f64; 2]) -> (f64, f64) {
+        let (s, c) = (self.sin_theta_cr, self.cos_theta_cr);
+        let (x1, x2) = (self.damping_lag_u1 * qd[0], self.damping_lag_u2 * qd[1]);
+        (q[0] * s + q[1] * c + x1 + x2, -q[0] * s + q[1] * c - x1 + x2)
+    }
 }
 
 /// The equations of motion of one phase, q̈ = f(ẍg, q, q̇): the simulation loop is
@@ -434,6 +457,7 @@ impl System {
             sticking: elastic.map(|e| e.sticking),
             axial: elastic.and_then(|e| e.axial),
             gamma,
+            impact_ends_rocking: crate::model::restitution::ends_rocking(gamma),
             theta_ov,
             alpha,
             fall,
@@ -463,9 +487,16 @@ impl System {
     pub fn analysis(&self) -> &Analysis {
         &self.analysis
     }
-    /// The coefficient of restitution in use γ \[-\].
+    /// The coefficient of restitution in use γ \[-\]: the rule's value, ≤ 0 where
+    /// [`System::impact_ends_rocking`].
     pub fn restitution(&self) -> f64 {
         self.gamma
+    }
+    /// Whether every impact ends the rocking (θ̇⁺ = 0: the flexible frame sticks, a rigid
+    /// structure comes to rest) because the rule's γ is ≤ 0; false for the fixed-base kind,
+    /// which never impacts (docs/model.md#restitution-nonpositive).
+    pub fn impact_ends_rocking(&self) -> bool {
+        self.impact_ends_rocking && self.analysis.kind != Kind::Fixed
     }
     /// The overturning angle θ_ov \[rad\]: the |θ| at which the overturn event fires (α,
     /// θcr, or π/2 for the `fall` criterion).
@@ -643,6 +674,8 @@ impl Elastic {
             sin_theta_cr: f.sin_cr(),
             cos_theta_cr: f.cos_cr(),
             capacity: f.column_capacity,
+            damping_lag_u1: sticking.c1 / (2.0 * k * f.sin_cr()),
+            damping_lag_u2: sticking.c2 / (2.0 * k * f.cos_cr()),
         };
         Elastic {
             sticking,

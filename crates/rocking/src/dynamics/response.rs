@@ -26,11 +26,14 @@ pub struct Sample {
     pub v: Option<f64>,
     /// Deck (reference point) absolute horizontal acceleration \[m/s²\].
     pub deck_accel: f64,
-    /// Foot-end force of the left column, compression positive \[N\] (elastic kinds only).
+    /// Total foot-end axial force of the left column, elastic and damping parts, compression
+    /// positive \[N\] (elastic kinds only; docs/model.md#outputs).
     pub axial_force_left: Option<f64>,
-    /// Foot-end force of the right column, compression positive \[N\] (elastic kinds only).
+    /// Total foot-end axial force of the right column, elastic and damping parts, compression
+    /// positive \[N\] (elastic kinds only; docs/model.md#outputs).
     pub axial_force_right: Option<f64>,
-    /// Base overturning moment OM = b(V_R − V_L) \[N·m\].
+    /// Base overturning moment OM = b(V_R − V_L) \[N·m\]; in sticking `b c (N_R − N_L)`
+    /// (docs/model.md#outputs).
     pub overturning_moment: f64,
 }
 
@@ -65,10 +68,10 @@ impl System {
                 out.u2 = q[1];
                 out.deck_accel = ag + acc[0];
                 if let (Some(f), Some(s)) = (&self.flex, &self.sticking) {
-                    let dl = q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr;
-                    let dr = -q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr;
-                    out.axial_force_left = Some(f.k * (f.u_c - dl));
-                    out.axial_force_right = Some(f.k * (f.u_c - dr));
+                    // The total forces, damping included: b·c·(N_R − N_L) = OM to rounding.
+                    let (el, er) = f.foot_deformations(q, qd);
+                    out.axial_force_left = Some(f.k * (f.u_c - el));
+                    out.axial_force_right = Some(f.k * (f.u_c - er));
                     out.overturning_moment = f.height * (s.k1 * q[0] + s.c1 * qd[0]);
                 }
             }
@@ -97,7 +100,7 @@ impl System {
     /// whose axial DOF is `ax` and elastic constants `f`: with L = R + v and φ = φ0 − σθ,
     /// `u1 = σ(b − L sin φ)`, `u2 = L cos φ − h + u_s/c`, the deck acceleration
     /// `ẍg − σv̈ sin φ + 2v̇θ̇ cos φ + L(θ̈ cos φ + σθ̇² sin φ)`, and the supporting column's
-    /// force `−k v + (P/2) cos φ_v` (φ_v by the axial DOF's law), the other's 0:
+    /// total force `−k v − Cv v̇ + (P/2) cos φ_v` (φ_v by the axial DOF's law), the other's 0:
     /// [`System::sample_cached`] of the flexible kind rocking, and of a stretch of it.
     #[inline(always)]
     pub(crate) fn flexible_rocking_sample(
@@ -115,7 +118,7 @@ impl System {
         let (sp, cp) = self.ref_point_phi(sc);
         let l = self.ref_point_distance + v;
         let base = self.rocking_sample_at(sigma, (t, ag), state, (l, sp, cp));
-        let support = -f.k * v + 0.5 * f.column_weight * ax.phi(sc).1;
+        let support = -f.k * v - ax.cv * vd + 0.5 * f.column_weight * ax.phi(sc).1;
         let (left, right) = if sigma > 0.0 { (0.0, support) } else { (support, 0.0) };
         Sample {
             u2: base.u2 + f.u_s_over_c,
@@ -184,5 +187,95 @@ impl System {
             axial_force_right: None,
             overturning_moment: sigma * self.om_cr,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::dynamics::State;
+    use crate::prelude::*;
+    use crate::samples;
+
+    /// Damped sticking and fixed-base runs: on every sticking row OM = b(V_R − V_L) with
+    /// V_j = c N_j, the vertical part of the total column force (docs/model.md#outputs):
+    /// b c (N_R − N_L) = h(K1 u1 + C1 u̇1). The two sides are computed differently (OM from
+    /// Eq. 2's restoring and damping forces, N_j from the total foot-end deformations), so
+    /// they agree to the rounding of N_j ≈ N0: 1e-14·b c (|N_R| + |N_L|).
+    #[test]
+    fn damped_moment_is_b_times_the_difference_of_the_foot_reactions() {
+        let damping = Damping {
+            sticking_horizontal: 0.05,
+            sticking_vertical: 0.02,
+            rocking_axial: 0.02,
+        };
+        let frame = samples::paper_model();
+        let (b, c) = (frame.half_width, frame.cos_cr());
+        // 0.09 g sticks throughout (a_up = 0.1009 g), 0.2 g rocks and sticks again.
+        let cases = [(Kind::Flexible, 0.09), (Kind::Flexible, 0.2), (Kind::Fixed, 0.2)];
+        for (kind, pga) in cases {
+            let ground = Harmonic::new(pga * 9.81, 3.0, 2.0, 0.0).unwrap();
+            let analysis = Analysis {
+                kind,
+                damping,
+                dt: 5e-4,
+                ..Analysis::default()
+            };
+            let sys = System::new(&Structure::AFrame(frame.clone()), &analysis).unwrap();
+            let mut history = History::default();
+            simulate(&sys, &ground, Initial::AtRest, 2.0, &mut history).unwrap();
+            let mut rows = 0;
+            let mut damped = false;
+            for x in history.samples.iter().filter(|x| x.phase == Phase::Stick) {
+                let (l, r) = (x.axial_force_left.unwrap(), x.axial_force_right.unwrap());
+                let from_forces = b * c * (r - l);
+                let tol = 1e-14 * b * c * (l.abs() + r.abs());
+                assert!(
+                    (x.overturning_moment - from_forces).abs() <= tol,
+                    "{kind:?} t = {}: OM = {}, b c (N_R − N_L) = {from_forces}",
+                    x.t,
+                    x.overturning_moment
+                );
+                // The damping part is not negligible here: the elastic forces alone miss.
+                let elastic = 2.0 * frame.column_stiffness.unwrap() * frame.sin_cr() * x.u1 * b * c;
+                damped |= (x.overturning_moment - elastic).abs() > 1e3 * tol;
+                rows += 1;
+            }
+            assert!(rows > 100, "{kind:?}: {rows} sticking rows");
+            assert!(damped, "{kind:?}: the damping force never showed");
+        }
+    }
+
+    /// The supporting column's total force in rocking includes Cv v̇
+    /// (docs/model.md#outputs): N = −k v − Cv v̇ + (P/2) cos φ, checked on a damped flexible
+    /// free-rocking row against the formula with the row's own v and the state's v̇.
+    #[test]
+    fn damped_support_force_includes_the_axial_damping_force() {
+        let analysis = Analysis {
+            damping: Damping {
+                rocking_axial: 0.05,
+                ..Damping::default()
+            },
+            ..Analysis::default()
+        };
+        let frame = samples::paper_model();
+        let sys = System::new(&Structure::AFrame(frame.clone()), &analysis).unwrap();
+        let k = frame.column_stiffness.unwrap();
+        let mv = frame.axial_mass();
+        let cv = 2.0 * 0.05 * mv * (k / mv).sqrt();
+        let (theta, v, vd) = (0.01, -2e-4, 3e-3);
+        let state = State {
+            phase: Phase::Rock(Side::Plus),
+            q: [theta, v],
+            qd: [0.0, vd],
+        };
+        let acc = sys.accel(state.phase, 0.0, &state.q, &state.qd);
+        let x = sys.sample(0.0, 0.0, &state, &acc);
+        let phi = frame.theta_cr() - theta;
+        let expected = -k * v - cv * vd + 0.5 * frame.column_weight * phi.cos();
+        assert!(
+            (x.axial_force_right.unwrap() - expected).abs() < 1e-12 * k * v.abs(),
+            "{x:?}"
+        );
+        assert_eq!(x.axial_force_left, Some(0.0));
     }
 }

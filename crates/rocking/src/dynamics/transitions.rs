@@ -4,8 +4,12 @@
 //!
 //! | phase | event | g | side entered |
 //! |---|---|---|---|
-//! | stick | `uplift+` | (d_L − u_c)/u_c, d_L = u1 s + u2 c | rock+ |
-//! | stick | `uplift-` | (d_R − u_c)/u_c, d_R = −u1 s + u2 c | rock- |
+//! | stick | `uplift+` | (e_L − u_c)/u_c, e_L = u1 s + u2 c + τ1 u̇1 + τ2 u̇2 | rock+ |
+//! | stick | `uplift-` | (e_R − u_c)/u_c, e_R = −u1 s + u2 c − τ1 u̇1 + τ2 u̇2 | rock- |
+//!
+//! e_j is the total foot-end deformation, N_j = k(u_c − e_j) the total column force, damping
+//! included (τ1 = C1/(2ks), τ2 = C2/(2kc); e_j = d_j undamped): a foot lifts when its total
+//! force reaches zero (docs/model.md#uplift).
 //! | rest | `uplift+` / `uplift-` | (∓ẍg − a_up)/a_up | rock± |
 //! | rock± | `impact` | −σθ/θ_ov (−σθ/α for `fall`) | stick, rest or rock∓ |
 //! | rock± | `overturn` | (σθ − θ_ov)/θ_ov, θ_ov = α, θcr or π/2 (`fall`) | overturned |
@@ -76,16 +80,14 @@ impl System {
     /// The event functions of `state.phase` at ground acceleration `ag` and accelerations `acc`.
     /// dg/dt is NaN where it depends on the ground's rate of change.
     #[inline(always)]
-    pub(crate) fn event_values(&self, state: &State, ag: f64) -> EventValues {
+    pub(crate) fn event_values(&self, state: &State, acc: &[f64; 2], ag: f64) -> EventValues {
         match state.phase {
             Phase::Stick => match (&self.flex, self.analysis().kind) {
                 (Some(f), Kind::Flexible) => {
-                    let (q, qd) = (&state.q, &state.qd);
                     let inv = self.inv_u_c;
-                    let dl = q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr;
-                    let dr = -q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr;
-                    let rl = qd[0] * f.sin_theta_cr + qd[1] * f.cos_theta_cr;
-                    let rr = -qd[0] * f.sin_theta_cr + qd[1] * f.cos_theta_cr;
+                    // The total foot-end deformations and their rates (q̇, q̈ in place of q, q̇).
+                    let (dl, dr) = f.foot_deformations(&state.q, &state.qd);
+                    let (rl, rr) = f.foot_deformations(&state.qd, acc);
                     [
                         Some((StepEvent::UpliftPlus, (dl - f.u_c) * inv, rl * inv)),
                         Some((StepEvent::UpliftMinus, (dr - f.u_c) * inv, rr * inv)),
@@ -120,12 +122,9 @@ impl System {
         match state.phase {
             Phase::Stick => match (&self.flex, self.axial.is_some()) {
                 (Some(f), true) => {
-                    let q = &state.q;
                     let inv = self.inv_u_c;
-                    [
-                        (q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr - f.u_c) * inv,
-                        (-q[0] * f.sin_theta_cr + q[1] * f.cos_theta_cr - f.u_c) * inv,
-                    ]
+                    let (dl, dr) = f.foot_deformations(&state.q, &state.qd);
+                    [(dl - f.u_c) * inv, (dr - f.u_c) * inv]
                 }
                 _ => [NONE, NONE],
             },
@@ -187,9 +186,13 @@ impl System {
     ///
     /// Flexible: the trial sticking state `u1 = σ(u_c − u_s − v⁻)/(2s)`,
     /// `u2 = (u_c + u_s + v⁻)/(2c)`, `u̇1 = hθ̇⁻`, `u̇2 = 0` is kept if its free horizontal
-    /// swing stays below the uplift threshold, `s·√(u1² + (u̇1/ω1)²) < u_c`; otherwise the
+    /// swing stays below the uplift threshold, `s·√(u1² + (u̇1/ω1)²) < u_c`, and the
+    /// formerly supporting column's total force (damping included) is not tensile; otherwise the
     /// frame rocks on about the other foot with `θ̇⁺ = γθ̇⁻`, `v⁺ = Pc/(2k)`, `v̇⁺ = 0`.
-    /// Rigid: always rocks on with γ, or comes to rest if |θ̇⁺| < 1e-9 rad/s.
+    /// Rigid: always rocks on with γ, or comes to rest if |θ̇⁺| < 1e-9 rad/s. With γ ≤ 0
+    /// the impact ends the rocking: the flexible frame sticks at rest in its static
+    /// equilibrium (u = u̇ = 0), a rigid structure comes to rest
+    /// (docs/model.md#restitution-nonpositive).
     pub(crate) fn impact(&self, state: &State) -> State {
         let Phase::Rock(side) = state.phase else {
             return *state;
@@ -197,12 +200,26 @@ impl System {
         let sigma = side.sigma();
         let thd = state.qd[0];
         if let (Some(f), Some(_)) = (&self.flex, &self.axial) {
+            if self.impact_ends_rocking {
+                // γ ≤ 0: the rocking's motion ends in the impact; the frame sticks in its
+                // static equilibrium, as a rigid one comes to rest
+                // (docs/model.md#restitution-nonpositive).
+                return State {
+                    phase: Phase::Stick,
+                    q: [0.0, 0.0],
+                    qd: [0.0, 0.0],
+                };
+            }
             let v = state.q[1];
             let u1 = sigma * (f.u_c - f.u_s - v) / (2.0 * f.sin_theta_cr);
             let u2 = (f.u_c + f.u_s + v) / (2.0 * f.cos_theta_cr);
             let u1d = f.height * thd;
             let amp = u1.hypot(u1d / f.omega1);
-            if f.sin_theta_cr * amp < f.u_c {
+            // The formerly supporting column's total force, damping included, must not be
+            // tensile: otherwise that foot lifts at once (docs/model.md#impact-outcome).
+            let (el, er) = f.foot_deformations(&[u1, u2], &[u1d, 0.0]);
+            let support_holds = (if sigma > 0.0 { er } else { el }) <= f.u_c;
+            if f.sin_theta_cr * amp < f.u_c && support_holds {
                 return State {
                     phase: Phase::Stick,
                     q: [u1, u2],
@@ -216,7 +233,7 @@ impl System {
             };
         }
         let after = self.gamma * thd;
-        if after.abs() < REST_THETA_DOT {
+        if self.impact_ends_rocking || after.abs() < REST_THETA_DOT {
             State {
                 phase: Phase::Rest,
                 q: [0.0, 0.0],
@@ -363,5 +380,90 @@ mod tests {
             .find(|x| x.t == e.t && x.phase == Phase::Rock(Side::Plus))
             .unwrap();
         assert!(rel(after.v.unwrap(), -(u_c + u_s)) < 1e-9, "v⁺ = {:?}", after.v);
+    }
+
+    /// γ ≤ 0 (docs/model.md#restitution-nonpositive): the squat pier h = b = 1 m, W = 2e6 N,
+    /// P = 1e5 N has γ = 1 − 2Mb²/I_o = −1/65 (the corrected Eq. 9 with r = h/b = 1 and
+    /// W/P = 20: −(2/3)/(40 + 10/3)). Released from θ0 it lands once, with θ̇⁺ = 0: the rigid
+    /// frame comes to rest, the flexible one sticks at rest; no rotation reversal follows.
+    #[test]
+    fn impact_with_nonpositive_restitution_ends_the_rocking() {
+        let (w, p, h, b) = (2e6, 1e5, 1.0, 1.0);
+        let squat = AFrame::new(h, b, w, p).unwrap().with_stiffness(5e9).unwrap();
+        for kind in [Kind::Rigid, Kind::Flexible] {
+            let sys = system(kind, Law::Nonlinear, squat.clone());
+            // The rule's own value is kept and reported, with the flag.
+            assert!(
+                (sys.restitution() + 1.0 / 65.0).abs() < 1e-15,
+                "γ = {}",
+                sys.restitution()
+            );
+            assert!(sys.impact_ends_rocking());
+            let mut history = History::default();
+            let theta0 = 0.5 * squat.theta_cr();
+            let s = simulate(&sys, &Quiet, Initial::Free { theta0 }, 2.0, &mut history).unwrap();
+            assert!(s.impact_ends_rocking);
+            let impacts: Vec<_> = history.events.iter().filter(|e| e.kind == EventKind::Impact).collect();
+            // Every impact ends the rocking at once: never an impact that rocks on.
+            let expected = if kind == Kind::Rigid { Phase::Rest } else { Phase::Stick };
+            for e in &impacts {
+                assert_eq!(
+                    (e.theta_dot_after, e.outcome),
+                    (0.0, expected),
+                    "{kind:?} at t = {}",
+                    e.t
+                );
+            }
+            // One impact, then at rest for good: θ = 0 on every later row, and the flexible
+            // frame in its static equilibrium (u1 = u2 = 0), so the run ends at rest then.
+            assert_eq!(impacts.len(), 1, "{:?}", history.events);
+            let first = impacts[0];
+            let later: Vec<_> = history.samples.iter().filter(|x| x.t > first.t).collect();
+            assert!(later.iter().all(|x| x.theta == 0.0 && x.u1 == 0.0 && x.u2 == 0.0));
+            assert!(matches!(s.outcome, Outcome::AtRest { .. }), "{:?}", s.outcome);
+        }
+        // The fixed-base twin never impacts: no flag.
+        assert!(!system(Kind::Fixed, Law::Nonlinear, squat).impact_ends_rocking());
+    }
+
+    /// With damping a foot lifts when its total force, damping included, reaches zero
+    /// (docs/model.md#uplift): on the row just before each uplift, N_j = 0 for the lifting
+    /// column to the event's location (1e-13 s, times the force's rate: 1e-6 N_0 here).
+    #[test]
+    fn damped_uplift_when_the_total_foot_force_reaches_zero() {
+        let analysis = Analysis {
+            damping: Damping {
+                sticking_horizontal: 0.05,
+                sticking_vertical: 0.02,
+                rocking_axial: 0.02,
+            },
+            dt: 1e-4,
+            ..Analysis::default()
+        };
+        let frame = samples::paper_model();
+        let n0 = frame.n0();
+        let sys = System::new(&Structure::AFrame(frame), &analysis).unwrap();
+        let ground = Harmonic::new(0.2 * 9.81, 3.0, 1.0, 0.0).unwrap();
+        let mut history = History::default();
+        simulate(&sys, &ground, Initial::AtRest, 1.0, &mut history).unwrap();
+        let mut uplifts = 0;
+        for e in history
+            .events
+            .iter()
+            .filter(|e| matches!(e.kind, EventKind::UpliftPlus | EventKind::UpliftMinus))
+        {
+            let before = history
+                .samples
+                .iter()
+                .find(|x| x.t == e.t && x.phase == Phase::Stick)
+                .expect("the row before the uplift");
+            let lifting = match e.kind {
+                EventKind::UpliftPlus => before.axial_force_left.unwrap(),
+                _ => before.axial_force_right.unwrap(),
+            };
+            assert!(lifting.abs() < 1e-6 * n0, "N = {lifting} N at t = {}", e.t);
+            uplifts += 1;
+        }
+        assert!(uplifts >= 1, "{uplifts} uplifts");
     }
 }

@@ -7,9 +7,12 @@ use crate::error::{ModelError, Parameter};
 pub enum Restitution {
     /// Conservation of angular momentum about the new pivot: γ = 1 − 2Mb²/I_o (default;
     /// docs/model.md#restitution, Eq. 9 corrected). For a Housner block γ = 1 − 1.5 sin²α.
+    /// It is ≤ 0 for squat structures (an A-frame with h ≲ b, a block with b/h ≥ √2): an
+    /// impact then ends the rocking (docs/model.md#restitution-nonpositive).
     #[default]
     Momentum,
-    /// The paper's Eq. (9) exactly as printed (A-frame only), to reproduce the paper.
+    /// The paper's Eq. (9) exactly as printed (A-frame only), to reproduce the paper; ≤ 0
+    /// is treated as the momentum rule's ≤ 0 (docs/model.md#restitution-nonpositive).
     Paper,
     /// A given value \[-\], in (0, 1].
     Value(f64),
@@ -28,6 +31,19 @@ impl Restitution {
             ))
         }
     }
+}
+
+/// What an impact does when the rule's γ is at or below 0, for a warning or a note
+/// (docs/model.md#restitution-nonpositive).
+pub const ENDS_ROCKING_NOTE: &str =
+    "gamma <= 0: an impact ends the rocking (theta_dot after = 0: a flexible frame sticks at rest, a rigid one comes to rest)";
+
+/// Whether a coefficient γ \[-\] from a rule (the momentum rule or the paper's Eq. 9) means
+/// that an impact ends the rocking: γ ≤ 0, where angular momentum about the new pivot
+/// cannot carry the rotation on about it (docs/model.md#restitution-nonpositive). A given
+/// value is in (0, 1] and never does.
+pub fn ends_rocking(gamma: f64) -> bool {
+    gamma <= 0.0
 }
 
 /// γ = 1 − 2Mb²/I_o [-]: angular momentum about the new pivot is conserved for any
@@ -69,6 +85,40 @@ mod tests {
         // docs/model.md#restitution: prototype printed Eq. 9 = 0.976563 (6 digits).
         let g = paper_eq9(6.7e6, 6.56e6, 100.0, 10.0);
         assert!((g - 0.976563).abs() < 5e-7);
+    }
+
+    #[test]
+    fn momentum_rule_of_a_squat_frame_is_negative() {
+        // The corrected Eq. 9 (docs/model.md#restitution) written out with r = h/b:
+        // γ = [(W/P)(r² − 1) + (2/3)(r² − 2)] / [(W/P)(r² + 1) + (1/3)(2r² + 8)].
+        // h = b (r = 1), W/P = 20: γ = (2/3)(−1) / (20·2 + 10/3) = −(2/3)/(130/3) = −1/65.
+        let (w, p, h, b, g) = (2e6_f64, 1e5_f64, 1.0_f64, 1.0_f64, 9.81_f64);
+        let m = (w + 2.0 * p) / g;
+        let i_o = ((w + 2.0 * p / 3.0) * (h * h + b * b) + 2.0 * p * b * b) / g;
+        let gamma = momentum(m, b, i_o);
+        // Rounding of a few operations on O(1) numbers: 1e-15.
+        assert!((gamma + 1.0 / 65.0).abs() < 1e-15, "γ = {gamma}");
+        assert!(ends_rocking(gamma));
+        // h = 0.5 m, b = 1 m (r = 1/2): [20(−3/4) + (2/3)(−7/4)] / [20(5/4) + (1/3)(8.5)]
+        // = (−15 − 7/6)/(25 + 17/6) = (−97/6)/(167/6) = −97/167.
+        let h = 0.5;
+        let i_o = ((w + 2.0 * p / 3.0) * (h * h + b * b) + 2.0 * p * b * b) / g;
+        assert!((momentum(m, b, i_o) + 97.0 / 167.0).abs() < 1e-15);
+        // The slender paper model stays positive.
+        assert!(!ends_rocking(0.979951));
+    }
+
+    #[test]
+    fn momentum_rule_of_a_block_changes_sign_at_sin2_alpha_two_thirds() {
+        // Housner: γ = 1 − 1.5 sin²α = 0 at b/h = √2 (sin²α = 2/3); h = b gives 1/4 > 0.
+        let block = |b: f64, h: f64| {
+            let m = 1000.0;
+            momentum(m, b, 4.0 / 3.0 * m * (b * b + h * h))
+        };
+        assert!((block(1.0, 1.0) - 0.25).abs() < 1e-15);
+        assert!(block(2f64.sqrt(), 1.0).abs() < 1e-15);
+        assert!(ends_rocking(block(1.5, 1.0)));
+        assert!(!ends_rocking(block(1.0, 1.0)));
     }
 
     #[test]

@@ -189,6 +189,7 @@ where
         rocking_time_fraction: if simulated > 0.0 { c.rock_time / simulated } else { 0.0 },
         support_tension_flag: run.peaks.support_tension,
         restitution: sys.restitution(),
+        impact_ends_rocking: sys.impact_ends_rocking(),
         simulated_time_s: simulated,
         excitation_end_s: c.quiet_from,
         alpha: run.alpha.finish(peaks.theta_rad),

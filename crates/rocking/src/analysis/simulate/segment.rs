@@ -123,8 +123,8 @@ pub(super) fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
 ) -> Result<Segment, SimError> {
     let ((st, acc, ag, t), (t_end, _)) = span;
     let tol0 = start_tolerance(fresh);
-    let v0 = sys.event_values(&st, ag);
-    let v1 = sys.event_values(&end.0, end.2);
+    let v0 = sys.event_values(&st, &acc, ag);
+    let v1 = sys.event_values(&end.0, &end.1, end.2);
     let h = t_end - t;
     // One RKN step of τ·h from the start of the segment: the state, q̈ and ẍg there.
     let partial = |tau: f64| -> Point {
@@ -162,7 +162,7 @@ pub(super) fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
         }
         let located = locate(g0.min(0.0), r0 * h, (g1, r1 * h, end), tau_tol, |tau| {
             let p = partial(tau);
-            let (_, g, r) = sys.event_values(&p.0, p.2)[i].expect("same phase, same events");
+            let (_, g, r) = sys.event_values(&p.0, &p.1, p.2)[i].expect("same phase, same events");
             (g, r * h, p)
         })
         .ok_or(SimError::EventLocation {
