@@ -3,7 +3,7 @@
 use crate::args::{AnalysisArgs, ModelArgs};
 use crate::error::bad;
 use anyhow::Result;
-use rocking::model::{ParseRestitutionError, Restitution};
+use rocking::model::{static_load, ParseRestitutionError, Restitution, Structure};
 use rocking_io::model_file::{read_model, ModelFile};
 use rocking_io::presets;
 use std::fs::File;
@@ -24,7 +24,18 @@ pub fn load(args: &ModelArgs) -> Result<(ModelFile, String)> {
     let shown = path.display().to_string();
     let file = File::open(path).map_err(|e| bad(format!("{shown}: cannot open the model file: {e}")))?;
     let m = read_model(BufReader::new(file), &shown)?;
+    warn_if_columns_shorten(&m, &shown);
     Ok((m, shown))
+}
+
+/// Warns on stderr when the columns shorten by more than 1 % of their length under the
+/// static load (docs/model.md#static-checks; more than 10 % is refused by the reader).
+fn warn_if_columns_shorten(m: &ModelFile, shown: &str) {
+    if let Structure::AFrame(f) = &m.structure {
+        if let Some(w) = static_load::shortening_warning(f) {
+            eprintln!("warning: {shown}: {w}");
+        }
+    }
 }
 
 /// Applies `--kind`, `--law`, `--dt`, `--restitution`, `--overturn-angle`.

@@ -165,6 +165,18 @@ pub enum ModelError {
         /// The ways to give it: each a set of parameters given together.
         give: &'static [&'static [Parameter]],
     },
+    /// A parameter inside its own range that the rest of the model makes impossible (a
+    /// column stiffness under which the columns would shorten by more than a tenth of
+    /// their length under their static load).
+    #[error("parameter `{parameter}` = {value} is impossible for this structure: {reason}")]
+    Impossible {
+        /// The parameter.
+        parameter: Parameter,
+        /// The value given.
+        value: f64,
+        /// Why, with the numbers, and what was expected.
+        reason: String,
+    },
     /// Input that is inconsistent in a way that no single parameter's range describes
     /// (an empty record, a grid axis without values, a fixed-base pier set rocking).
     #[error("{reason}")]

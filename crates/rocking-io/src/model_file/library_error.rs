@@ -64,6 +64,25 @@ impl Parser<'_> {
                 let message = format!("{key} = \"{value}\" needs {needs}: give {}", alternatives(give, key_of));
                 (key, message)
             }
+            ModelError::Impossible {
+                parameter,
+                value,
+                reason,
+            } => {
+                let key = key_of(&parameter);
+                let shown = match self.raw.get(&key) {
+                    Some(raw) => raw.clone(),
+                    None => value.to_string(),
+                };
+                // k given as youngs_modulus and column_area: said at those keys.
+                if !self.lines.contains_key(&key) && key == "structure.column_stiffness" {
+                    let at = "structure.column_area";
+                    let message =
+                        format!("{key} = EA/R = {shown} (from youngs_modulus and column_area) is impossible: {reason}");
+                    return self.err(self.lines.get(at).copied(), Some(at), message);
+                }
+                (key.clone(), format!("{key} = {shown} is impossible: {reason}"))
+            }
             other => return self.err(None, None, other.to_string()),
         };
         self.err(self.lines.get(&key).copied(), Some(&key), message)

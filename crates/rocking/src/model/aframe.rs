@@ -20,11 +20,13 @@ pub struct AFrame {
     pub deck_weight: f64,
     /// Weight P of one column \[N\], finite, >= 0.
     pub column_weight: f64,
-    /// Axial stiffness k = EA/R of one column \[N/m\], finite, > 0; `None` for a rigid frame
-    /// (only the `rigid` analysis kind applies).
+    /// Axial stiffness k = EA/R of one column \[N/m\], finite, > 0, and stiff enough that the
+    /// static shortening u_s = (W + P)/(2kc) is at most a tenth of R
+    /// (docs/model.md#static-checks); `None` for a rigid frame (only the `rigid` analysis
+    /// kind applies).
     pub column_stiffness: Option<f64>,
-    /// Axial capacity P_cr of one column \[N\], finite, > 0, optional. It gives the
-    /// P/P_cr and tension rows of Table II.
+    /// Axial capacity P_cr of one column \[N\], finite, > N0 (the static column force),
+    /// optional. It gives the P/P_cr and tension rows of Table II.
     pub column_capacity: Option<f64>,
     /// Gravitational acceleration g \[m/s²\], finite, > 0; default 9.81.
     pub gravity: f64,
@@ -66,7 +68,9 @@ impl AFrame {
         self.with_stiffness(k)
     }
 
-    /// Checks every field against its documented range.
+    /// Checks every field against its documented range, then the columns under the static
+    /// load (docs/model.md#static-checks: a shortening u_s above a tenth of R, a capacity at
+    /// or below N0, are refused).
     pub fn validate(&self) -> Result<(), ModelError> {
         positive(Parameter::structure("height"), self.height, "a finite number > 0 [m]")?;
         positive(
@@ -96,7 +100,8 @@ impl AFrame {
         if let Some(p) = self.column_capacity {
             positive(Parameter::structure("column_capacity"), p, "a finite number > 0 [N]")?;
         }
-        Ok(())
+        // Each field in its range: what the static load does to the columns.
+        super::static_load::check(self)
     }
 
     /// Column length R = √(h² + b²) \[m\].

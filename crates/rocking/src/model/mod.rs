@@ -4,6 +4,7 @@ pub mod aframe;
 pub mod block;
 pub mod names;
 pub mod restitution;
+pub mod static_load;
 
 pub use aframe::AFrame;
 pub use block::Block;
@@ -57,6 +58,11 @@ impl Structure {
             Structure::AFrame(f) => restitution::momentum(f.total_mass(), f.half_width, f.i_o()),
             Structure::Block(b) => restitution::momentum(b.mass, b.half_width, b.i_o()),
         }
+    }
+    /// Whether the momentum rule's γ is ≤ 0, so that an impact ends the rocking
+    /// (docs/model.md#restitution-nonpositive).
+    pub fn momentum_rule_ends_rocking(&self) -> bool {
+        restitution::ends_rocking(self.restitution_momentum())
     }
     /// The paper's Eq. (9) as printed \[-\]; `None` for a block.
     pub fn restitution_paper(&self) -> Option<f64> {
