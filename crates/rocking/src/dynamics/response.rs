@@ -118,7 +118,10 @@ impl System {
         let (sp, cp) = self.ref_point_phi(sc);
         let l = self.ref_point_distance + v;
         let base = self.rocking_sample_at(sigma, (t, ag), state, (l, sp, cp));
-        let support = -f.k * v - ax.cv * vd + 0.5 * f.column_weight * ax.phi(sc).1;
+        let elastic = -f.k * v + 0.5 * f.column_weight * ax.phi(sc).1;
+        // The total force, −Cv v̇ included; undamped (cv = 0) the term is skipped, which
+        // keeps the undamped rocking loop's code as it was.
+        let support = if ax.cv == 0.0 { elastic } else { elastic - ax.cv * vd };
         let (left, right) = if sigma > 0.0 { (0.0, support) } else { (support, 0.0) };
         Sample {
             u2: base.u2 + f.u_s_over_c,
