@@ -72,7 +72,7 @@ fn subsampled(history: &Path, every: usize, out: &Path) {
     for l in lines {
         let t: f64 = l.split(',').next().unwrap().parse().unwrap();
         let k = (t / 0.01).round();
-        if (t / 0.01 - k).abs() < 1e-6 && last != Some(k) && (k as usize) % every == 0 {
+        if (t / 0.01 - k).abs() < 1e-6 && last != Some(k) && (k as usize).is_multiple_of(every) {
             kept.push(l.to_string());
             last = Some(k);
         }

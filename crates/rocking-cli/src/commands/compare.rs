@@ -202,6 +202,10 @@ fn say_written(out: Option<&Path>, show: bool, drawn: Option<&rocking_io::plot::
     drawn.map_or(Ok(()), |d| crate::commands::plot::say_drawn(out, d))
 }
 
+/// The replacement of an earlier run in `--out` (none without it), finished once the
+/// outputs are written.
+type Opened = Option<Replacement>;
+
 /// The runs of a comparison: the pier, its motion and what each run records.
 struct Runs<'a> {
     sys: &'a System,
@@ -215,7 +219,7 @@ struct Runs<'a> {
 impl Runs<'_> {
     /// Every run, its files under `out` closed (none without it); on a failure, no partial
     /// file is left.
-    fn all(&self, out: Option<&Path>) -> Result<(Vec<Level<Option<Csv>>>, Option<Replacement>)> {
+    fn all(&self, out: Option<&Path>) -> Result<(Vec<Level<Option<Csv>>>, Opened)> {
         let levels = &self.motion.levels;
         let g = self.sys.gravity();
         let motion_at = |level: f64| compare_motion::at(&self.motion.shape, level, g);
