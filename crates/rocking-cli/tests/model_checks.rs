@@ -25,6 +25,8 @@ fn pier_file(name: &str, height: f64, stiffness: &str, extra: &str) -> PathBuf {
             "column_stiffness" => format!("column_stiffness = {stiffness}"),
             "column_capacity" if extra.is_empty() => continue,
             "column_capacity" => extra.to_string(),
+            // The preset's steel is not this pier's material.
+            "material" => continue,
             _ => line.to_string(),
         };
         text.push_str(&new);
@@ -150,7 +152,7 @@ fn info_and_restitution_mark_a_nonpositive_gamma() {
     let o = rocking_ok(&[
         "restitution",
         "--aspect",
-        "1:2:1",
+        "1:2:2",
         "--weight-ratio",
         "20",
         "--out",

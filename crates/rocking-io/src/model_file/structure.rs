@@ -86,7 +86,7 @@ impl<'a> Parser<'a> {
                     "{} differs from structure.material.youngs_modulus = {}: the columns have one \
                      Young's modulus",
                     self.shown(entry),
-                    m.youngs_modulus
+                    crate::decimal::written(m.youngs_modulus)
                 ),
             )),
             _ => Ok(()),
