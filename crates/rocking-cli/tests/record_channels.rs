@@ -188,3 +188,35 @@ fn the_recorded_bnz_channel_is_vertical() {
         "{e}"
     );
 }
+
+/// A PEER record names its component last on its title line (`…, Test Station, UP`; an
+/// azimuth such as `90` for a horizontal one, as the NGA-West2 files do): `UP` is vertical,
+/// warned of in record-info, and refused by a sweep unless its spec names it.
+#[test]
+fn a_peer_vertical_component_is_warned_of_and_refused_by_a_sweep() {
+    const UP: &str = "at2_nga_west2_up.AT2.txt";
+    let f = fixture(UP);
+    let e = stderr(&rocking_ok(&["record-info", &f]));
+    assert!(e.contains("is vertical (component `UP` in line 2)"), "{e}");
+    let v: serde_json::Value = serde_json::from_slice(&rocking_ok(&["record-info", &f, "--json"]).stdout).unwrap();
+    assert_eq!(v["vertical"], "component `UP` in line 2");
+    // The same file with its azimuth is horizontal.
+    let h = fixture("at2_nga_west2.AT2.txt");
+    let e = stderr(&rocking_ok(&["record-info", &h]));
+    assert!(!e.contains("vertical"), "{e}");
+    let dir = out_dir("channels-sweep-peer-up");
+    fs::create_dir_all(&dir).unwrap();
+    fs::copy(&f, dir.join(UP)).unwrap();
+    let spec = dir.join("spec.toml");
+    let head = format!("[model]\npreset = \"paper-model\"\nkinds = [\"rigid\"]\n[[motion]]\nrecords = [\"{UP}\"]\n");
+    fs::write(&spec, &head).unwrap();
+    let e = refused(&["sweep", s(&spec), "--list"]);
+    assert!(
+        e.contains(&format!("{UP}: channel 1 of 1")) && e.contains("component `UP` in line 2"),
+        "{e}"
+    );
+    assert!(e.contains(&format!("channels = {{ \"{UP}\" = 1 }}")), "{e}");
+    fs::write(&spec, format!("{head}channels = {{ \"{UP}\" = 1 }}\n")).unwrap();
+    let o = rocking_ok(&["sweep", s(&spec), "--list"]);
+    assert!(stderr(&o).contains("named in the spec"), "{}", stderr(&o));
+}

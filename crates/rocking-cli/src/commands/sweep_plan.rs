@@ -475,13 +475,14 @@ pub struct ChannelTaken {
 }
 
 impl ChannelTaken {
-    /// The channel `gr` was read at from file `f`; `None` for a format of one channel.
+    /// The channel `gr` was read at from file `f`; `None` for a format of one channel,
+    /// unless that channel is vertical (a PEER vertical component: channel 1 of 1).
     fn of(gr: &GroundRecord, f: &RecordFile, named: bool) -> Option<ChannelTaken> {
-        let channel = gr.channel?;
+        let channel = gr.channel.or_else(|| gr.vertical.as_ref().map(|_| 1))?;
         Some(ChannelTaken {
             file: f.name.clone(),
             channel,
-            of: gr.channels,
+            of: gr.channels.max(1),
             label: gr.channel_labels.get(channel - 1).cloned().unwrap_or_default(),
             vertical: gr.vertical.clone(),
             named,

@@ -1,6 +1,7 @@
 //! Whether a channel is vertical, from what its file says of it: a SEED channel code whose
 //! third letter is `Z` (`BNZ`, `HNZ`, `HHZ`, `HLZ`; `N`, `E`, `1`, `2` are horizontal), an
-//! orientation word (`Up`, `Down`, `Vert…`, `Z`, `V`) in a channel label, or a COSMOS
+//! orientation word (`Up`, `Down`, `Dwn`, `Vert…`, `Z`, `V`) in a channel label or a PEER
+//! record's component, or a COSMOS
 //! orientation code (400 up, 401 down, 402 vertical, sense not given; 1 to 360 is a
 //! horizontal azimuth). A channel is vertical when any of these says so.
 
@@ -27,7 +28,7 @@ pub(crate) fn label_vertical(label: &str) -> Option<String> {
     }
     words
         .iter()
-        .any(|w| matches!(*w, "UP" | "DOWN" | "DN" | "Z" | "V") || w.starts_with("VERT"))
+        .any(|w| matches!(*w, "UP" | "DOWN" | "DN" | "DWN" | "Z" | "V") || w.starts_with("VERT"))
         .then(|| format!("label `{}`", label.trim()))
 }
 

@@ -67,6 +67,7 @@ pub(crate) fn read(file: &str, lines: &[&str]) -> Result<Raw, RecordError> {
         lines[0]
     };
     let title = collapse(title_line);
+    let vertical = component_vertical(title_line);
     Ok(Raw {
         values,
         dt: dt.map(|value| Stated { value, line: HEADER }),
@@ -76,8 +77,17 @@ pub(crate) fn read(file: &str, lines: &[&str]) -> Result<Raw, RecordError> {
         channel: None,
         channels: 1,
         channel_labels: Vec::new(),
-        vertical: None,
+        vertical,
     })
+}
+
+/// What says a PEER record is a vertical component: the last comma-separated field of its
+/// title line, the component (`…, El Centro Array #9, UP`; an azimuth such as `180` for a
+/// horizontal one), read as a channel label is (`super::orientation::label_vertical`).
+fn component_vertical(title_line: &str) -> Option<String> {
+    let (_, component) = title_line.rsplit_once(',')?;
+    let component = component.trim();
+    super::orientation::label_vertical(component).map(|_| format!("component `{component}` in line 2"))
 }
 
 /// NPTS with its column, and DT \[s\].
