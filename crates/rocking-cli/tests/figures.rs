@@ -36,7 +36,7 @@ fn compare_plot_draws_the_table_a_twin_per_level_and_every_history() {
     let dir = compare_folder("plot-compare");
     rocking_ok(&["plot", dir.to_str().unwrap()]);
     let figs = index(&dir);
-    // The issue: one Table II figure, a twin figure per PGA level (2 here), a history per
+    // What the folder must hold: one Table II figure, a twin figure per PGA level (2 here), a history per
     // run (2 levels × 2 piers).
     let count = |f: &dyn Fn(&serde_json::Value) -> bool| figs.iter().filter(|x| f(x)).count();
     assert_eq!(count(&|x| x["paper_figure"] == "Table II"), 1);

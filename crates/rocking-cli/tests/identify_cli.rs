@@ -207,7 +207,7 @@ fn restitution_from_simulated_free_rocking() {
     ]);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let (mean, gamma) = (v["mean_ratio"].as_f64().unwrap(), v["model_gamma"].as_f64().unwrap());
-    // γ = 1 − 2Mb²/I_o = 0.949469 for b = 0.32 m (README, Restitution); 1e-4 (issue).
+    // γ = 1 − 2Mb²/I_o = 0.949469 for b = 0.32 m (README, Restitution); 1e-4 (the accuracy required of it).
     assert!((gamma - 0.949469).abs() < 1e-6);
     assert!((mean - gamma).abs() < 1e-4, "{mean} {gamma}");
 }

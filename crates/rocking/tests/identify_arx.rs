@@ -79,7 +79,7 @@ fn f1() -> f64 {
 
 /// Noise-free, the sampled response of a linear structure to an input linear between
 /// samples obeys ARX(2,3) exactly, and its poles are e^(λ dt): the identified f1 and ζ are
-/// the model's own to the simulator's accuracy (issue: 1e-4 and 1e-3 relative).
+/// the model's own to the simulator's accuracy (required: 1e-4 and 1e-3 relative).
 #[test]
 fn noise_free_fixed_base_pier_identifies_its_own_frequency_and_damping() {
     for dt_s in [0.01, 0.001] {
@@ -100,7 +100,7 @@ fn noise_free_fixed_base_pier_identifies_its_own_frequency_and_damping() {
     }
 }
 
-/// 5 % white noise (of each signal's RMS) on both signals: within 1 % and 15 % (issue).
+/// 5 % white noise (of each signal's RMS) on both signals: within 1 % and 15 % (the accuracy required).
 /// At 100 Hz the order is chosen by MDL; at 1 kHz both signals are first low-passed at
 /// 25 Hz and decimated to 100 Hz (the same filter on both keeps their relation).
 #[test]

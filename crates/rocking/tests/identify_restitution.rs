@@ -66,7 +66,7 @@ fn with_noise(x: &[f64], fraction: f64, seed: u64) -> Vec<f64> {
 }
 
 /// Noise-free θ̇ sampled at 100 Hz and 1 kHz: the mean ratio is the γ the simulator used
-/// (γ = 1 − 2Mb²/I_o), within 1e-3 at 100 Hz and 1e-4 at 1 kHz (issue), for the paper's
+/// (γ = 1 − 2Mb²/I_o), within 1e-3 at 100 Hz and 1e-4 at 1 kHz (the accuracy required), for the paper's
 /// Eq. 5 and for the exact rotation.
 #[test]
 fn noise_free_theta_dot_gives_the_gamma_used() {
@@ -107,7 +107,7 @@ fn noise_free_theta_gives_the_gamma_used() {
     }
 }
 
-/// White noise of 0.05 % of the peak |θ̇| (three noise streams): within 1e-3 (issue) at
+/// White noise of 0.05 % of the peak |θ̇| (three noise streams): within 1e-3 (the accuracy required) at
 /// 1 kHz and at 100 Hz (measured up to 3.3e-4 and 7.3e-4; README). At 0.2 % noise the
 /// 100 Hz mean misses 1e-3 (README), so that level is only in the table below.
 #[test]

@@ -57,8 +57,8 @@ fn boundary(mut lo: f64, mut hi: f64, tol: f64, f: impl Fn(f64) -> bool) -> f64 
 }
 
 /// Zhang & Makris (2001), J. Eng. Mech. 127(5), Figs. 7–8: Housner's law, one-sine pulse
-/// ωp/p = 5. The block first overturns at 3.0186 αg (independent computation of the
-/// issue's author), keeps overturning up to 6.318 αg, is safe from 6.33 to 7.17 αg and
+/// ωp/p = 5. The block first overturns at 3.0186 αg (an independent computation,
+/// not the paper's), keeps overturning up to 6.318 αg, is safe from 6.33 to 7.17 αg and
 /// overturns again from 7.1681 αg (their Eq. 47). Bisection to 1e-5, agreement to 1e-3.
 #[test]
 fn zhang_makris_one_sine_boundaries_with_fall() {
