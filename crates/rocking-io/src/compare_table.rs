@@ -118,6 +118,21 @@ pub fn overturned_at<O>(l: &Level<O>) -> Option<f64> {
     l.rocking.summary.outcome.overturn_time()
 }
 
+/// The RPS cell of a level where the rocking pier overturned at `t` \[s\]:
+/// `overturned at 14.423 s`, in the console's table and the report's alike.
+pub fn overturn_cell(t: f64) -> String {
+    format!("overturned at {t:.3} s")
+}
+
+/// The rocking pier's outcome line of the comparison: `OVERTURNED at T s` (`t` \[s\]) or
+/// `not overturned`.
+pub fn rps_outcome(overturned_at: Option<f64>) -> String {
+    match overturned_at {
+        Some(t) => format!("OVERTURNED at {t:.3} s"),
+        None => "not overturned".into(),
+    }
+}
+
 /// The text of `table.csv` for the levels of a comparison.
 pub fn table_csv<O>(results: &[Level<O>]) -> String {
     let mut csv = String::from("quantity");

@@ -168,16 +168,18 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
     };
     let (results, replacement) = run.all(a.out.as_deref())?;
     let conventional = fixed_twin(&sys)?;
-    // The files first: printing may meet a closed pipe, which ends the program.
-    // The folder's lock kept until the figures are drawn.
-    let mut _lock = None;
-    let drawn = match &a.out {
+    // The files first: printing may meet a closed pipe, which ends the program. The
+    // folder's lock is kept until the figures are drawn and the run ends.
+    let (drawn, _lock) = match &a.out {
         Some(out) => {
             write_outputs(out, &sys, &conventional, &results, &mo, &step)?;
-            _lock = replacement.map(Replacement::finish).transpose()?;
-            a.plot.then(|| crate::commands::plot::draw_and_write(out)).transpose()?
+            let lock = replacement.map(Replacement::finish).transpose()?;
+            (
+                a.plot.then(|| crate::commands::plot::draw_and_write(out)).transpose()?,
+                lock,
+            )
         }
-        None => None,
+        None => (None, None),
     };
     if show {
         print_table(&name, &mo.what, time_scale, &sys, &results);

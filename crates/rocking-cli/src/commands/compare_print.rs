@@ -5,9 +5,9 @@
 //! every line and every reduction `—`: the peaks of a collapse are no response to compare.
 
 use crate::show;
-use rocking::analysis::{Level, Outcome};
+use rocking::analysis::Level;
 use rocking::dynamics::System;
-use rocking_io::compare_table::{overturned_at, ROWS};
+use rocking_io::compare_table::{overturn_cell, overturned_at, rps_outcome, ROWS};
 
 /// The width of the label column (characters).
 const LABEL: usize = 22;
@@ -15,14 +15,9 @@ const LABEL: usize = 22;
 const CONV: usize = 8;
 const REDUCTION: usize = 12;
 
-/// The RPS column's text at a level where the pier overturned at `t` \[s\].
-fn overturn_text(t: f64) -> String {
-    format!("overturned at {t:.3} s")
-}
-
 /// The width of a level's RPS column: 8 characters, or the overturn's text.
 fn rps_width<O>(l: &Level<O>) -> usize {
-    overturned_at(l).map_or(CONV, |t| overturn_text(t).chars().count().max(CONV))
+    overturned_at(l).map_or(CONV, |t| overturn_cell(t).chars().count().max(CONV))
 }
 
 /// A number right-aligned in `width` with `digits` decimals, `—` for none.
@@ -51,7 +46,7 @@ fn quantity_line<O>(row: &rocking_io::compare_table::Row, results: &[Level<O>]) 
         let [c, r, red] = row.cells(l);
         let w = rps_width(l);
         let rps = match overturned_at(l) {
-            Some(t) => format!("{:>w$}", overturn_text(t)),
+            Some(t) => format!("{:>w$}", overturn_cell(t)),
             None => cell(r, w, 3),
         };
         line += &format!("| {} {rps} {}", cell(c, CONV, 3), cell(red, REDUCTION, 1));
@@ -80,10 +75,7 @@ pub fn lines<O>(name: &str, what: &str, time_scale: f64, sys: &System, results: 
     let mut line = format!("{:<LABEL$}", "RPS outcome");
     for l in results {
         let block = CONV + 1 + rps_width(l) + 1 + REDUCTION;
-        let o = match l.rocking.summary.outcome {
-            Outcome::Overturned { t } => format!("OVERTURNED at {t:.3} s"),
-            _ => "not overturned".to_string(),
-        };
+        let o = rps_outcome(overturned_at(l));
         line += &format!("| {o:^block$}");
     }
     out.push(line);

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use rocking::analysis::Outcome;
 use serde_json::Value;
 
+use crate::compare_table::{overturn_cell, rps_outcome};
 use crate::results::Run;
 
 /// `s` with `&`, `<`, `>`, `"` escaped for HTML.
@@ -62,10 +63,8 @@ pub fn outcome_words(summary: &Value) -> String {
 
 /// The rocking pier's outcome in a comparison, in the words of `rocking compare`'s table.
 fn compare_outcome(rocking: &Value) -> String {
-    match (rocking["outcome"].as_str(), rocking["overturn_time_s"].as_f64()) {
-        (Some("overturned"), Some(t)) => format!("OVERTURNED at {t:.3} s"),
-        _ => "not overturned".into(),
-    }
+    let t = rocking["overturn_time_s"].as_f64();
+    rps_outcome(t.filter(|_| rocking["outcome"].as_str() == Some("overturned")))
 }
 
 /// One row per run: kind, outcome, events, peaks.
@@ -139,7 +138,7 @@ pub fn comparison(table: &Value) -> String {
             let r = red.map_or("—".into(), |k| cell(&l["reduction_percent"][k]));
             // An overturned pier's peaks are those of its collapse, as the console says.
             let rps = match l["rocking"]["overturn_time_s"].as_f64() {
-                Some(t) => format!("overturned at {t:.3} s"),
+                Some(t) => overturn_cell(t),
                 None => cell(&l["rocking"][key]),
             };
             let _ = write!(h, "<td>{conv}</td><td>{rps}</td><td>{r}</td>");
