@@ -39,6 +39,6 @@ pub use error::{ErrorKind, Kinded, ModelError, Parameter, SimError};
 pub mod prelude {
     pub use crate::analysis::{simulate, EventRecord, History, Initial, NoHistory, Observer, Outcome, Summary};
     pub use crate::dynamics::{EventKind, Phase, Sample, Side, System};
-    pub use crate::excitation::{GroundMotion, Harmonic, Pulse, PulseShape, Quiet, Record};
+    pub use crate::excitation::{GroundMotion, Harmonic, Pulse, PulseShape, Quiet, Record, WithVertical};
     pub use crate::model::{AFrame, Analysis, Block, Damping, Kind, Law, OverturnAngle, Restitution, Structure};
 }

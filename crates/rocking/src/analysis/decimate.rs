@@ -86,6 +86,7 @@ mod tests {
         Sample {
             t,
             ground_accel: 0.0,
+            ground_accel_v: 0.0,
             phase: Phase::Stick,
             theta: 0.0,
             theta_dot: 0.0,

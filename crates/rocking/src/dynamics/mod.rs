@@ -5,6 +5,7 @@
 //! (phase, state, ground acceleration).
 
 pub mod fall;
+mod ground;
 pub(crate) mod peak_bound;
 pub mod phase;
 pub mod response;
@@ -17,6 +18,7 @@ mod trig;
 
 pub(crate) use trig::TrigCache;
 
+pub use ground::{GroundAccel, Hv};
 pub use phase::{Phase, Side, State};
 pub use response::Sample;
 pub use transitions::EventKind;
@@ -132,6 +134,10 @@ pub(crate) struct FlexConstants {
     /// τ2 = C2/(2kc) \[s\]: the same for the vertical mode, on u̇2; 0 undamped
     /// (docs/model.md#outputs).
     pub damping_lag_u2: f64,
+    /// (u_c − u_s)/g \[s²\]: under a vertical ground acceleration a_v the foot-end
+    /// deformation that empties a column is u_c + a_v (u_c − u_s)/g, the columns' own weight
+    /// that reaches the feet without straining the Ritz field (docs/model.md#vertical-sticking).
+    pub direct_per_av: f64,
 }
 
 impl FlexConstants {
@@ -146,19 +152,37 @@ impl FlexConstants {
         let (x1, x2) = (self.damping_lag_u1 * qd[0], self.damping_lag_u2 * qd[1]);
         (q[0] * s + q[1] * c + x1 + x2, -q[0] * s + q[1] * c - x1 + x2)
     }
+
+    /// The foot-end deformation that empties a column under `ag` \[m\]: u_c, or
+    /// u_c + a_v (u_c − u_s)/g with a vertical component (docs/model.md#vertical-sticking).
+    #[inline(always)]
+    pub fn emptying<A: GroundAccel>(&self, ag: A) -> f64 {
+        if A::VERTICAL {
+            self.u_c + ag.v() * self.direct_per_av
+        } else {
+            self.u_c
+        }
+    }
 }
 
 /// The equations of motion of one phase, q̈ = f(ẍg, q, q̇): the simulation loop is
 /// compiled once for each, so that the phase is not tested inside the integrator.
 pub(crate) trait Rhs {
     /// q̈ for ground acceleration `ag` \[m/s²\].
-    fn accel(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], trig: &TrigCache) -> [f64; 2];
+    fn accel<A: GroundAccel>(&self, ag: A, q: &[f64; 2], qd: &[f64; 2], trig: &TrigCache) -> [f64; 2];
     /// Whether q̈ does not depend on q̇ (no damping in these equations): RKN4 then skips k3.
     fn velocity_free(&self) -> bool;
     /// q̈ at the position `q` of an evaluation that gave `at_q`, with other velocities `qd`
     /// (RKN4's k3 at k2's position): the components that do not depend on q̇ are `at_q`'s.
     #[inline(always)]
-    fn accel_again(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], _at_q: &[f64; 2], trig: &TrigCache) -> [f64; 2] {
+    fn accel_again<A: GroundAccel>(
+        &self,
+        ag: A,
+        q: &[f64; 2],
+        qd: &[f64; 2],
+        _at_q: &[f64; 2],
+        trig: &TrigCache,
+    ) -> [f64; 2] {
         self.accel(ag, q, qd, trig)
     }
     /// σ = ±1 of the side rocked on, for a rocking phase's equations (None for the others):
@@ -174,7 +198,14 @@ pub(crate) trait Rhs {
 pub(crate) trait Sampler {
     /// The output sample of `state` at t \[s\] under ẍg = `ag` \[m/s²\], with q̈ = `acc`.
     #[inline(always)]
-    fn sample(&self, sys: &System, (t, ag): (f64, f64), state: &State, acc: &[f64; 2], trig: &TrigCache) -> Sample {
+    fn sample<A: GroundAccel>(
+        &self,
+        sys: &System,
+        (t, ag): (f64, A),
+        state: &State,
+        acc: &[f64; 2],
+        trig: &TrigCache,
+    ) -> Sample {
         sys.sample_cached(t, ag, state, acc, trig)
     }
     /// σ where this sampler's rows are rigid rocking samples ([`System::rigid_rocking_sample`])
@@ -197,7 +228,14 @@ impl Sampler for RockRhs<'_> {
     /// the exact-geometry sample without the terms in v, v̇ and v̈, which are zero there; the
     /// flexible frame's without testing the phase.
     #[inline(always)]
-    fn sample(&self, sys: &System, (t, ag): (f64, f64), state: &State, acc: &[f64; 2], trig: &TrigCache) -> Sample {
+    fn sample<A: GroundAccel>(
+        &self,
+        sys: &System,
+        (t, ag): (f64, A),
+        state: &State,
+        acc: &[f64; 2],
+        trig: &TrigCache,
+    ) -> Sample {
         match self.flexible(sys) {
             Some(parts) => sys.flexible_rocking_sample(self.sigma, parts, (t, ag), state, acc, trig),
             None => {
@@ -250,7 +288,7 @@ pub(crate) struct StickRhs<'a>(Option<&'a Sticking>);
 
 impl Rhs for StickRhs<'_> {
     #[inline(always)]
-    fn accel(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], _trig: &TrigCache) -> [f64; 2] {
+    fn accel<A: GroundAccel>(&self, ag: A, q: &[f64; 2], qd: &[f64; 2], _trig: &TrigCache) -> [f64; 2] {
         match self.0 {
             Some(s) => s.accel(ag, q, qd),
             None => [0.0, 0.0],
@@ -275,7 +313,7 @@ pub(crate) struct RockRhs<'a> {
 
 impl Rhs for RockRhs<'_> {
     #[inline(always)]
-    fn accel(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], trig: &TrigCache) -> [f64; 2] {
+    fn accel<A: GroundAccel>(&self, ag: A, q: &[f64; 2], qd: &[f64; 2], trig: &TrigCache) -> [f64; 2] {
         let sigma = self.sigma;
         let sc = self.equations_sin_cos(q[0], trig);
         let th = self.rotation.accel_by(self.law, sigma, q[0], ag, sc);
@@ -287,7 +325,14 @@ impl Rhs for RockRhs<'_> {
     }
     /// θ̈ depends on θ alone: k2's is kept, v̈ is evaluated with the new v̇.
     #[inline(always)]
-    fn accel_again(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2], at_q: &[f64; 2], trig: &TrigCache) -> [f64; 2] {
+    fn accel_again<A: GroundAccel>(
+        &self,
+        ag: A,
+        q: &[f64; 2],
+        qd: &[f64; 2],
+        at_q: &[f64; 2],
+        trig: &TrigCache,
+    ) -> [f64; 2] {
         let vdd = match self.axial {
             Some(a) => a.accel(self.sigma, q[1], qd[1], ag, a.phi(self.equations_sin_cos(q[0], trig))),
             None => 0.0,
@@ -309,7 +354,7 @@ pub(crate) struct Still;
 
 impl Rhs for Still {
     #[inline(always)]
-    fn accel(&self, _ag: f64, _q: &[f64; 2], _qd: &[f64; 2], _trig: &TrigCache) -> [f64; 2] {
+    fn accel<A: GroundAccel>(&self, _ag: A, _q: &[f64; 2], _qd: &[f64; 2], _trig: &TrigCache) -> [f64; 2] {
         [0.0, 0.0]
     }
     #[inline(always)]
@@ -536,9 +581,10 @@ impl System {
         }
     }
 
-    /// The accelerations q̈ of the phase at ground acceleration `ag` \[m/s²\].
+    /// The accelerations q̈ of the phase at ground acceleration `ag` \[m/s²\]: ẍg as an
+    /// `f64`, or ẍg and a_v as an [`Hv`].
     #[inline]
-    pub fn accel(&self, phase: Phase, ag: f64, q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
+    pub fn accel<A: GroundAccel>(&self, phase: Phase, ag: A, q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
         let trig = TrigCache::default();
         match phase {
             Phase::Stick => self.stick_rhs().accel(ag, q, qd, &trig),
@@ -658,6 +704,7 @@ impl Elastic {
                 nonlinear: analysis.law == Law::Nonlinear,
                 inv_mv: 1.0 / mv,
                 wv_over_g: f.axial_weight() / g,
+                inv_g: 1.0 / g,
             }
         });
         let flex = FlexConstants {
@@ -676,6 +723,7 @@ impl Elastic {
             capacity: f.column_capacity,
             damping_lag_u1: sticking.c1 / (2.0 * k * f.sin_cr()),
             damping_lag_u2: sticking.c2 / (2.0 * k * f.cos_cr()),
+            direct_per_av: (f.u_c().unwrap_or(0.0) - f.u_s().unwrap_or(0.0)) / g,
         };
         Elastic {
             sticking,

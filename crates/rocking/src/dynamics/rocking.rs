@@ -10,9 +10,13 @@
 //! * axial: `mv v̈ + Cv v̇ + k v + Wv cos φ − σ Wv (ẍg/g) sin φ = 0`, φ = θcr − q
 //!   (nonlinear) or θcr (linear).
 //!
+//! A vertical ground acceleration a_v scales every gravity term by λ = 1 + a_v/g
+//! (docs/model.md#vertical-rocking): g becomes g' = g + a_v.
+//!
 //! Within a step σθ is used in place of |θ|, so the equations carry on smoothly past θ = 0
 //! while an impact is being located.
 
+use super::GroundAccel;
 use crate::model::Law;
 
 /// Constants of the rigid rotation, written so that the linear law is the nonlinear one
@@ -39,7 +43,7 @@ pub struct Rotation {
     pub alpha: f64,
     /// p² = M g R_cm/I_o \[1/s²\] (Housner law).
     pub p2: f64,
-    /// 1/g \[s²/m\] (Housner law).
+    /// 1/g \[s²/m\] (Housner law; λ = 1 + a_v/g of every law).
     pub inv_g: f64,
 }
 
@@ -47,22 +51,25 @@ impl Rotation {
     /// θ̈ \[rad/s²\] on side `sigma` (±1) at rotation `theta` \[rad\], for ground acceleration `ag`
     /// \[m/s²\]. `sc` is (sin q, cos q) with q = σθ, needed by the nonlinear law only.
     #[inline]
-    pub fn accel(&self, sigma: f64, theta: f64, ag: f64, sc: (f64, f64)) -> f64 {
+    pub fn accel<A: GroundAccel>(&self, sigma: f64, theta: f64, ag: A, sc: (f64, f64)) -> f64 {
         self.accel_by(self.law, sigma, theta, ag, sc)
     }
 
     /// [`Rotation::accel`] by the law `law` (the structure's own): with `law` a constant, the
     /// loop compiled for it tests no law and computes only that law's terms.
     #[inline(always)]
-    pub(crate) fn accel_by(&self, law: Law, sigma: f64, theta: f64, ag: f64, sc: (f64, f64)) -> f64 {
+    pub(crate) fn accel_by<A: GroundAccel>(&self, law: Law, sigma: f64, theta: f64, ag: A, sc: (f64, f64)) -> f64 {
+        // σλ: λ = g'/g is the constant 1 without a vertical motion, multiplied away.
+        let sl = sigma * ag.lambda(self.inv_g);
+        let ah = ag.h();
         match law {
             Law::Nonlinear => {
                 let (s, c) = sc;
-                -(sigma * (self.gravity_cos_coeff * c - self.gravity_sin_coeff * s)
-                    + ag * (self.ground_cos_coeff * c + self.ground_sin_coeff * s))
+                -(sl * (self.gravity_cos_coeff * c - self.gravity_sin_coeff * s)
+                    + ah * (self.ground_cos_coeff * c + self.ground_sin_coeff * s))
             }
-            Law::Linear => -(sigma * self.gravity_cos_coeff + ag * self.ground_cos_coeff),
-            Law::Housner => -self.p2 * (sigma * (self.alpha - sigma * theta) + ag * self.inv_g),
+            Law::Linear => -(sl * self.gravity_cos_coeff + ah * self.ground_cos_coeff),
+            Law::Housner => -self.p2 * (sl * (self.alpha - sigma * theta) + ah * self.inv_g),
         }
     }
 
@@ -102,6 +109,8 @@ pub struct Axial {
     pub inv_mv: f64,
     /// Wv/g \[kg\].
     pub wv_over_g: f64,
+    /// 1/g \[s²/m\]: λ = 1 + a_v/g.
+    pub inv_g: f64,
 }
 
 impl Axial {
@@ -119,11 +128,13 @@ impl Axial {
         }
     }
 
-    /// v̈ \[m/s²\] on side `sigma` for ground acceleration `ag` \[m/s²\], given (sin φ, cos φ).
+    /// v̈ \[m/s²\] on side `sigma` for ground acceleration `ag` \[m/s²\], given (sin φ, cos φ):
+    /// the weight term is λWv cos φ under a vertical motion (docs/model.md#vertical-rocking).
     #[inline]
-    pub fn accel(&self, sigma: f64, v: f64, vd: f64, ag: f64, phi: (f64, f64)) -> f64 {
+    pub fn accel<A: GroundAccel>(&self, sigma: f64, v: f64, vd: f64, ag: A, phi: (f64, f64)) -> f64 {
         let (sp, cp) = phi;
-        -(self.cv * vd + self.k * v + self.wv * cp - sigma * self.wv_over_g * ag * sp) * self.inv_mv
+        let wv = self.wv * ag.lambda(self.inv_g);
+        -(self.cv * vd + self.k * v + wv * cp - sigma * self.wv_over_g * ag.h() * sp) * self.inv_mv
     }
 }
 

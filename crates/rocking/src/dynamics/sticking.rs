@@ -1,5 +1,8 @@
-//! Sticking phase, Eq. (2): `Ms ü1 + C1 u̇1 + K1 u1 = −Ls ẍg`, `Ms ü2 + C2 u̇2 + K2 u2 = 0`.
+//! Sticking phase, Eq. (2): `Ms ü1 + C1 u̇1 + K1 u1 = −Ls ẍg`, `Ms ü2 + C2 u̇2 + K2 u2 = −Ls a_v`
+//! (the vertical load is 0 without a vertical ground motion, docs/model.md#vertical-sticking).
 //! With uplift disabled the same equations are the fixed-base (conventional) pier.
+
+use super::GroundAccel;
 
 /// Constants of Eq. (2) (docs/model.md#sticking, docs/model.md#constants).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,12 +24,17 @@ pub struct Sticking {
 }
 
 impl Sticking {
-    /// (ü1, ü2) \[m/s²\] for ground acceleration `ag` \[m/s²\].
+    /// (ü1, ü2) \[m/s²\] for the ground acceleration `ag` (ẍg, and a_v where it has one) \[m/s²\].
     #[inline]
-    pub fn accel(&self, ag: f64, q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
+    pub fn accel<A: GroundAccel>(&self, ag: A, q: &[f64; 2], qd: &[f64; 2]) -> [f64; 2] {
+        let u2dd = if A::VERTICAL {
+            -(self.ls * ag.v() + self.c2 * qd[1] + self.k2 * q[1]) * self.inv_ms
+        } else {
+            -(self.c2 * qd[1] + self.k2 * q[1]) * self.inv_ms
+        };
         [
-            -(self.ls * ag + self.c1 * qd[0] + self.k1 * q[0]) * self.inv_ms,
-            -(self.c2 * qd[1] + self.k2 * q[1]) * self.inv_ms,
+            -(self.ls * ag.h() + self.c1 * qd[0] + self.k1 * q[0]) * self.inv_ms,
+            u2dd,
         ]
     }
 }

@@ -10,13 +10,16 @@
 //! e_j is the total foot-end deformation, N_j = k(u_c − e_j) the total column force, damping
 //! included (τ1 = C1/(2ks), τ2 = C2/(2kc); e_j = d_j undamped): a foot lifts when its total
 //! force reaches zero (docs/model.md#uplift).
-//! | rest | `uplift+` / `uplift-` | (∓ẍg − a_up)/a_up | rock± |
+//! | rest | `uplift+` / `uplift-` | (∓ẍg − λa_up)/a_up | rock± |
+//!
+//! Under a vertical ground motion (λ = 1 + a_v/g) u_c becomes u_c + a_v(u_c − u_s)/g, and
+//! the rigid threshold λa_up = g' tan α (docs/model.md#vertical-uplift).
 //! | rock± | `impact` | −σθ/θ_ov (−σθ/α for `fall`) | stick, rest or rock∓ |
 //! | rock± | `overturn` | (σθ − θ_ov)/θ_ov, θ_ov = α, θcr or π/2 (`fall`) | overturned |
 //!
 //! The θ extremum (σθ̇ changing sign) is located the same way but only recorded.
 
-use super::{Phase, Side, State, System, REST_THETA_DOT};
+use super::{GroundAccel, Phase, Side, State, System, REST_THETA_DOT};
 use crate::model::Kind;
 
 /// What happened at an event.
@@ -80,26 +83,33 @@ impl System {
     /// The event functions of `state.phase` at ground acceleration `ag` and accelerations `acc`.
     /// dg/dt is NaN where it depends on the ground's rate of change.
     #[inline(always)]
-    pub(crate) fn event_values(&self, state: &State, acc: &[f64; 2], ag: f64) -> EventValues {
+    pub(crate) fn event_values<A: GroundAccel>(&self, state: &State, acc: &[f64; 2], ag: A) -> EventValues {
         match state.phase {
             Phase::Stick => match (&self.flex, self.analysis().kind) {
                 (Some(f), Kind::Flexible) => {
                     let inv = self.inv_u_c;
-                    // The total foot-end deformations and their rates (q̇, q̈ in place of q, q̇).
+                    let empty = f.emptying(ag);
+                    // The total foot-end deformations and their rates (q̇, q̈ in place of q, q̇);
+                    // under a vertical motion the threshold moves with a_v, whose rate is unknown.
                     let (dl, dr) = f.foot_deformations(&state.q, &state.qd);
-                    let (rl, rr) = f.foot_deformations(&state.qd, acc);
+                    let (rl, rr) = if A::VERTICAL {
+                        (f64::NAN, f64::NAN)
+                    } else {
+                        f.foot_deformations(&state.qd, acc)
+                    };
                     [
-                        Some((StepEvent::UpliftPlus, (dl - f.u_c) * inv, rl * inv)),
-                        Some((StepEvent::UpliftMinus, (dr - f.u_c) * inv, rr * inv)),
+                        Some((StepEvent::UpliftPlus, (dl - empty) * inv, rl * inv)),
+                        Some((StepEvent::UpliftMinus, (dr - empty) * inv, rr * inv)),
                     ]
                 }
                 _ => [None, None],
             },
             Phase::Rest => {
-                let (a, inv) = (self.a_up_rigid, self.inv_a_up);
+                let (a, inv) = (self.a_up_rigid * ag.lambda(self.rotation.inv_g), self.inv_a_up);
+                let ah = ag.h();
                 [
-                    Some((StepEvent::UpliftPlus, (-ag - a) * inv, f64::NAN)),
-                    Some((StepEvent::UpliftMinus, (ag - a) * inv, f64::NAN)),
+                    Some((StepEvent::UpliftPlus, (-ah - a) * inv, f64::NAN)),
+                    Some((StepEvent::UpliftMinus, (ah - a) * inv, f64::NAN)),
                 ]
             }
             Phase::Rock(side) => {
@@ -117,20 +127,22 @@ impl System {
     /// The values g of [`System::event_values`] alone, −∞ where a phase has no such event
     /// (it never crosses): what the loop compares at every step.
     #[inline(always)]
-    pub(crate) fn event_g(&self, state: &State, ag: f64) -> [f64; 2] {
+    pub(crate) fn event_g<A: GroundAccel>(&self, state: &State, ag: A) -> [f64; 2] {
         const NONE: f64 = f64::NEG_INFINITY;
         match state.phase {
             Phase::Stick => match (&self.flex, self.axial.is_some()) {
                 (Some(f), true) => {
                     let inv = self.inv_u_c;
+                    let empty = f.emptying(ag);
                     let (dl, dr) = f.foot_deformations(&state.q, &state.qd);
-                    [(dl - f.u_c) * inv, (dr - f.u_c) * inv]
+                    [(dl - empty) * inv, (dr - empty) * inv]
                 }
                 _ => [NONE, NONE],
             },
             Phase::Rest => {
-                let (a, inv) = (self.a_up_rigid, self.inv_a_up);
-                [(-ag - a) * inv, (ag - a) * inv]
+                let (a, inv) = (self.a_up_rigid * ag.lambda(self.rotation.inv_g), self.inv_a_up);
+                let ah = ag.h();
+                [(-ah - a) * inv, (ah - a) * inv]
             }
             Phase::Rock(side) => self.rocking_event_g(side.sigma(), state.q[0]),
             Phase::Overturned => [NONE, NONE],
@@ -193,7 +205,11 @@ impl System {
     /// the impact ends the rocking: the flexible frame sticks at rest in its static
     /// equilibrium (u = u̇ = 0), a rigid structure comes to rest
     /// (docs/model.md#restitution-nonpositive).
-    pub(crate) fn impact(&self, state: &State) -> State {
+    ///
+    /// Under a vertical motion the landing column's zero foot force makes v⁺ = λPc/(2k), and
+    /// the trial state's column is emptied at u_c + a_v(u_c − u_s)/g, with λ and a_v of `ag`
+    /// at the impact (docs/model.md#vertical-impact).
+    pub(crate) fn impact<A: GroundAccel>(&self, state: &State, ag: A) -> State {
         let Phase::Rock(side) = state.phase else {
             return *state;
         };
@@ -211,15 +227,16 @@ impl System {
                 };
             }
             let v = state.q[1];
-            let u1 = sigma * (f.u_c - f.u_s - v) / (2.0 * f.sin_theta_cr);
-            let u2 = (f.u_c + f.u_s + v) / (2.0 * f.cos_theta_cr);
+            let u_c = f.emptying(ag);
+            let u1 = sigma * (u_c - f.u_s - v) / (2.0 * f.sin_theta_cr);
+            let u2 = (u_c + f.u_s + v) / (2.0 * f.cos_theta_cr);
             let u1d = f.height * thd;
             let amp = u1.hypot(u1d / f.omega1);
             // The formerly supporting column's total force, damping included, must not be
             // tensile: otherwise that foot lifts at once (docs/model.md#impact-outcome).
             let (el, er) = f.foot_deformations(&[u1, u2], &[u1d, 0.0]);
-            let support_holds = (if sigma > 0.0 { er } else { el }) <= f.u_c;
-            if f.sin_theta_cr * amp < f.u_c && support_holds {
+            let support_holds = (if sigma > 0.0 { er } else { el }) <= u_c;
+            if f.sin_theta_cr * amp < u_c && support_holds {
                 return State {
                     phase: Phase::Stick,
                     q: [u1, u2],
@@ -228,7 +245,7 @@ impl System {
             }
             return State {
                 phase: Phase::Rock(side.flip()),
-                q: [0.0, f.v_land],
+                q: [0.0, f.v_land * ag.lambda(self.rotation.inv_g)],
                 qd: [self.gamma * thd, 0.0],
             };
         }
@@ -251,9 +268,10 @@ impl System {
     /// The state released from rest at θ0 \[rad\] (docs/model.md#free-release): `θ = θ0`, `θ̇ = 0`, and
     /// for the flexible frame the supporting leg in static equilibrium,
     /// `v = −Wv cos φ/k` (φ = θcr − |θ0| for the nonlinear law, θcr for the linear one).
-    pub(crate) fn released(&self, theta0: f64) -> State {
+    /// Under a vertical motion, with λ of `ag` at the release: v = −λWv cos φ/k.
+    pub(crate) fn released<A: GroundAccel>(&self, theta0: f64, ag: A) -> State {
         let v0 = match &self.axial {
-            Some(a) => -a.wv * a.phi(theta0.abs().sin_cos()).1 / a.k,
+            Some(a) => -a.wv * ag.lambda(a.inv_g) * a.phi(theta0.abs().sin_cos()).1 / a.k,
             None => 0.0,
         };
         State {
@@ -264,11 +282,12 @@ impl System {
     }
 
     /// The side on which a rigid structure at rest uplifts at once under `ag` \[m/s²\], if any:
-    /// `−σ ẍg > a_up`.
-    pub(crate) fn immediate_uplift(&self, ag: f64) -> Option<Side> {
-        if -ag > self.a_up_rigid {
+    /// `−σ ẍg > λ a_up`.
+    pub(crate) fn immediate_uplift<A: GroundAccel>(&self, ag: A) -> Option<Side> {
+        let (ah, a) = (ag.h(), self.a_up_rigid * ag.lambda(self.rotation.inv_g));
+        if -ah > a {
             Some(Side::Plus)
-        } else if ag > self.a_up_rigid {
+        } else if ah > a {
             Some(Side::Minus)
         } else {
             None

@@ -8,10 +8,12 @@ pub mod pulse;
 pub mod record;
 pub mod response_spectrum;
 pub mod synthetic;
+pub mod vertical;
 
 pub use harmonic::Harmonic;
 pub use pulse::{Pulse, PulseShape};
 pub use record::Record;
+pub use vertical::WithVertical;
 
 /// A ground acceleration history ẍg(t).
 pub trait GroundMotion {
@@ -36,6 +38,12 @@ pub trait GroundMotion {
     fn accel_step(&self, step: GridStep, _memo: &mut StepMemo) -> (f64, f64) {
         let h = step.t_end - step.t;
         (self.accel(step.t + 0.5 * h), self.accel(step.t_end))
+    }
+    /// The vertical ground acceleration that goes with this horizontal one, a_v \[m/s²\]
+    /// positive upward, if any ([`WithVertical`]): a run under a motion that has one takes
+    /// g' = g + a_v in every phase (docs/model.md#vertical). None by default.
+    fn vertical(&self) -> Option<&dyn GroundMotion> {
+        None
     }
 }
 
@@ -82,6 +90,9 @@ impl<T: GroundMotion + ?Sized> GroundMotion for &T {
     fn accel(&self, t: f64) -> f64 {
         (**self).accel(t)
     }
+    fn vertical(&self) -> Option<&dyn GroundMotion> {
+        (**self).vertical()
+    }
     fn end_time(&self) -> f64 {
         (**self).end_time()
     }
@@ -97,6 +108,9 @@ impl<T: GroundMotion + ?Sized> GroundMotion for &T {
 impl<T: GroundMotion + ?Sized> GroundMotion for Box<T> {
     fn accel(&self, t: f64) -> f64 {
         (**self).accel(t)
+    }
+    fn vertical(&self) -> Option<&dyn GroundMotion> {
+        (**self).vertical()
     }
     fn end_time(&self) -> f64 {
         (**self).end_time()
@@ -154,13 +168,17 @@ impl<F: Fn(f64) -> f64> GroundMotion for FnMotion<F> {
     }
 }
 
-/// A mirrored ground motion, −ẍg(t).
+/// A mirrored ground motion, −ẍg(t) (a vertical component goes with it unchanged).
 #[derive(Debug, Clone, Copy)]
 pub struct Mirrored<G>(pub G);
 
 impl<G: GroundMotion> GroundMotion for Mirrored<G> {
     fn accel(&self, t: f64) -> f64 {
         -self.0.accel(t)
+    }
+    /// The vertical component is not mirrored: only x is reversed.
+    fn vertical(&self) -> Option<&dyn GroundMotion> {
+        self.0.vertical()
     }
     fn end_time(&self) -> f64 {
         self.0.end_time()

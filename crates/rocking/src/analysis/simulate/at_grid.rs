@@ -2,14 +2,14 @@
 //! energy test once the ground is at rest for good, the output row, a discontinuity of the
 //! ground on the grid, and coming to rest.
 
+use super::ground::Excitation;
 use super::run::Run;
 use super::step::Cursor;
 use crate::analysis::bounds::Bounds;
 use crate::analysis::observer::{EventRecord, Observer};
 use crate::analysis::Outcome;
-use crate::dynamics::{EventKind, Phase, Sampler, StepEvent, TrigCache};
+use crate::dynamics::{EventKind, GroundAccel, Phase, Sampler, StepEvent, TrigCache};
 use crate::error::SimError;
-use crate::excitation::GroundMotion;
 
 impl<O: Observer + ?Sized> Run<'_, O> {
     /// The state's finiteness and bounds at every 8th grid time: a state out of bounds only
@@ -17,7 +17,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// so that is enough; the run's last state is checked too (the run fails, so no row of
     /// it is kept).
     #[inline(always)]
-    fn check_every_8th(&self, c: &mut Cursor, bounds: &Bounds) -> Result<(), SimError> {
+    fn check_every_8th<A>(&self, c: &mut Cursor<A>, bounds: &Bounds) -> Result<(), SimError> {
         if c.checks & 7 == 0 {
             bounds.check(self.sys, c.t, &c.st, c.impulse)?;
         }
@@ -30,9 +30,9 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// every 8th step, the output row, and no jump to cross, no energy test, no coming to
     /// rest. The same calls in the same order as [`Run::at_grid`] there.
     #[inline(always)]
-    pub(super) fn at_grid_plain<S: Sampler>(
+    pub(super) fn at_grid_plain<S: Sampler, A: GroundAccel>(
         &mut self,
-        c: &mut Cursor,
+        c: &mut Cursor<A>,
         sampler: &S,
         trig: &TrigCache,
         bounds: &Bounds,
@@ -49,10 +49,10 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// rest for good, the output row, a discontinuity of the ground on the grid, and coming
     /// to rest. Returns the outcome if the run ends here.
     #[inline(always)]
-    pub(super) fn at_grid<G: GroundMotion + ?Sized, S: Sampler>(
+    pub(super) fn at_grid<E: Excitation + ?Sized, S: Sampler>(
         &mut self,
-        c: &mut Cursor,
-        (ground, sampler): (&G, &S),
+        c: &mut Cursor<E::A>,
+        (ground, sampler): (&E, &S),
         trig: &TrigCache,
         bounds: &Bounds,
     ) -> Result<Option<Outcome>, SimError> {

@@ -54,6 +54,7 @@ macro_rules! with_phase_rhs {
 }
 
 mod at_grid;
+mod ground;
 mod run;
 mod segment;
 mod step;
@@ -61,6 +62,7 @@ mod stretch;
 #[cfg(test)]
 mod tests;
 
+use self::ground::{Both, Excitation, Horizontal};
 use self::run::Run;
 use self::step::Cursor;
 use self::stretch::{Clock, StretchEnd};
@@ -71,7 +73,7 @@ use super::summary::{PeakTracker, Stats, Summary};
 use super::Outcome;
 use crate::dynamics::{AnyPhase, Phase, State, System, TrigCache};
 use crate::error::{ModelError, SimError};
-use crate::excitation::{GroundMotion, StepMemo};
+use crate::excitation::GroundMotion;
 use crate::model::Kind;
 
 /// How a run starts.
@@ -88,8 +90,9 @@ pub enum Initial {
     },
 }
 
-/// The initial state.
-fn initial_state(sys: &System, initial: Initial) -> Result<State, SimError> {
+/// The initial state, under the ground's acceleration `ag0` at t = 0 (a free release puts
+/// the supporting leg in its static equilibrium under g' there).
+fn initial_state<A: crate::dynamics::GroundAccel>(sys: &System, initial: Initial, ag0: A) -> Result<State, SimError> {
     let kind = sys.analysis().kind;
     match initial {
         Initial::AtRest => Ok(State {
@@ -113,14 +116,16 @@ fn initial_state(sys: &System, initial: Initial) -> Result<State, SimError> {
                 )
                 .into());
             }
-            Ok(sys.released(theta0))
+            Ok(sys.released(theta0, ag0))
         }
     }
 }
 
 /// Runs `sys` under `ground` from `initial` for `duration` \[s\] of simulated time (finite,
 /// ≥ 0), pushing the history to `observer`. Ends early when the structure overturns, or
-/// when it has come to rest with the ground at rest for good.
+/// when it has come to rest with the ground at rest for good. A motion with a vertical
+/// component ([`GroundMotion::vertical`], [`crate::excitation::WithVertical`]) takes the
+/// effective gravity g' = g + a_v in every phase (docs/model.md#vertical).
 pub fn simulate<G, O>(
     sys: &System,
     ground: &G,
@@ -130,6 +135,30 @@ pub fn simulate<G, O>(
 ) -> Result<Summary, SimError>
 where
     G: GroundMotion + ?Sized,
+    O: Observer + ?Sized,
+{
+    match ground.vertical() {
+        None => run_excitation(sys, &Horizontal(ground), initial, duration, observer),
+        Some(vertical) => {
+            let both = Both {
+                horizontal: ground,
+                vertical,
+            };
+            run_excitation(sys, &both, initial, duration, observer)
+        }
+    }
+}
+
+/// The run of [`simulate`] under either excitation.
+fn run_excitation<E, O>(
+    sys: &System,
+    ground: &E,
+    initial: Initial,
+    duration: f64,
+    observer: &mut O,
+) -> Result<Summary, SimError>
+where
+    E: Excitation + ?Sized,
     O: Observer + ?Sized,
 {
     if !(duration.is_finite() && duration >= 0.0) {
@@ -146,9 +175,9 @@ where
         alpha: AlphaTracker::new(sys.alpha()),
     };
     let trig = TrigCache::default();
-    let st = initial_state(sys, initial)?;
+    let ag = ground.at(0.0);
+    let st = initial_state(sys, initial, ag)?;
     let bounds = Bounds::new(sys, &st, sys.overturn_angle());
-    let ag = ground.accel(0.0);
     let acc = sys.accel(st.phase, ag, &st.q, &st.qd);
     run.stats.rhs_evaluations += 1;
     run.emit(&AnyPhase, (0.0, ag), &st, &acc, &trig);
@@ -201,17 +230,17 @@ where
 /// Steps the cursor over the grid to the clock's last step: stretches of clean steps in
 /// one phase, and the general step for each step that is not clean. Returns how the run
 /// ended, [`Outcome::EndOfExcitation`] when the steps ran out.
-fn run_steps<G, O>(
+fn run_steps<E, O>(
     run: &mut Run<'_, O>,
-    c: &mut Cursor,
-    (ground, trig, bounds): (&G, &TrigCache, &Bounds),
+    c: &mut Cursor<E::A>,
+    (ground, trig, bounds): (&E, &TrigCache, &Bounds),
     clock: &mut Clock,
 ) -> Result<Outcome, SimError>
 where
-    G: GroundMotion + ?Sized,
+    E: Excitation + ?Sized,
     O: Observer + ?Sized,
 {
-    let mut memo = StepMemo::default();
+    let mut memo = E::Memo::default();
     while clock.done < clock.n_steps {
         // Clean steps of one phase, then the step that is not, by the general step.
         let begun = match run.stretch_any(c, (ground, trig, bounds), &mut memo, clock)? {

@@ -5,7 +5,7 @@
 use crate::analysis::alpha::AlphaTracker;
 use crate::analysis::observer::{EventRecord, Observer};
 use crate::analysis::summary::{PeakTracker, Stats};
-use crate::dynamics::{Phase, Sampler, Side, State, StepEvent, System, TrigCache};
+use crate::dynamics::{GroundAccel, Phase, Sampler, Side, State, StepEvent, System, TrigCache};
 
 /// The loop's running state.
 pub(super) struct Run<'a, O: ?Sized> {
@@ -23,19 +23,20 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// row that an observer without rows would not see and that provably raises no peak
     /// is not built ([`PeakTracker::rigid_rocking_below`]).
     #[inline(always)]
-    pub(super) fn emit<S: Sampler>(
+    pub(super) fn emit<S: Sampler, A: GroundAccel>(
         &mut self,
         sampler: &S,
-        (t, ag): (f64, f64),
+        (t, ag): (f64, A),
         st: &State,
         acc: &[f64; 2],
         trig: &TrigCache,
     ) {
+        // Under a vertical motion the rocking moment σ OM_cr λ varies: every row is built.
         let bounded = sampler
             .rigid_rocking_sigma(self.sys)
-            .filter(|_| !self.obs.wants_samples());
+            .filter(|_| !A::VERTICAL && !self.obs.wants_samples());
         if let Some(sigma) = bounded {
-            if self.peaks.rigid_rocking_below(self.sys, (sigma, ag), st, acc) {
+            if self.peaks.rigid_rocking_below(self.sys, (sigma, ag.h()), st, acc) {
                 return;
             }
         }
@@ -49,10 +50,10 @@ impl<O: Observer + ?Sized> Run<'_, O> {
 
     /// Applies `event` to `before` at time t; emits the rows and the record;
     /// returns the state after and its accelerations.
-    pub(super) fn transition(
+    pub(super) fn transition<A: GroundAccel>(
         &mut self,
         t: f64,
-        ag: f64,
+        ag: A,
         event: StepEvent,
         before: &State,
         acc: &[f64; 2],
@@ -72,7 +73,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             }
             StepEvent::Impact => {
                 self.impacts += 1;
-                sys.impact(before)
+                sys.impact(before, ag)
             }
             StepEvent::Overturn => State {
                 phase: Phase::Overturned,
@@ -108,7 +109,13 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     }
 
     /// At rest (rigid) under a ground acceleration beyond a_up: uplift at once.
-    pub(super) fn uplift_at_rest(&mut self, t: f64, ag: f64, st: State, acc: [f64; 2]) -> (State, [f64; 2]) {
+    pub(super) fn uplift_at_rest<A: GroundAccel>(
+        &mut self,
+        t: f64,
+        ag: A,
+        st: State,
+        acc: [f64; 2],
+    ) -> (State, [f64; 2]) {
         if st.phase == Phase::Rest {
             if let Some(side) = self.sys.immediate_uplift(ag) {
                 let kind = if side == Side::Plus {

@@ -2,14 +2,15 @@
 //! the event functions compared at its ends, and, where one crossed zero or θ̇ changed sign,
 //! the earliest event and any θ extremum located inside by re-integrated part-steps.
 
+use super::ground::Excitation;
 use crate::analysis::summary::Stats;
-use crate::dynamics::{Rhs, State, StepEvent, System, TrigCache};
+use crate::dynamics::{GroundAccel, Rhs, State, StepEvent, System, TrigCache};
 use crate::error::SimError;
-use crate::excitation::GroundMotion;
 use crate::integrator::{locate, rkn4_step_stages};
 
-/// A point inside a step: the state there, its accelerations q̈ and the ground's ẍg \[m/s²\].
-pub(super) type Point = (State, [f64; 2], f64);
+/// A point inside a step: the state there, its accelerations q̈ and the ground's acceleration
+/// \[m/s²\] (ẍg, and a_v with a vertical motion).
+pub(super) type Point<A> = (State, [f64; 2], A);
 
 /// Event functions that start within this of 0 just after a transition count as ≤ 0.
 const START_TOLERANCE: f64 = 1e-9;
@@ -28,11 +29,11 @@ pub(super) fn start_tolerance(fresh: bool) -> f64 {
 const TIME_TOLERANCE: f64 = 1e-13;
 
 /// What one segment [t, t_end] of a step found.
-pub(super) struct Segment {
+pub(super) struct Segment<A> {
     /// Fraction of the segment integrated [-]: 1 without an event.
     pub(super) tau: f64,
     /// The point reached: the segment's end, or the earliest event.
-    pub(super) point: Point,
+    pub(super) point: Point<A>,
     /// The earliest event, if any.
     pub(super) event: Option<StepEvent>,
     /// Without an event: the event functions g at the segment's end, which are the next
@@ -44,18 +45,19 @@ pub(super) struct Segment {
 
 /// A segment integrated: clean (its end point and event functions there), or with an
 /// event or extremum located inside.
-pub(super) enum Stepped {
-    Clean(Point, [f64; 2]),
-    Events(Segment),
+pub(super) enum Stepped<A> {
+    Clean(Point<A>, [f64; 2]),
+    Events(Segment<A>),
 }
 
-/// The start of a segment: (state, q̈, ẍg \[m/s²\], t \[s\]), and its end: (t_end \[s\], ẍg there).
-pub(super) type Span = ((State, [f64; 2], f64, f64), (f64, f64));
+/// The start of a segment: (state, q̈, the ground's acceleration \[m/s²\], t \[s\]), and its
+/// end: (t_end \[s\], the ground's acceleration there).
+pub(super) type Span<A> = ((State, [f64; 2], A, f64), (f64, A));
 
 /// The event functions g of the phase whose equations are `rhs` at state `s` under ẍg =
 /// `ag` \[m/s²\]: by the phase's side where the equations are a rocking phase's.
 #[inline(always)]
-pub(super) fn event_g<R: Rhs>(sys: &System, rhs: &R, s: &State, ag: f64) -> [f64; 2] {
+pub(super) fn event_g<R: Rhs, A: GroundAccel>(sys: &System, rhs: &R, s: &State, ag: A) -> [f64; 2] {
     match rhs.rocking_sigma() {
         Some(sigma) => sys.rocking_event_g(sigma, s.q[0]),
         None => sys.event_g(s, ag),
@@ -69,17 +71,17 @@ pub(super) fn event_g<R: Rhs>(sys: &System, rhs: &R, s: &State, ag: f64) -> [f64
 /// and θ̇ kept its sign. Compiled once for each phase's equations; a step that is not clean
 /// goes on in [`segment_events`]. The caller counts its 4 evaluations of the equations.
 #[inline(always)]
-pub(super) fn segment<R: Rhs, G: GroundMotion + ?Sized>(
-    (sys, rhs, ground, trig): (&System, &R, &G, &TrigCache),
-    (span, mid): (Span, Option<f64>),
+pub(super) fn segment<R: Rhs, E: Excitation + ?Sized>(
+    (sys, rhs, ground, trig): (&System, &R, &E, &TrigCache),
+    (span, mid): (Span<E::A>, Option<E::A>),
     (g0, tol0): ([f64; 2], f64),
-) -> (Point, [f64; 2], bool) {
+) -> (Point<E::A>, [f64; 2], bool) {
     let ((st, acc, _, t), (t_end, ag_end)) = span;
     let h = t_end - t;
     // ẍg at the middle: known for a whole grid step (`GroundMotion::accel_step`).
     let ag_mid = match mid {
         Some(a) => a,
-        None => ground.accel(t + 0.5 * h),
+        None => ground.at(t + 0.5 * h),
     };
     // Inlined, also the middle stage's second evaluation (k3, with damping): a call would
     // put the stage's state in memory.
@@ -101,7 +103,7 @@ pub(super) fn segment<R: Rhs, G: GroundMotion + ?Sized>(
         q: s.q,
         qd: s.qd,
     };
-    let end: Point = (ns, rhs.accel(ag_end, &ns.q, &ns.qd, trig), ag_end);
+    let end: Point<E::A> = (ns, rhs.accel(ag_end, &ns.q, &ns.qd, trig), ag_end);
     let g1 = event_g(sys, rhs, &ns, ag_end);
     let crossed = (g0[0] <= tol0 && g1[0] > 0.0) || (g0[1] <= tol0 && g1[1] > 0.0);
     // θ extremum: −σθ̇ from ≤ 0 to > 0 while rocking.
@@ -115,22 +117,22 @@ pub(super) fn segment<R: Rhs, G: GroundMotion + ?Sized>(
 /// The rest of [`segment`] when an event function or the extremum function changed sign:
 /// locates them by re-integrating part-steps from the segment's start.
 #[inline(never)]
-pub(super) fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
-    (sys, rhs, ground, trig): (&System, &R, &G, &TrigCache),
-    span: Span,
-    (fresh, end, g1): (bool, Point, [f64; 2]),
+pub(super) fn segment_events<R: Rhs, E: Excitation + ?Sized>(
+    (sys, rhs, ground, trig): (&System, &R, &E, &TrigCache),
+    span: Span<E::A>,
+    (fresh, end, g1): (bool, Point<E::A>, [f64; 2]),
     stats: &mut Stats,
-) -> Result<Segment, SimError> {
+) -> Result<Segment<E::A>, SimError> {
     let ((st, acc, ag, t), (t_end, _)) = span;
     let tol0 = start_tolerance(fresh);
     let v0 = sys.event_values(&st, &acc, ag);
     let v1 = sys.event_values(&end.0, &end.1, end.2);
     let h = t_end - t;
     // One RKN step of τ·h from the start of the segment: the state, q̈ and ẍg there.
-    let partial = |tau: f64| -> Point {
+    let partial = |tau: f64| -> Point<E::A> {
         let hh = tau * h;
         let tt = t + hh;
-        let (a_mid, a_end) = (ground.accel(t + 0.5 * hh), ground.accel(tt));
+        let (a_mid, a_end) = (ground.at(t + 0.5 * hh), ground.at(tt));
         let s = rkn4_step_stages(
             hh,
             (&st.q, &st.qd, &acc),
@@ -152,7 +154,7 @@ pub(super) fn segment_events<R: Rhs, G: GroundMotion + ?Sized>(
         (ns, rhs.accel(a_end, &ns.q, &ns.qd, trig), a_end)
     };
     let tau_tol = TIME_TOLERANCE / h;
-    let mut best: Option<(f64, StepEvent, Point)> = None;
+    let mut best: Option<(f64, StepEvent, Point<E::A>)> = None;
     for i in 0..2 {
         let (Some((kind, g0, r0)), Some((_, g1, r1))) = (v0[i], v1[i]) else {
             continue;

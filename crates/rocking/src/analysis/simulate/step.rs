@@ -1,24 +1,25 @@
 //! A grid step as a sequence of segments: each ends at the step's end, at the earliest
 //! event inside it (which is applied there), or at a discontinuity of the ground.
 
+use super::ground::Excitation;
 use super::run::Run;
 use super::segment::{event_g, segment, segment_events, start_tolerance, Point, Segment, Stepped};
 use super::stretch::Clock;
 use crate::analysis::observer::Observer;
 use crate::analysis::Outcome;
-use crate::dynamics::{Phase, State, StepEvent, TrigCache};
+use crate::dynamics::{GroundAccel, Phase, State, StepEvent, TrigCache};
 use crate::error::SimError;
-use crate::excitation::{GridStep, GroundMotion, StepMemo};
+use crate::excitation::GridStep;
 
 /// The most events allowed inside one step before the run is declared chattering.
 const EVENT_LIMIT: usize = 100_000;
 
-/// Where the loop is: the state, its accelerations q̈, the ground's ẍg \[m/s²\] and the time
-/// \[s\] there, and what the loop carries from step to step.
-pub(super) struct Cursor {
+/// Where the loop is: the state, its accelerations q̈, the ground's acceleration \[m/s²\] and
+/// the time \[s\] there, and what the loop carries from step to step.
+pub(super) struct Cursor<A> {
     pub(super) st: State,
     pub(super) acc: [f64; 2],
-    pub(super) ag: f64,
+    pub(super) ag: A,
     pub(super) t: f64,
     /// Just after a transition: event functions starting within 1e-9 of 0 count as ≤ 0.
     pub(super) fresh: bool,
@@ -26,7 +27,7 @@ pub(super) struct Cursor {
     pub(super) cached_v0: Option<[f64; 2]>,
     pub(super) rock_time: f64,
     pub(super) rest_since: Option<f64>,
-    /// ∫|ẍg|dt \[m/s\], for the energy bound.
+    /// ∫|ẍg|dt \[m/s\] (∫(|ẍg| + |a_v|)dt with a vertical motion), for the energy bound.
     pub(super) impulse: f64,
     /// The ground's next discontinuity \[s\].
     pub(super) next_jump: f64,
@@ -36,7 +37,7 @@ pub(super) struct Cursor {
     pub(super) checks: u64,
 }
 
-impl Cursor {
+impl<A: GroundAccel> Cursor<A> {
     /// The first time \[s\] at which a grid time has more to check than the bounds and the
     /// output row: min(next jump, quiet_from). Before it [`Run::at_grid`] crosses no jump of
     /// the ground and the ground is not yet at rest for good.
@@ -48,20 +49,20 @@ impl Cursor {
     /// The ground's ẍg at the middle and the end of the clock's next grid step, which starts
     /// at the cursor, with the impulse ∫|ẍg|dt brought up to its end.
     #[inline(always)]
-    pub(super) fn ground_step<G: GroundMotion + ?Sized>(
+    pub(super) fn ground_step<E: Excitation<A = A> + ?Sized>(
         &mut self,
-        ground: &G,
-        memo: &mut StepMemo,
+        ground: &E,
+        memo: &mut E::Memo,
         clock: &Clock,
-    ) -> (f64, f64) {
+    ) -> (A, A) {
         let step = GridStep {
             n: clock.done,
             dt: clock.dt,
             t: self.t,
             t_end: clock.next_end(),
         };
-        let (ag_mid, ag_end) = ground.accel_step(step, memo);
-        let (a0, a1) = (self.ag.abs(), ag_end.abs());
+        let (ag_mid, ag_end) = ground.step(step, memo);
+        let (a0, a1) = (E::magnitude(self.ag), E::magnitude(ag_end));
         self.impulse += if a1 > a0 { a1 } else { a0 } * clock.dt;
         (ag_mid, ag_end)
     }
@@ -74,20 +75,20 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// point and event functions; it was not clean). Returns the outcome if the structure
     /// overturned.
     #[inline(always)]
-    pub(super) fn step<G: GroundMotion + ?Sized>(
+    pub(super) fn step<E: Excitation + ?Sized>(
         &mut self,
-        c: &mut Cursor,
-        ground: &G,
+        c: &mut Cursor<E::A>,
+        ground: &E,
         trig: &TrigCache,
-        (t_end, ag_end, ag_mid): (f64, f64, f64),
-        mut first: Option<(Point, [f64; 2])>,
+        (t_end, ag_end, ag_mid): (f64, E::A, E::A),
+        mut first: Option<(Point<E::A>, [f64; 2])>,
     ) -> Result<Option<Outcome>, SimError> {
         let sys = self.sys;
         let t_n = c.t;
         let mut events_here = 0usize;
         while c.t < t_end {
             let end = if c.next_jump < t_end {
-                (c.next_jump, ground.accel(c.next_jump))
+                (c.next_jump, ground.at(c.next_jump))
             } else {
                 (t_end, ag_end)
             };
@@ -131,11 +132,11 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// The segment ended at `seg_end` (the step's end `t_end` or a jump of the ground)
     /// without an event: move there, with the event values g there and any extremum.
     #[inline(always)]
-    pub(super) fn advance<G: GroundMotion + ?Sized>(
+    pub(super) fn advance<E: Excitation + ?Sized>(
         &mut self,
-        c: &mut Cursor,
-        ground: &G,
-        (point, g1): (Point, Option<[f64; 2]>),
+        c: &mut Cursor<E::A>,
+        ground: &E,
+        (point, g1): (Point<E::A>, Option<[f64; 2]>),
         (seg_end, t_end): (f64, f64),
         extremum: Option<(f64, f64)>,
     ) {
@@ -154,11 +155,11 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// knows it from its equations): the rocking time, the α passages (with any extremum
     /// located inside), and the event values g there.
     #[inline(always)]
-    pub(super) fn move_to(
+    pub(super) fn move_to<A: GroundAccel>(
         &mut self,
-        c: &mut Cursor,
+        c: &mut Cursor<A>,
         sigma: Option<f64>,
-        (point, g1): (Point, Option<[f64; 2]>),
+        (point, g1): (Point<A>, Option<[f64; 2]>),
         seg_end: f64,
         extremum: Option<(f64, f64)>,
     ) {
@@ -175,11 +176,11 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// A segment in which an event or an extremum was located: record the extremum, apply
     /// the event (the `n`-th in this step) at its time. Returns the outcome if it overturned.
     #[inline(always)]
-    pub(super) fn after_events<G: GroundMotion + ?Sized>(
+    pub(super) fn after_events<E: Excitation + ?Sized>(
         &mut self,
-        c: &mut Cursor,
-        ground: &G,
-        seg: Segment,
+        c: &mut Cursor<E::A>,
+        ground: &E,
+        seg: Segment<E::A>,
         (seg_end, t_end): (f64, f64),
         n: usize,
     ) -> Result<Option<Outcome>, SimError> {
@@ -231,7 +232,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// accelerations with it, the next discontinuity; a rigid structure at rest uplifts at
     /// once if the new ẍg exceeds a_up.
     #[inline(always)]
-    pub(super) fn cross_jump<G: GroundMotion + ?Sized>(&mut self, c: &mut Cursor, ground: &G) {
+    pub(super) fn cross_jump<E: Excitation + ?Sized>(&mut self, c: &mut Cursor<E::A>, ground: &E) {
         let (st, acc, ag, fresh) = self.after_jump(c.t, c.st, ground);
         (c.st, c.acc, c.ag) = (st, acc, ag);
         c.fresh = fresh;
@@ -243,14 +244,14 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// (uplift from rest) happened there. By value: the loop's state stays in registers.
     #[cold]
     #[inline(never)]
-    pub(super) fn after_jump<G: GroundMotion + ?Sized>(
+    pub(super) fn after_jump<E: Excitation + ?Sized>(
         &mut self,
         t: f64,
         st: State,
-        ground: &G,
-    ) -> (State, [f64; 2], f64, bool) {
+        ground: &E,
+    ) -> (State, [f64; 2], E::A, bool) {
         // The next representable time after t ≥ 0 (f64::next_up is newer than the MSRV).
-        let ag = ground.accel(f64::from_bits(t.to_bits() + 1));
+        let ag = ground.at(f64::from_bits(t.to_bits() + 1));
         let acc = self.sys.accel(st.phase, ag, &st.q, &st.qd);
         self.stats.rhs_evaluations += 1;
         let (after, acc) = self.uplift_at_rest(t, ag, st, acc);

@@ -9,6 +9,7 @@
 //! results do not depend on where stretches begin and end. The first step it cannot
 //! finish goes to the general step ([`Run::step`]) with what was already computed.
 
+use super::ground::Excitation;
 use super::run::Run;
 use super::segment::{event_g, segment, start_tolerance, Point};
 use super::step::Cursor;
@@ -17,7 +18,6 @@ use crate::analysis::observer::Observer;
 use crate::analysis::Outcome;
 use crate::dynamics::{Rhs, Sampler, TrigCache};
 use crate::error::SimError;
-use crate::excitation::{GroundMotion, StepMemo};
 
 /// The output grid t_n = n·dt: the step \[s\] and how many steps are done of how many.
 pub(super) struct Clock {
@@ -45,31 +45,31 @@ impl Clock {
     }
 }
 
-/// A grid step begun by a stretch and left to the general step: ẍg at its middle and end
-/// \[m/s²\], and its one segment integrated (the end point and the event functions there),
-/// which was not clean.
-pub(super) type Begun = (f64, f64, Point, [f64; 2]);
+/// A grid step begun by a stretch and left to the general step: the ground's acceleration at
+/// its middle and end \[m/s²\], and its one segment integrated (the end point and the event
+/// functions there), which was not clean.
+pub(super) type Begun<A> = (A, A, Point<A>, [f64; 2]);
 
 /// How a stretch ended.
-pub(super) enum StretchEnd {
+pub(super) enum StretchEnd<A> {
     /// The run ends here.
     Outcome(Outcome),
     /// The next step is for the general step: begun, or not begun (a jump of the ground
     /// inside it, a new phase, or no step left).
-    General(Option<Begun>),
+    General(Option<Begun<A>>),
 }
 
 impl<O: Observer + ?Sized> Run<'_, O> {
     /// Clean grid steps of the cursor's phase, compiled for that phase's equations: one loop
     /// for each, in which the law and the axial DOF's presence are constants.
     #[inline(never)]
-    pub(super) fn stretch_any<G: GroundMotion + ?Sized>(
+    pub(super) fn stretch_any<E: Excitation + ?Sized>(
         &mut self,
-        c: &mut Cursor,
-        (ground, trig, bounds): (&G, &TrigCache, &Bounds),
-        memo: &mut StepMemo,
+        c: &mut Cursor<E::A>,
+        (ground, trig, bounds): (&E, &TrigCache, &Bounds),
+        memo: &mut E::Memo,
         clock: &mut Clock,
-    ) -> Result<StretchEnd, SimError> {
+    ) -> Result<StretchEnd<E::A>, SimError> {
         let env = (ground, trig, bounds);
         let done = clock.done;
         let end = with_phase_rhs!(self.sys, c.st.phase, |rhs| self.stretch(c, env, rhs, memo, clock));
@@ -86,21 +86,21 @@ impl<O: Observer + ?Sized> Run<'_, O> {
     /// not clean, the ground jumps inside the next step, the phase changes at a grid time,
     /// the run ends, or no step is left.
     #[inline(always)]
-    fn stretch<R: Rhs + Sampler, G: GroundMotion + ?Sized>(
+    fn stretch<R: Rhs + Sampler, E: Excitation + ?Sized>(
         &mut self,
-        c: &mut Cursor,
-        (ground, trig, bounds): (&G, &TrigCache, &Bounds),
+        c: &mut Cursor<E::A>,
+        (ground, trig, bounds): (&E, &TrigCache, &Bounds),
         rhs: &R,
-        memo: &mut StepMemo,
+        memo: &mut E::Memo,
         clock: &mut Clock,
-    ) -> Result<StretchEnd, SimError> {
+    ) -> Result<StretchEnd<E::A>, SimError> {
         let sys = self.sys;
         let phase = c.st.phase;
         // Before this time at_grid has only the bounds and the row to do (t < next_jump, t < quiet_from).
         let mut busy_from = c.busy_from();
         let sigma = rhs.rocking_sigma();
         // The event functions at the step's start, and whether it is just after a transition.
-        let start_g = |c: &Cursor| c.cached_v0.unwrap_or_else(|| event_g(sys, rhs, &c.st, c.ag));
+        let start_g = |c: &Cursor<E::A>| c.cached_v0.unwrap_or_else(|| event_g(sys, rhs, &c.st, c.ag));
         let (mut g0, mut tol0) = (start_g(c), start_tolerance(c.fresh));
         while clock.done < clock.n_steps {
             let t_end = clock.next_end();
