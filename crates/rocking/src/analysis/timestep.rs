@@ -6,8 +6,9 @@
 //! [`fastest_mode`] is the highest circular frequency ω \[rad/s\] that the kind's equations
 //! excite: max(ω2, ωv) for the flexible pier (the vertical sticking mode rings after every
 //! landing, the axial mode of the supporting leg after every impact), ω1 for the fixed-base
-//! pier (its vertical mode is not forced), and the rocking frequency parameter p for a rigid
-//! structure, which has no elastic mode.
+//! pier (its vertical mode is not forced by a horizontal motion; under a vertical one,
+//! [`fastest_mode_under`], it is, and ω2 governs), and the rocking frequency parameter p for
+//! a rigid structure, which has no elastic mode.
 //!
 //! # Stability of RKN4
 //!
@@ -93,6 +94,9 @@ pub struct ExcitationScales {
     /// The shortest period of a motion given by a formula \[s\] (1/f of a harmonic, T of a
     /// pulse), finite, > 0; `None` for a sampled motion or none.
     pub period: Option<f64>,
+    /// Whether the ground also moves vertically: the vertical sticking mode f2 is then
+    /// excited, and the fixed-base pier's step must resolve it too.
+    pub vertical: bool,
 }
 
 impl ExcitationScales {
@@ -104,14 +108,27 @@ impl ExcitationScales {
     pub fn sampled(interval: f64) -> Self {
         ExcitationScales {
             sample_interval: Some(interval),
-            period: None,
+            ..Self::default()
         }
     }
     /// A harmonic or pulse of period `period` \[s\].
     pub fn periodic(period: f64) -> Self {
         ExcitationScales {
-            sample_interval: None,
             period: Some(period),
+            ..Self::default()
+        }
+    }
+    /// These scales with a vertical motion of scales `vertical` beside them: the shorter
+    /// sample interval and period of the two, and the vertical flag set.
+    pub fn with_vertical(self, vertical: ExcitationScales) -> Self {
+        let shorter = |a: Option<f64>, b: Option<f64>| match (a, b) {
+            (Some(x), Some(y)) => Some(x.min(y)),
+            (x, y) => x.or(y),
+        };
+        ExcitationScales {
+            sample_interval: shorter(self.sample_interval, vertical.sample_interval),
+            period: shorter(self.period, vertical.period),
+            vertical: true,
         }
     }
 }
@@ -136,8 +153,15 @@ impl fmt::Display for Mode {
     }
 }
 
-/// The fastest mode that the kind's equations excite (see the module's documentation).
+/// The fastest mode that the kind's equations excite under a horizontal ground motion (see
+/// the module's documentation).
 pub fn fastest_mode(sys: &System) -> Mode {
+    fastest_mode_under(sys, &ExcitationScales::none())
+}
+
+/// The fastest mode that the kind's equations excite under an excitation of `scales`: a
+/// vertical motion excites the vertical sticking mode f2 of the fixed-base pier as well.
+pub fn fastest_mode_under(sys: &System, scales: &ExcitationScales) -> Mode {
     let p = Mode {
         name: "p",
         omega: sys.rotation.p2.sqrt(),
@@ -152,6 +176,7 @@ pub fn fastest_mode(sys: &System) -> Mode {
         omega: f.omega2,
     };
     match sys.analysis().kind {
+        Kind::Fixed if scales.vertical && f2.omega > f1.omega => f2,
         Kind::Fixed => f1,
         Kind::Rigid => p,
         Kind::Flexible => {
@@ -232,7 +257,7 @@ fn short(x: f64) -> String {
 /// The automatic time step of `sys` under an excitation of time scales `scales` (see the
 /// module's documentation).
 pub fn auto_dt(sys: &System, scales: &ExcitationScales) -> AutoStep {
-    let mode = fastest_mode(sys);
+    let mode = fastest_mode_under(sys, scales);
     let mut target = (DT_MAX, Governing::Ceiling);
     let mut tighten = |dt: f64, why: Governing| {
         if dt.is_finite() && dt > 0.0 && dt < target.0 {
@@ -317,7 +342,7 @@ impl fmt::Display for Refusal {
 /// Checks a given time step `dt` \[s\] against the stability limit of the fastest mode of
 /// `sys` and against the excitation's period (see the module's documentation).
 pub fn check(sys: &System, scales: &ExcitationScales, dt: f64) -> Result<(), Refusal> {
-    let mode = fastest_mode(sys);
+    let mode = fastest_mode_under(sys, scales);
     if mode.omega * dt > RKN4_STABILITY_LIMIT {
         return Err(Refusal::Unstable {
             mode,
