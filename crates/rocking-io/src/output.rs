@@ -89,6 +89,11 @@ pub fn peaks_json(p: &Peaks) -> Value {
         "axial_force_max_n": p.axial_force_max_n,
         "p_over_p_cr": p.p_over_p_cr,
         "tension_over_p_cr": p.tension_over_p_cr,
+        "friction_demand": p.friction_demand,
+        "friction_demand_t_s": p.friction_demand_t_s,
+        "foot_friction_demand": p.foot_friction_demand,
+        "impulse_h_n_s": p.impulse_h_n_s,
+        "impulse_v_n_s": p.impulse_v_n_s,
     })
 }
 
@@ -296,7 +301,8 @@ impl<H: Write, E: Write> Observer for CsvObserver<H, E> {
 /// Keys: `outcome` ([`Outcome::name`]), `overturn_time_s` \[s\] (null if it did not overturn),
 /// `rest_time_s` \[s\] (null unless at rest), `impacts`, `uplifts`, `peaks` (every field of
 /// [`rocking::analysis::Peaks`] under its own name, null where `None`),
-/// `rocking_time_fraction` \[-\], `support_tension_flag`, `restitution` \[-\] (the rule's
+/// `rocking_time_fraction` \[-\], `lift_off_first_s` \[s\] (the first time the support would
+/// have had to pull, docs/model.md#lift-off; null if never), `restitution` \[-\] (the rule's
 /// value), `impact_ends_rocking` (γ ≤ 0: every impact ended the rocking,
 /// docs/model.md#restitution-nonpositive) with `restitution_note` (its sentence, or null),
 /// `simulated_time_s` \[s\], `excitation_end_s` \[s\], `structure` (`a-frame` or `block`),
@@ -325,7 +331,7 @@ pub fn summary_json(summary: &Summary, sys: &System) -> Value {
         "uplifts": summary.uplifts,
         "peaks": peaks_json(&summary.peaks),
         "rocking_time_fraction": summary.rocking_time_fraction,
-        "support_tension_flag": summary.support_tension_flag,
+        "lift_off_first_s": summary.lift_off_first_s,
         "restitution": summary.restitution,
         "impact_ends_rocking": summary.impact_ends_rocking,
         "restitution_note": summary.impact_ends_rocking.then_some(ENDS_ROCKING_NOTE),

@@ -10,7 +10,7 @@
 //! (`end_of_excitation`, `duration_reached`, `at_rest`, `overturned`, or `error`), `overturn_time_s` \[s\],
 //! `impacts`, then the values of `summary.json` under the same names: `uplifts`,
 //! `rest_time_s`, every peak (`deck_accel_g`, ..., `tension_over_p_cr`),
-//! `rocking_time_fraction`, `support_tension_flag`, `restitution`, `simulated_time_s`,
+//! `rocking_time_fraction`, `lift_off_first_s`, `restitution`, `simulated_time_s`,
 //! `excitation_end_s`, `alpha_passed_first_s`, `alpha_came_back`, `max_theta_over_alpha`,
 //! and `message` (why a case failed). A field that does not apply
 //! is empty. Numbers are written with the shortest round-trip digits, so the file is
@@ -58,7 +58,7 @@ const TRAILING: [&str; 34] = [
     "p_over_p_cr",
     "tension_over_p_cr",
     "rocking_time_fraction",
-    "support_tension_flag",
+    "lift_off_first_s",
     "restitution",
     "simulated_time_s",
     "excitation_end_s",
@@ -177,7 +177,7 @@ fn result_fields(result: Result<&Summary, &str>) -> Vec<String> {
         num(p.p_over_p_cr),
         num(p.tension_over_p_cr),
         num(Some(s.rocking_time_fraction)),
-        s.support_tension_flag.to_string(),
+        num(s.lift_off_first_s),
         num(Some(s.restitution)),
         num(Some(s.simulated_time_s)),
         num(Some(s.excitation_end_s)),

@@ -469,7 +469,8 @@ fn summary_json_of_free_rocking_to_rest() {
     assert_eq!(j["impacts"].as_u64(), Some(summary.impacts));
     assert_eq!(j["uplifts"].as_u64(), Some(summary.uplifts));
     assert!(summary.impacts > 3);
-    assert_eq!(j["support_tension_flag"], false);
+    // A rigid frame rocking freely on the ground never asks it to pull.
+    assert!(j["lift_off_first_s"].is_null());
     assert!(j["rocking_time_fraction"].is_f64());
     assert!(j["simulated_time_s"].is_f64());
     assert!(j["excitation_end_s"].is_f64());

@@ -473,7 +473,12 @@ fn print_summary(name: &str, sys: &System, excitation: &str, s: &Summary) {
         println!("(N_max − N0)/P_cr       {:>12.5}", pp);
         println!("(N0 − N_min)/P_cr       {:>12.5}   (tension: the drop from N0)", t);
     }
-    if s.support_tension_flag {
-        println!("note: the supporting column went into tension while rocking; the model does not cover lift-off of both feet");
+    if let Some(t) = s.lift_off_first_s {
+        eprintln!(
+            "warning: at t = {} s the support would have had to pull (lift-off: the ground's vertical reaction \
+             or the supporting column's force below 0); the model keeps the contact, so the response after it \
+             is not that of a structure in flight",
+            crate::show::num(t)
+        );
     }
 }

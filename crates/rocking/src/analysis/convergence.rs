@@ -87,6 +87,11 @@ mod tests {
             axial_force_max_n: None,
             p_over_p_cr: None,
             tension_over_p_cr: None,
+            friction_demand: None,
+            friction_demand_t_s: None,
+            foot_friction_demand: None,
+            impulse_h_n_s: None,
+            impulse_v_n_s: None,
         }
     }
 

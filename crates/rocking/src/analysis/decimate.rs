@@ -87,6 +87,10 @@ mod tests {
             t,
             ground_accel: 0.0,
             ground_accel_v: 0.0,
+            reaction_h: 0.0,
+            reaction_v: 0.0,
+            friction_demand: None,
+            foot_friction_demand: None,
             phase: Phase::Stick,
             theta: 0.0,
             theta_dot: 0.0,
@@ -114,6 +118,8 @@ mod tests {
                     theta_dot_before: 0.0,
                     theta_dot_after: 0.0,
                     outcome: Phase::Stick,
+                    impulse_h: 0.0,
+                    impulse_v: 0.0,
                 });
                 d.sample(&at(4.5));
             }

@@ -42,6 +42,17 @@ pub struct Peaks {
     pub p_over_p_cr: Option<f64>,
     /// "Tension": max(N0 − N)/P_cr \[-\] (needs `column_capacity`).
     pub tension_over_p_cr: Option<f64>,
+    /// max |H|/V, the friction coefficient the whole support must supply \[-\] (≥ 0), over
+    /// the rows with V > 0; None if there was none (docs/model.md#reactions).
+    pub friction_demand: Option<f64>,
+    /// The time of `friction_demand`'s peak \[s\] (the first row that reached it).
+    pub friction_demand_t_s: Option<f64>,
+    /// max |H_j|/V_j of the most demanding foot \[-\] (≥ 0) (docs/model.md#reactions).
+    pub foot_friction_demand: Option<f64>,
+    /// The largest |horizontal impulse| of an impact \[N·s\]; None without an impact.
+    pub impulse_h_n_s: Option<f64>,
+    /// The largest |vertical impulse| of an impact \[N·s\]; None without an impact.
+    pub impulse_v_n_s: Option<f64>,
 }
 
 /// What a run found.
@@ -57,9 +68,11 @@ pub struct Summary {
     pub peaks: Peaks,
     /// Fraction of the simulated time spent rocking \[-\], in [0, 1].
     pub rocking_time_fraction: f64,
-    /// Whether the supporting column's foot force went negative while rocking (the model
-    /// does not cover lift-off of both feet).
-    pub support_tension_flag: bool,
+    /// The first time \[s\] at which the support would have had to pull: the total vertical
+    /// reaction V < 0 (g' < 0 at rest, or the pivot's reaction in rocking), or the flexible
+    /// frame's supporting column in tension; interpolated between the rows around it. None
+    /// if never. The model keeps the contact regardless (docs/model.md#lift-off).
+    pub lift_off_first_s: Option<f64>,
     /// The coefficient of restitution used \[-\]: the rule's value, ≤ 0 where
     /// `impact_ends_rocking`.
     pub restitution: f64,
@@ -102,7 +115,15 @@ pub(crate) struct PeakTracker {
     om: f64,
     n_max: f64,
     n_min: f64,
-    pub support_tension: bool,
+    /// max |H|/V and the time of the row that reached it (−1 before any row with V > 0).
+    friction: (f64, f64),
+    foot_friction: f64,
+    /// The largest |J_h|, |J_v| of an impact \[N·s\] (−1 before any impact).
+    impulse: (f64, f64),
+    /// The first lift-off time \[s\], and the last row's (t, m), m the least of V and the
+    /// supporting column's force \[N\], to interpolate it.
+    pub lift_off: Option<f64>,
+    last_contact: (f64, f64),
     /// The bound on rigid rocking rows ([`PeakTracker::rigid_rocking_below`]), anchored where
     /// one was last built.
     rock_bound: RigidRockingBound,
@@ -118,7 +139,11 @@ impl PeakTracker {
             om: 0.0,
             n_max: f64::NEG_INFINITY,
             n_min: f64::INFINITY,
-            support_tension: false,
+            friction: (-1.0, 0.0),
+            foot_friction: -1.0,
+            impulse: (-1.0, -1.0),
+            lift_off: None,
+            last_contact: (0.0, f64::NAN),
             rock_bound: RigidRockingBound::default(),
         }
     }
@@ -135,22 +160,55 @@ impl PeakTracker {
             raise(&mut self.n_max, l.max(r));
             lower(&mut self.n_min, l.min(r));
         }
+        if let Some(f) = s.friction_demand {
+            if f > self.friction.0 {
+                self.friction = (f, s.t);
+            }
+        }
+        if let Some(f) = s.foot_friction_demand {
+            raise(&mut self.foot_friction, f);
+        }
+        let mut contact = s.reaction_v;
         if let Phase::Rock(side) = s.phase {
             let support = if side.sigma() > 0.0 {
                 s.axial_force_right
             } else {
                 s.axial_force_left
             };
-            if support.is_some_and(|n| n < 0.0) {
-                self.support_tension = true;
+            if let Some(n) = support {
+                lower(&mut contact, n);
             }
         }
+        if contact < 0.0 && self.lift_off.is_none() {
+            self.lift_off = Some(self.lift_off_time(s.t, contact));
+        }
+        self.last_contact = (s.t, contact);
+    }
+
+    /// The time \[s\] at which the contact measure m crossed 0 between the last row and this
+    /// one (t, m), linearly; t itself without a positive m before.
+    #[cold]
+    fn lift_off_time(&self, t: f64, m: f64) -> f64 {
+        let (t0, m0) = self.last_contact;
+        if m0 > 0.0 && t0 < t {
+            t0 + (t - t0) * m0 / (m0 - m)
+        } else {
+            t
+        }
+    }
+
+    /// An impact's impulses (J_h, J_v) \[N·s\].
+    pub fn impulse(&mut self, jh: f64, jv: f64) {
+        raise(&mut self.impulse.0, jh.abs());
+        raise(&mut self.impulse.1, jv.abs());
     }
 
     /// For a rigid structure rocking on side σ = `sigma` under ẍg = `ag` \[m/s²\], with
     /// θ̈ = `acc[0]`: whether its row provably raises neither the deck acceleration's nor the
     /// deck displacement's peak ([`RigidRockingBound::below`]). Then θ, θ̇ and the
-    /// overturning moment (OM_cr in rocking) are raised here, and the row need not be built:
+    /// overturning moment (OM_cr in rocking) are raised here, and the row need not be built
+    /// if its friction demand is provably below its peaks too, with V > 0
+    /// ([`System::rigid_rocking_friction_below`]):
     /// the peaks are the same to the bit. Otherwise the caller builds the row, passes it to
     /// [`PeakTracker::update`], and anchors the bound there ([`PeakTracker::anchor_rigid_rocking`]).
     #[inline(always)]
@@ -161,7 +219,9 @@ impl PeakTracker {
         state: &State,
         acc: &[f64; 2],
     ) -> bool {
-        if self.rock_bound.below((sigma, ag), state, acc, self.deck_accel) {
+        if self.rock_bound.below((sigma, ag), state, acc, self.deck_accel)
+            && sys.rigid_rocking_friction_below(ag, state, acc, self.friction.0.min(self.foot_friction))
+        {
             raise(&mut self.theta, state.q[0].abs());
             raise(&mut self.theta_dot, state.qd[0].abs());
             raise(&mut self.om, sys.om_cr);
@@ -209,6 +269,11 @@ impl PeakTracker {
             axial_force_max_n: flex.map(|_| self.n_max),
             p_over_p_cr: cap.map(|(n0, c)| (self.n_max - n0) / c),
             tension_over_p_cr: cap.map(|(n0, c)| (n0 - self.n_min) / c),
+            friction_demand: (self.friction.0 >= 0.0).then_some(self.friction.0),
+            friction_demand_t_s: (self.friction.0 >= 0.0).then_some(self.friction.1),
+            foot_friction_demand: (self.foot_friction >= 0.0).then_some(self.foot_friction),
+            impulse_h_n_s: (self.impulse.0 >= 0.0).then_some(self.impulse.0),
+            impulse_v_n_s: (self.impulse.1 >= 0.0).then_some(self.impulse.1),
         }
     }
 }

@@ -8,6 +8,7 @@ pub mod fall;
 mod ground;
 pub(crate) mod peak_bound;
 pub mod phase;
+pub mod reaction;
 pub mod response;
 pub mod rocking;
 pub mod sticking;
@@ -94,6 +95,8 @@ pub struct System {
     pub(crate) mass_times_cm_height: f64,
     /// The elastic A-frame's constants (flexible and fixed kinds).
     pub(crate) flex: Option<FlexConstants>,
+    /// The constants of the ground's reaction (docs/model.md#reactions).
+    pub(crate) reaction: reaction::ReactionConstants,
 }
 
 /// Constants of the elastic A-frame (docs/model.md#constants).
@@ -494,6 +497,18 @@ impl System {
             _ => g * body.mass_times_half_width / body.mass_times_cm_height,
         };
         let elastic = elastic_constants(structure, analysis, g)?;
+        let reaction = reaction::ReactionConstants {
+            mass: structure.total_mass(),
+            mass_times_cm_distance: body.mass_times_cm_distance,
+            cm_distance: body.mass_times_cm_distance / structure.total_mass(),
+            cm_angle_sin_cos: alpha.sin_cos(),
+            load_mass: elastic.map_or(0.0, |e| e.sticking.ls),
+            axial_load_mass: elastic.and_then(|e| e.axial).map_or(0.0, |a| a.wv_over_g),
+            legs: match structure {
+                Structure::AFrame(f) => Some((f.sin_cr(), f.cos_cr())),
+                Structure::Block(_) => None,
+            },
+        };
         let sys = System {
             structure: structure.clone(),
             analysis: *analysis,
@@ -520,6 +535,7 @@ impl System {
             om_cr: body.om_cr,
             mass_times_cm_height: body.mass_times_cm_height,
             flex: elastic.map(|e| e.flex),
+            reaction,
         };
         Ok(sys)
     }

@@ -35,6 +35,20 @@ pub struct Sample {
     /// Total foot-end axial force of the right column, elastic and damping parts, compression
     /// positive \[N\] (elastic kinds only; docs/model.md#outputs).
     pub axial_force_right: Option<f64>,
+    /// The ground's total horizontal reaction on the structure H \[N\], towards +x
+    /// (docs/model.md#reactions).
+    pub reaction_h: f64,
+    /// The ground's total vertical reaction on the structure V \[N\], upward; negative where
+    /// the support would have to pull (lift-off, docs/model.md#lift-off).
+    pub reaction_v: f64,
+    /// The friction coefficient the whole support must supply, |H|/V \[-\] (≥ 0); None where
+    /// V ≤ 0.
+    pub friction_demand: Option<f64>,
+    /// The friction coefficient the most demanding foot must supply, |H_j|/V_j \[-\] (≥ 0): the
+    /// whole support's in rocking and for a block; with both feet of the A-frame down, each
+    /// foot's from its leg's axial force (about b/h; docs/model.md#reactions). None where a
+    /// foot's V_j ≤ 0.
+    pub foot_friction_demand: Option<f64>,
     /// Base overturning moment OM = b(V_R − V_L) \[N·m\]; in sticking `b c (N_R − N_L)`, in
     /// rocking σ OM_cr λ, the moment of the weight under g' = λg (docs/model.md#outputs).
     pub overturning_moment: f64,
@@ -72,9 +86,14 @@ impl System {
             deck_accel: ah,
             axial_force_left: None,
             axial_force_right: None,
+            reaction_h: 0.0,
+            reaction_v: 0.0,
+            friction_demand: None,
+            foot_friction_demand: None,
             overturning_moment: 0.0,
         };
         let lambda = ag.lambda(self.rotation.inv_g);
+        let hv = (ah, ag.v());
         match state.phase {
             Phase::Stick => {
                 out.u1 = q[0];
@@ -84,9 +103,12 @@ impl System {
                     // The total forces, damping included: b·c·(N_R − N_L) = OM to rounding.
                     let (el, er) = f.foot_deformations(q, qd);
                     let empty = f.emptying(ag);
-                    out.axial_force_left = Some(f.k * (empty - el));
-                    out.axial_force_right = Some(f.k * (empty - er));
+                    let (nl, nr) = (f.k * (empty - el), f.k * (empty - er));
+                    out.axial_force_left = Some(nl);
+                    out.axial_force_right = Some(nr);
                     out.overturning_moment = f.height * (s.k1 * q[0] + s.c1 * qd[0]);
+                    let r = self.sticking_reaction(hv, acc);
+                    out.set_reaction(r, self.foot_friction(r, (nl, nr)));
                 }
             }
             Phase::Rest => {
@@ -95,6 +117,13 @@ impl System {
                     out.axial_force_left = Some(f.n0 * lambda);
                     out.axial_force_right = Some(f.n0 * lambda);
                 }
+                let r = self.rest_reaction(hv);
+                let legs = self.rest_leg_forces(r.1, out.overturning_moment);
+                let foot = match self.reaction.legs {
+                    Some(_) => self.foot_friction(r, legs),
+                    None => super::reaction::friction(r.0, r.1),
+                };
+                out.set_reaction(r, foot);
             }
             Phase::Rock(_) | Phase::Overturned => {
                 let sigma = match state.phase {
@@ -138,7 +167,15 @@ impl System {
         // keeps the undamped rocking loop's code as it was.
         let support = if ax.cv == 0.0 { elastic } else { elastic - ax.cv * vd };
         let (left, right) = if sigma > 0.0 { (0.0, support) } else { (support, 0.0) };
+        let rigid = self.rigid_rocking_reaction(sigma, (ag.h(), ag.v()), (thd, thdd), sc);
+        let axial = self.axial_reaction(sigma, (v, vd, vdd), (thd, thdd), (sp, cp));
+        let (h, vr) = (rigid.0 + axial.0, rigid.1 + axial.1);
+        let demand = super::reaction::friction(h, vr);
         Sample {
+            reaction_h: h,
+            reaction_v: vr,
+            friction_demand: demand,
+            foot_friction_demand: demand,
             u2: base.u2 + f.u_s_over_c,
             v: Some(v),
             deck_accel: ag.h() - sigma * vdd * sp + 2.0 * vd * thd * cp + l * (thdd * cp + sigma * thd * thd * sp),
@@ -166,8 +203,14 @@ impl System {
         let (sp, cp) = self.ref_point_phi(sc);
         let l = self.ref_point_distance;
         let (thd, thdd) = (state.qd[0], acc[0]);
+        let (h, v) = self.rigid_rocking_reaction(sigma, (ag.h(), ag.v()), (thd, thdd), sc);
+        let demand = super::reaction::friction(h, v);
         Sample {
             deck_accel: ag.h() + l * (thdd * cp + sigma * thd * thd * sp),
+            reaction_h: h,
+            reaction_v: v,
+            friction_demand: demand,
+            foot_friction_demand: demand,
             ..self.rocking_sample_at(sigma, (t, ag), state, (l, sp, cp))
         }
     }
@@ -204,8 +247,23 @@ impl System {
             deck_accel: ag.h(),
             axial_force_left: None,
             axial_force_right: None,
+            reaction_h: 0.0,
+            reaction_v: 0.0,
+            friction_demand: None,
+            foot_friction_demand: None,
             overturning_moment: sigma * self.om_cr * ag.lambda(self.rotation.inv_g),
         }
+    }
+}
+
+impl Sample {
+    /// Sets the reaction (H, V) \[N\], its friction demand and the feet's `foot` \[-\].
+    #[inline(always)]
+    fn set_reaction(&mut self, (h, v): (f64, f64), foot: Option<f64>) {
+        self.reaction_h = h;
+        self.reaction_v = v;
+        self.friction_demand = super::reaction::friction(h, v);
+        self.foot_friction_demand = foot;
     }
 }
 

@@ -89,14 +89,12 @@ impl System {
                 (Some(f), Kind::Flexible) => {
                     let inv = self.inv_u_c;
                     let empty = f.emptying(ag);
-                    // The total foot-end deformations and their rates (q̇, q̈ in place of q, q̇);
-                    // under a vertical motion the threshold moves with a_v, whose rate is unknown.
+                    // The total foot-end deformations and their rates (q̇, q̈ in place of q, q̇).
+                    // Under a vertical motion the threshold moves too, at ȧ_v(u_c − u_s)/g, which
+                    // is left out: u_c − u_s = P/(2kc) is some 1e-2 of u_c, and the locator
+                    // keeps its bracket whatever the slope.
                     let (dl, dr) = f.foot_deformations(&state.q, &state.qd);
-                    let (rl, rr) = if A::VERTICAL {
-                        (f64::NAN, f64::NAN)
-                    } else {
-                        f.foot_deformations(&state.qd, acc)
-                    };
+                    let (rl, rr) = f.foot_deformations(&state.qd, acc);
                     [
                         Some((StepEvent::UpliftPlus, (dl - empty) * inv, rl * inv)),
                         Some((StepEvent::UpliftMinus, (dr - empty) * inv, rr * inv)),
@@ -105,7 +103,7 @@ impl System {
                 _ => [None, None],
             },
             Phase::Rest => {
-                let (a, inv) = (self.a_up_rigid * ag.lambda(self.rotation.inv_g), self.inv_a_up);
+                let (a, inv) = (self.rest_threshold(ag), self.inv_a_up);
                 let ah = ag.h();
                 [
                     Some((StepEvent::UpliftPlus, (-ah - a) * inv, f64::NAN)),
@@ -140,7 +138,7 @@ impl System {
                 _ => [NONE, NONE],
             },
             Phase::Rest => {
-                let (a, inv) = (self.a_up_rigid * ag.lambda(self.rotation.inv_g), self.inv_a_up);
+                let (a, inv) = (self.rest_threshold(ag), self.inv_a_up);
                 let ah = ag.h();
                 [(-ah - a) * inv, (ah - a) * inv]
             }
@@ -281,10 +279,19 @@ impl System {
         }
     }
 
+    /// The rigid uplift threshold from rest λ a_up = g' tan α \[m/s²\] (g'α under Housner's
+    /// law), 0 where g' ≤ 0: without weight nothing holds the structure down, and with
+    /// g' < 0 the support would have to pull (lift-off, docs/model.md#lift-off), which the
+    /// model does not follow; the structure stays at rest unless a horizontal push turns it.
+    #[inline(always)]
+    pub(crate) fn rest_threshold<A: GroundAccel>(&self, ag: A) -> f64 {
+        self.a_up_rigid * ag.lambda(self.rotation.inv_g).max(0.0)
+    }
+
     /// The side on which a rigid structure at rest uplifts at once under `ag` \[m/s²\], if any:
     /// `−σ ẍg > λ a_up`.
     pub(crate) fn immediate_uplift<A: GroundAccel>(&self, ag: A) -> Option<Side> {
-        let (ah, a) = (ag.h(), self.a_up_rigid * ag.lambda(self.rotation.inv_g));
+        let (ah, a) = (ag.h(), self.rest_threshold(ag));
         if -ah > a {
             Some(Side::Plus)
         } else if ah > a {

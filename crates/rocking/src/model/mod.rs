@@ -38,6 +38,13 @@ impl Structure {
             Structure::Block(b) => b.alpha(),
         }
     }
+    /// The total mass M \[kg\]: (W + 2P)/g of the A-frame, m of the block.
+    pub fn total_mass(&self) -> f64 {
+        match self {
+            Structure::AFrame(f) => f.total_mass(),
+            Structure::Block(b) => b.mass,
+        }
+    }
     /// The static overturning angle α \[rad\] (centre of mass over the pivot).
     pub fn alpha(&self) -> f64 {
         match self {

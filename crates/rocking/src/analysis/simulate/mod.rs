@@ -217,7 +217,7 @@ where
         uplifts: run.uplifts,
         peaks,
         rocking_time_fraction: if simulated > 0.0 { c.rock_time / simulated } else { 0.0 },
-        support_tension_flag: run.peaks.support_tension,
+        lift_off_first_s: run.peaks.lift_off,
         restitution: sys.restitution(),
         impact_ends_rocking: sys.impact_ends_rocking(),
         simulated_time_s: simulated,

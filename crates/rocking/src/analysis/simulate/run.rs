@@ -87,12 +87,24 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                 0.0
             }
         };
+        // The support's impulse: the momentum's jump in the map (none in overturning).
+        let (impulse_h, impulse_v) = if after.phase == Phase::Overturned {
+            (0.0, 0.0)
+        } else {
+            let (p0, p1) = (sys.momentum(before), sys.momentum(&after));
+            (p1.0 - p0.0, p1.1 - p0.1)
+        };
+        if event == StepEvent::Impact {
+            self.peaks.impulse(impulse_h, impulse_v);
+        }
         self.obs.event(&EventRecord {
             t,
             kind: event.kind(),
             theta_dot_before: theta_dot(before),
             theta_dot_after: theta_dot(&after),
             outcome: after.phase,
+            impulse_h,
+            impulse_v,
         });
         if after.phase == Phase::Overturned {
             let mut s = sample_before;
