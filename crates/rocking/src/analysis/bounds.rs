@@ -7,9 +7,12 @@
 //! * **energy**, as a speed. Driven by the ground from rest, a linear oscillator's energy
 //!   obeys d√E/dt ≤ |ẍg|·√(m/2), so its speed is at most S0 + ∫|ẍg|dt. The rigid rotation
 //!   obeys the same with ½θ̇² ≤ E + c, c = max(0, −V) over the admitted angles and the
-//!   ground's lever |∂θ̈/∂ẍg| ≤ β: R|θ̇| ≤ R√(2(E0 + c)) + Rβ∫|ẍg|dt. Impacts and uplifts
-//!   do not add energy. The bound used is ten times S(t) = S0 + κ∫|ẍg|dt, with
-//!   κ = 2·max(1, Rβ, Ls/Ms): an energy a hundred times above what the input can supply.
+//!   ground's lever |∂θ̈/∂ẍg| ≤ β: R|θ̇| ≤ R√(2(E0 + c)) + Rβ∫|ẍg|dt. A vertical motion
+//!   changes the energy at the rate θ̇·(a_v/g)·V′(q), with |V′|/g ≤ β_v, the gravity term's
+//!   lever (docs/model.md#vertical-impact), so ∫(|ẍg| + |a_v|)dt takes the place of ∫|ẍg|dt.
+//!   Impacts and uplifts do not add energy. The bound used is ten times S(t) = S0 + κ∫|a|dt,
+//!   with κ = 2·max(1, Rβ, Rβ_v, Ls/Ms): an energy a hundred times above what the input can
+//!   supply.
 //! * **rotation**: σθ beyond the angle at which an event must have ended the phase
 //!   (θ_ov, or π/2 for the `fall` criterion) by more than 1e-6 of it.
 //! * **column forces**: a foot-end deformation beyond 1000 N0/k, a force of about
@@ -55,6 +58,12 @@ impl Bounds {
             Law::Linear => rot.ground_cos_coeff,
             Law::Housner => rot.p2 * rot.inv_g,
         };
+        // The gravity term's lever on a_v: |∂θ̈/∂a_v| = |V′(q)|/g.
+        let beta_v = match rot.law {
+            Law::Nonlinear => rot.gravity_cos_coeff.hypot(rot.gravity_sin_coeff) * rot.inv_g,
+            Law::Linear => rot.gravity_cos_coeff * rot.inv_g,
+            Law::Housner => rot.p2 * rot.alpha * rot.inv_g,
+        };
         let c = (-sys.rocking_energy(theta_limit, 0.0)).max(0.0);
         let e0 = if initial.phase.is_rocking() {
             sys.rocking_energy(initial.q[0], initial.qd[0])
@@ -71,7 +80,7 @@ impl Bounds {
         Bounds {
             theta_max: theta_limit * (1.0 + ANGLE_TOLERANCE),
             speed0: r * (2.0 * (e0 + c)).max(0.0).sqrt() + 1e-6,
-            kappa: 2.0 * (r * beta).max(ls_over_ms).max(1.0),
+            kappa: 2.0 * (r * beta).max(r * beta_v).max(ls_over_ms).max(1.0),
             r,
             disp_max,
             s,
