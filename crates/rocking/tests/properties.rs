@@ -1,6 +1,7 @@
 //! Invariants of the simulator, as properties over random structures and motions.
 
 use proptest::prelude::*;
+use rocking::analysis::observer::WithReactions;
 use rocking::prelude::*;
 use rocking::samples;
 
@@ -33,8 +34,9 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
     /// A run whose observer keeps no rows skips the rigid rocking rows that provably raise
-    /// no peak (docs/model.md#outputs). Its summary is the same to the bit as that of the run
-    /// that keeps every row, and that run's peaks are the largest |values| over its rows.
+    /// no peak (docs/model.md#outputs), the friction demand's included. Its summary is the
+    /// same to the bit as that of the run that keeps every row, and that run's peaks are the
+    /// largest |values| over its rows.
     #[test]
     fn the_summary_is_the_same_whatever_the_rows_kept(
         b_over_h in 0.1f64..0.4, w_over_p in 1.0f64..100.0, a_over_a_up in 0.8f64..3.0, f in 0.5f64..6.0,
@@ -57,8 +59,14 @@ proptest! {
         let ground = Harmonic::new(a_over_a_up * a_up, f, 3.0, 0.0).unwrap();
         let mut h = History::default();
         let kept = simulate(&sys, &ground, Initial::AtRest, 6.0, &mut h).unwrap();
-        let bare = simulate(&sys, &ground, Initial::AtRest, 6.0, &mut NoHistory).unwrap();
+        let bare = simulate(&sys, &ground, Initial::AtRest, 6.0, &mut WithReactions(NoHistory)).unwrap();
         prop_assert_eq!(kept, bare);
+        // Without the reactions: the same summary but the friction peaks.
+        let plain = simulate(&sys, &ground, Initial::AtRest, 6.0, &mut NoHistory).unwrap();
+        prop_assert_eq!(plain.peaks.deck_accel_g, kept.peaks.deck_accel_g);
+        prop_assert_eq!(plain.impacts, kept.impacts);
+        let demand = h.samples.iter().filter_map(|s| s.reaction.and_then(|r| r.friction_demand())).fold(0.0, f64::max);
+        prop_assert_eq!(kept.peaks.friction_demand, Some(demand));
         let largest = |x: fn(&Sample) -> f64| h.samples.iter().map(|s| x(s).abs()).fold(0.0, f64::max);
         prop_assert_eq!(kept.peaks.deck_accel_g, largest(|s| s.deck_accel) / g);
         prop_assert_eq!(kept.peaks.deck_disp_m, largest(|s| s.u1));

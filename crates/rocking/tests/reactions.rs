@@ -2,6 +2,7 @@
 //! lift-off against closed forms, and the momentum balance of the reactions over a run.
 
 use rocking::analysis::convergence::relative_change as rel;
+use rocking::analysis::observer::WithReactions;
 use rocking::excitation::FnMotion;
 use rocking::prelude::*;
 use rocking::samples;
@@ -39,14 +40,18 @@ fn friction_demand_at_rest_and_at_uplift() {
     assert_eq!(s.uplifts, 0, "{s:?}");
     for x in &h.samples {
         let expected = x.ground_accel.abs() / (G + x.ground_accel_v);
-        let got = x.friction_demand.unwrap();
+        let got = x.reaction.unwrap().friction_demand().unwrap();
         assert!(
             (got - expected).abs() <= 1e-15 * expected.max(1e-300),
             "t = {}: {got} against {expected}",
             x.t
         );
-        assert!(rel(x.reaction_v, bl.mass * (G + x.ground_accel_v)) < 1e-15);
-        assert_eq!(x.foot_friction_demand, x.friction_demand, "one contact");
+        assert!(rel(x.reaction.unwrap().v, bl.mass * (G + x.ground_accel_v)) < 1e-15);
+        assert_eq!(
+            x.reaction.unwrap().foot_friction_demand(),
+            x.reaction.unwrap().friction_demand(),
+            "one contact"
+        );
     }
     // Above the threshold the block lifts where the demand reaches tan α.
     let strong = Harmonic::new(0.4 * G, 1.3, 1.0, 0.0).unwrap();
@@ -61,7 +66,10 @@ fn friction_demand_at_rest_and_at_uplift() {
     assert_eq!(at.len(), 2, "the rows before and after the uplift");
     for x in at {
         // The event is located to 1e-13 s; a_h changes by ~25 m/s³ · 1e-13 s.
-        assert!(rel(x.friction_demand.unwrap(), tan_a) < 1e-9, "{x:?}");
+        assert!(
+            rel(x.reaction.unwrap().friction_demand().unwrap(), tan_a) < 1e-9,
+            "{x:?}"
+        );
     }
     let peaks = rocking::prelude::simulate(
         &sys,
@@ -124,7 +132,8 @@ fn impact_impulses_are_the_closed_forms() {
 }
 
 /// Under a_v = −1.2 g sin ωt alone the weight of a block at rest vanishes, and the support
-/// would have to pull, where 1 − 1.2 sin ωt = 0: t = asin(1/1.2)/ω. The block is not turned
+/// would have to pull, where 1 − 1.2 sin ωt = 0: t = asin(1/1.2)/ω, reported at the first row
+/// after it. The block is not turned
 /// (no horizontal push) and stays at rest in the model.
 #[test]
 fn lift_off_where_g_prime_turns_negative() {
@@ -136,17 +145,19 @@ fn lift_off_where_g_prime_turns_negative() {
     let s = simulate(&sys, &WithVertical::new(Quiet, av), Initial::AtRest, 1.0, &mut h).unwrap();
     let expected = (1.0 / 1.2_f64).asin() / w;
     let got = s.lift_off_first_s.expect("a lift-off");
-    // Interpolated linearly between rows dt = 1e-3 s apart: an error of at most
-    // (dt²/8)·|V''/V'| = (dt²/8)·ω tan ωt = 2.4e-6 s there.
+    // The first row at or after the instant: within one step dt = 1e-3 s after it.
     assert!(
-        (got - expected).abs() < 2.5e-6,
+        got >= expected && got < expected + 1e-3,
         "lift-off at {got} s, expected {expected} s"
     );
+    // And it is a row's time: V < 0 there, V ≥ 0 one step before.
+    let v_at = |t: f64| 1.0 - 1.2 * (w * t).sin();
+    assert!(v_at(got) < 0.0 && v_at(got - 1e-3) >= 0.0);
     assert_eq!(s.uplifts, 0);
     assert!(h
         .samples
         .iter()
-        .any(|x| x.friction_demand.is_none() && x.reaction_v < 0.0));
+        .any(|x| x.reaction.unwrap().friction_demand().is_none() && x.reaction.unwrap().v < 0.0));
     // Without the vertical motion, none.
     let s = simulate(&sys, &Quiet, Initial::AtRest, 1.0, &mut NoHistory).unwrap();
     assert_eq!(s.lift_off_first_s, None);
@@ -163,11 +174,14 @@ fn each_foot_of_the_frame_needs_b_over_h_at_rest() {
     simulate(&sys, &ground, Initial::AtRest, 0.1, &mut h).unwrap();
     let x = &h.samples[0];
     assert!(
-        rel(x.foot_friction_demand.unwrap(), frame.half_width / frame.height) < 1e-14,
+        rel(
+            x.reaction.unwrap().foot_friction_demand().unwrap(),
+            frame.half_width / frame.height
+        ) < 1e-14,
         "{x:?}"
     );
-    assert_eq!(x.friction_demand, Some(0.0));
-    assert!(rel(x.reaction_v, frame.total_mass() * G) < 1e-15);
+    assert_eq!(x.reaction.unwrap().friction_demand(), Some(0.0));
+    assert!(rel(x.reaction.unwrap().v, frame.total_mass() * G) < 1e-15);
 }
 
 /// The trapezoidal integral of a row quantity over the rows (rows at the same time, before
@@ -224,8 +238,8 @@ fn reactions_balance_the_momentum_over_a_run() {
             .events
             .iter()
             .fold((0.0, 0.0), |a, e| (a.0 + e.impulse_h, a.1 + e.impulse_v));
-        let (ih, scale_h) = integral(&h, |x| x.reaction_h - m * x.ground_accel);
-        let (iv, scale_v) = integral(&h, |x| x.reaction_v - m * (G + x.ground_accel_v));
+        let (ih, scale_h) = integral(&h, |x| x.reaction.unwrap().h - m * x.ground_accel);
+        let (iv, scale_v) = integral(&h, |x| x.reaction.unwrap().v - m * (G + x.ground_accel_v));
         let kind = sys.analysis().kind;
         assert!(
             (ih + jh).abs() < 1e-4 * scale_h,
@@ -246,8 +260,12 @@ fn skipped_rows_leave_the_friction_peaks_as_they_are() {
         let sys = system(Structure::AFrame(samples::paper_model()), Kind::Rigid, law, 2.5e-3);
         let ground = Harmonic::new(0.2 * G, 3.0, 8.0, 0.0).unwrap();
         let all = simulate(&sys, &ground, Initial::AtRest, 8.0, &mut History::default()).unwrap();
-        let some = simulate(&sys, &ground, Initial::AtRest, 8.0, &mut NoHistory).unwrap();
+        let some = simulate(&sys, &ground, Initial::AtRest, 8.0, &mut WithReactions(NoHistory)).unwrap();
         assert_eq!(all.peaks, some.peaks, "{law:?}");
+        // Without the reactions asked for, the same peaks but the friction.
+        let plain = simulate(&sys, &ground, Initial::AtRest, 8.0, &mut NoHistory).unwrap();
+        assert_eq!(plain.peaks.friction_demand, None);
+        assert_eq!(plain.peaks.deck_accel_g, all.peaks.deck_accel_g);
         assert!(all.peaks.friction_demand.unwrap() > 0.1, "{:?}", all.peaks);
     }
 }

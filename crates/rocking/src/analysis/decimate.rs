@@ -74,6 +74,9 @@ impl<O: Observer> Observer for EveryNth<O> {
     fn wants_samples(&self) -> bool {
         self.inner.wants_samples()
     }
+    fn wants_reactions(&self) -> bool {
+        self.inner.wants_reactions()
+    }
 }
 
 #[cfg(test)]
@@ -87,10 +90,7 @@ mod tests {
             t,
             ground_accel: 0.0,
             ground_accel_v: 0.0,
-            reaction_h: 0.0,
-            reaction_v: 0.0,
-            friction_demand: None,
-            foot_friction_demand: None,
+            reaction: None,
             phase: Phase::Stick,
             theta: 0.0,
             theta_dot: 0.0,

@@ -40,6 +40,36 @@ pub trait Observer {
     fn wants_samples(&self) -> bool {
         true
     }
+    /// Whether the run computes the support's reactions for every row (the rows' `reaction`,
+    /// the friction peaks and the lift-off by V < 0 in the summary; docs/model.md#reactions).
+    /// They cost some 50 instructions a row, so a run computes them only where its observer
+    /// asks ([`History`] and [`WithReactions`] do) and always under a vertical motion.
+    fn wants_reactions(&self) -> bool {
+        false
+    }
+}
+
+/// An observer `O` that asks for the support's reactions ([`Observer::wants_reactions`]):
+/// `WithReactions(NoHistory)` gives a summary with the friction peaks and nothing else.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct WithReactions<O>(pub O);
+
+impl<O: Observer> Observer for WithReactions<O> {
+    fn sample(&mut self, sample: &Sample) {
+        self.0.sample(sample);
+    }
+    fn event(&mut self, event: &EventRecord) {
+        self.0.event(event);
+    }
+    fn extremum(&mut self, t: f64, theta: f64) {
+        self.0.extremum(t, theta);
+    }
+    fn wants_samples(&self) -> bool {
+        self.0.wants_samples()
+    }
+    fn wants_reactions(&self) -> bool {
+        true
+    }
 }
 
 /// Keeps nothing.
@@ -72,6 +102,9 @@ impl Observer for History {
     }
     fn extremum(&mut self, t: f64, theta: f64) {
         self.extrema.push((t, theta));
+    }
+    fn wants_reactions(&self) -> bool {
+        true
     }
 }
 

@@ -2,6 +2,7 @@
 
 use super::Outcome;
 use crate::dynamics::peak_bound::RigidRockingBound;
+use crate::dynamics::reaction::Reaction;
 use crate::dynamics::{Phase, Sample, State, System};
 
 /// Counters of the work done.
@@ -43,7 +44,8 @@ pub struct Peaks {
     /// "Tension": max(N0 − N)/P_cr \[-\] (needs `column_capacity`).
     pub tension_over_p_cr: Option<f64>,
     /// max |H|/V, the friction coefficient the whole support must supply \[-\] (≥ 0), over
-    /// the rows with V > 0; None if there was none (docs/model.md#reactions).
+    /// the rows with V > 0; None if there was none, or where the run did not compute the
+    /// reactions ([`crate::analysis::Observer::wants_reactions`]) (docs/model.md#reactions).
     pub friction_demand: Option<f64>,
     /// The time of `friction_demand`'s peak \[s\] (the first row that reached it).
     pub friction_demand_t_s: Option<f64>,
@@ -68,10 +70,12 @@ pub struct Summary {
     pub peaks: Peaks,
     /// Fraction of the simulated time spent rocking \[-\], in [0, 1].
     pub rocking_time_fraction: f64,
-    /// The first time \[s\] at which the support would have had to pull: the total vertical
-    /// reaction V < 0 (g' < 0 at rest, or the pivot's reaction in rocking), or the flexible
-    /// frame's supporting column in tension; interpolated between the rows around it. None
-    /// if never. The model keeps the contact regardless (docs/model.md#lift-off).
+    /// The time \[s\] of the first row at which the support would have had to pull: the
+    /// flexible frame's supporting column in tension, or, where the run computes the
+    /// reactions ([`crate::analysis::Observer::wants_reactions`], always under a vertical
+    /// motion), the total vertical reaction V < 0 (g' < 0 at rest, the pivot's reaction in
+    /// rocking). Within dt after the true time; None if never. The model keeps the contact
+    /// regardless (docs/model.md#lift-off).
     pub lift_off_first_s: Option<f64>,
     /// The coefficient of restitution used \[-\]: the rule's value, ≤ 0 where
     /// `impact_ends_rocking`.
@@ -120,10 +124,8 @@ pub(crate) struct PeakTracker {
     foot_friction: f64,
     /// The largest |J_h|, |J_v| of an impact \[N·s\] (−1 before any impact).
     impulse: (f64, f64),
-    /// The first lift-off time \[s\], and the last row's (t, m), m the least of V and the
-    /// supporting column's force \[N\], to interpolate it.
+    /// The time of the first row at which the support would have had to pull \[s\].
     pub lift_off: Option<f64>,
-    last_contact: (f64, f64),
     /// The bound on rigid rocking rows ([`PeakTracker::rigid_rocking_below`]), anchored where
     /// one was last built.
     rock_bound: RigidRockingBound,
@@ -143,7 +145,6 @@ impl PeakTracker {
             foot_friction: -1.0,
             impulse: (-1.0, -1.0),
             lift_off: None,
-            last_contact: (0.0, f64::NAN),
             rock_bound: RigidRockingBound::default(),
         }
     }
@@ -160,41 +161,37 @@ impl PeakTracker {
             raise(&mut self.n_max, l.max(r));
             lower(&mut self.n_min, l.min(r));
         }
-        if let Some(f) = s.friction_demand {
-            if f > self.friction.0 {
-                self.friction = (f, s.t);
-            }
-        }
-        if let Some(f) = s.foot_friction_demand {
-            raise(&mut self.foot_friction, f);
-        }
-        let mut contact = s.reaction_v;
         if let Phase::Rock(side) = s.phase {
             let support = if side.sigma() > 0.0 {
                 s.axial_force_right
             } else {
                 s.axial_force_left
             };
-            if let Some(n) = support {
-                lower(&mut contact, n);
+            if support.is_some_and(|n| n < 0.0) && self.lift_off.is_none() {
+                self.lift_off = Some(s.t);
             }
         }
-        if contact < 0.0 && self.lift_off.is_none() {
-            self.lift_off = Some(self.lift_off_time(s.t, contact));
-        }
-        self.last_contact = (s.t, contact);
     }
 
-    /// The time \[s\] at which the contact measure m crossed 0 between the last row and this
-    /// one (t, m), linearly; t itself without a positive m before.
-    #[cold]
-    fn lift_off_time(&self, t: f64, m: f64) -> f64 {
-        let (t0, m0) = self.last_contact;
-        if m0 > 0.0 && t0 < t {
-            t0 + (t - t0) * m0 / (m0 - m)
-        } else {
-            t
+    /// The reaction `r` of the row at t \[s\]: the friction peaks, compared as |H| > f V
+    /// (V > 0), a division only for a new peak; lift-off where V < 0.
+    #[inline(always)]
+    pub fn reaction(&mut self, t: f64, r: &Reaction) {
+        if r.v > 0.0 && r.h.abs() > self.friction.0 * r.v {
+            self.friction = (r.h.abs() / r.v, t);
         }
+        if r.foot_v > 0.0 && r.foot_h.abs() > self.foot_friction * r.foot_v {
+            self.foot_friction = r.foot_h.abs() / r.foot_v;
+        }
+        if r.v < 0.0 && self.lift_off.is_none_or(|t0| t < t0) {
+            self.lift_off = Some(t);
+        }
+    }
+
+    /// Whether the run tracks the reactions' peaks: the first row with V > 0 sets them.
+    #[inline(always)]
+    fn tracks_reactions(&self) -> bool {
+        self.friction.0 >= 0.0
     }
 
     /// An impact's impulses (J_h, J_v) \[N·s\].
@@ -207,20 +204,26 @@ impl PeakTracker {
     /// θ̈ = `acc[0]`: whether its row provably raises neither the deck acceleration's nor the
     /// deck displacement's peak ([`RigidRockingBound::below`]). Then θ, θ̇ and the
     /// overturning moment (OM_cr in rocking) are raised here, and the row need not be built
-    /// if its friction demand is provably below its peaks too, with V > 0
-    /// ([`System::rigid_rocking_friction_below`]):
+    /// (where the run tracks `reactions`, if its friction demand is provably below its peaks
+    /// too, with V > 0: [`RigidRockingBound::reaction_below`]):
     /// the peaks are the same to the bit. Otherwise the caller builds the row, passes it to
     /// [`PeakTracker::update`], and anchors the bound there ([`PeakTracker::anchor_rigid_rocking`]).
     #[inline(always)]
     pub fn rigid_rocking_below(
         &mut self,
         sys: &System,
-        (sigma, ag): (f64, f64),
+        (sigma, ag, reactions): (f64, f64, bool),
         state: &State,
         acc: &[f64; 2],
     ) -> bool {
         if self.rock_bound.below((sigma, ag), state, acc, self.deck_accel)
-            && sys.rigid_rocking_friction_below(ag, state, acc, self.friction.0.min(self.foot_friction))
+            && (!reactions
+                || self.rock_bound.reaction_below(
+                    (sigma, ag, sys.gravity()),
+                    state,
+                    acc,
+                    self.friction.0.min(self.foot_friction),
+                ))
         {
             raise(&mut self.theta, state.q[0].abs());
             raise(&mut self.theta_dot, state.qd[0].abs());
@@ -269,8 +272,8 @@ impl PeakTracker {
             axial_force_max_n: flex.map(|_| self.n_max),
             p_over_p_cr: cap.map(|(n0, c)| (self.n_max - n0) / c),
             tension_over_p_cr: cap.map(|(n0, c)| (n0 - self.n_min) / c),
-            friction_demand: (self.friction.0 >= 0.0).then_some(self.friction.0),
-            friction_demand_t_s: (self.friction.0 >= 0.0).then_some(self.friction.1),
+            friction_demand: self.tracks_reactions().then_some(self.friction.0),
+            friction_demand_t_s: self.tracks_reactions().then_some(self.friction.1),
             foot_friction_demand: (self.foot_friction >= 0.0).then_some(self.foot_friction),
             impulse_h_n_s: (self.impulse.0 >= 0.0).then_some(self.impulse.0),
             impulse_v_n_s: (self.impulse.1 >= 0.0).then_some(self.impulse.1),

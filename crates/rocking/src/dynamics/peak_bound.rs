@@ -32,6 +32,11 @@ pub(crate) struct RigidRockingBound {
     r: f64,
     /// The largest Δ \[rad\] for which the displacement's bound stays below its peak then.
     delta_disp: f64,
+    /// R_cm cos φca, R_cm sin φca \[m\] of the centre of mass at the anchor, φca = α − xa.
+    cm_cos: f64,
+    cm_sin: f64,
+    /// R_cm \[m\].
+    cm_r: f64,
 }
 
 impl Default for RigidRockingBound {
@@ -42,6 +47,9 @@ impl Default for RigidRockingBound {
             r_sin: 0.0,
             r: 0.0,
             delta_disp: 0.0,
+            cm_cos: 0.0,
+            cm_sin: 0.0,
+            cm_r: 0.0,
         }
     }
 }
@@ -50,16 +58,43 @@ impl RigidRockingBound {
     /// The anchor at σθ = `x` \[rad\] (sin and cos by libm), for the peak deck displacement
     /// `peak_disp` \[m\] reached so far.
     pub(crate) fn at(sys: &System, x: f64, peak_disp: f64) -> Self {
-        let (sp, cp) = sys.ref_point_phi(libm::sincos(x));
+        let sc = libm::sincos(x);
+        let (sp, cp) = sys.ref_point_phi(sc);
         let (r, b) = (sys.ref_point_distance, sys.half_width);
         let disp_at_anchor = (b - r * sp).abs() + ROUNDING * (b + r);
+        let (sa, ca) = sys.reaction.cm_angle_sin_cos;
+        let cm_r = sys.reaction.cm_distance;
         RigidRockingBound {
             xa: x,
             r_cos: r * cp,
             r_sin: r * sp,
             r,
             delta_disp: (peak_disp - disp_at_anchor) / r,
+            cm_cos: cm_r * (ca * sc.1 + sa * sc.0),
+            cm_sin: cm_r * (sa * sc.1 - ca * sc.0),
+            cm_r,
         }
+    }
+
+    /// Whether the row's friction demand |H|/V is provably below `peak` \[-\] with V > 0
+    /// (no lift-off), under ẍg = `ah` and g \[m/s²\] (no vertical motion): per unit mass
+    /// H/M = ẍg + R_cm(θ̈ cos φc + σθ̇² sin φc) and V/M = g + R_cm(σθ̈ sin φc − θ̇² cos φc)
+    /// (docs/model.md#reactions), each within R_cm(|θ̈| + θ̇²)Δ of its value at the anchor's φc.
+    #[inline(always)]
+    pub(crate) fn reaction_below(
+        &self,
+        (sigma, ah, g): (f64, f64, f64),
+        state: &State,
+        acc: &[f64; 2],
+        peak: f64,
+    ) -> bool {
+        let delta = (sigma * state.q[0] - self.xa).abs();
+        let (thd, thdd) = (state.qd[0], acc[0]);
+        let thd2 = thd * thd;
+        let spread = self.cm_r * (thdd.abs() + thd2) * (delta + ROUNDING);
+        let h = (ah + thdd * self.cm_cos + sigma * thd2 * self.cm_sin).abs() + spread + ROUNDING * ah.abs();
+        let v = g + sigma * thdd * self.cm_sin - thd2 * self.cm_cos - spread - ROUNDING * g;
+        v > 0.0 && h < peak * v
     }
 
     /// Whether the row of `state` rocking on side σ = `sigma` under ẍg = `ag` \[m/s²\], with

@@ -13,7 +13,7 @@
 //!   the flexible frame adds (Wv/g)·d²(v e)/dt², e = (−σ sin φ, cos φ) the supporting leg's
 //!   direction, for the masses that its elongation v carries.
 
-use super::{Side, State, System};
+use super::{GroundAccel, Side, State, System, TrigCache};
 use crate::dynamics::Phase;
 
 /// The friction coefficient a reaction (H, V) asks of the support, |H|/V \[-\]; None where
@@ -21,6 +21,35 @@ use crate::dynamics::Phase;
 #[inline(always)]
 pub fn friction(h: f64, v: f64) -> Option<f64> {
     (v > 0.0).then(|| h.abs() / v)
+}
+
+/// The ground's reaction on the structure at one instant. SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reaction {
+    /// The total horizontal reaction H \[N\], towards +x.
+    pub h: f64,
+    /// The total vertical reaction V \[N\], upward; negative where the support would have to
+    /// pull (docs/model.md#lift-off).
+    pub v: f64,
+    /// The horizontal reaction on the most demanding foot H_j \[N\]: the whole support's in
+    /// rocking and for a block; with both feet of the A-frame down, the less compressed
+    /// leg's thrust (docs/model.md#reactions).
+    pub foot_h: f64,
+    /// The vertical reaction on that foot V_j \[N\], upward.
+    pub foot_v: f64,
+}
+
+impl Reaction {
+    /// The friction coefficient the whole support must supply, |H|/V \[-\] (≥ 0); None where
+    /// V ≤ 0.
+    pub fn friction_demand(&self) -> Option<f64> {
+        friction(self.h, self.v)
+    }
+    /// The friction coefficient the most demanding foot must supply, |H_j|/V_j \[-\] (≥ 0):
+    /// b/h with both feet of the A-frame down; None where that foot's V_j ≤ 0.
+    pub fn foot_friction_demand(&self) -> Option<f64> {
+        friction(self.foot_h, self.foot_v)
+    }
 }
 
 /// The constants of the reactions, compiled once (docs/model.md#reactions).
@@ -45,6 +74,55 @@ pub(crate) struct ReactionConstants {
 }
 
 impl System {
+    /// The reaction in `state` (q̈ = `acc`) under `ag`, with its row's legs' forces (N_L, N_R)
+    /// and overturning moment, `(nl, nr, om)` (docs/model.md#reactions).
+    #[inline(always)]
+    pub(crate) fn reaction<A: GroundAccel>(
+        &self,
+        state: &State,
+        acc: &[f64; 2],
+        ag: A,
+        (nl, nr, om): (Option<f64>, Option<f64>, f64),
+        trig: &TrigCache,
+    ) -> Reaction {
+        let hv = (ag.h(), ag.v());
+        let both = |(h, v): (f64, f64), legs: (f64, f64)| {
+            let (foot_h, foot_v) = self.foot_reaction((h, v), legs);
+            Reaction { h, v, foot_h, foot_v }
+        };
+        match state.phase {
+            Phase::Stick => both(self.sticking_reaction(hv, acc), (nl.unwrap_or(0.0), nr.unwrap_or(0.0))),
+            Phase::Rest => {
+                let r = self.rest_reaction(hv);
+                both(r, self.rest_leg_forces(r.1, om))
+            }
+            Phase::Rock(_) | Phase::Overturned => {
+                let sigma = match state.phase {
+                    Phase::Rock(side) => side.sigma(),
+                    _ => Side::of(state.q[0]).sigma(),
+                };
+                let sc = trig.sin_cos_unchanged(sigma * state.q[0]);
+                let (thd, thdd) = (state.qd[0], acc[0]);
+                let (mut h, mut v) = self.rigid_rocking_reaction(sigma, hv, (thd, thdd), sc);
+                if self.axial.is_some() {
+                    let (x, y) = self.axial_reaction(
+                        sigma,
+                        (state.q[1], state.qd[1], acc[1]),
+                        (thd, thdd),
+                        self.ref_point_phi(sc),
+                    );
+                    (h, v) = (h + x, v + y);
+                }
+                Reaction {
+                    h,
+                    v,
+                    foot_h: h,
+                    foot_v: v,
+                }
+            }
+        }
+    }
+
     /// The reaction (H, V) \[N\] of a sticking frame under (a_h, a_v) = `(ah, av)` \[m/s²\],
     /// with (ü1, ü2) = `acc`.
     #[inline(always)]
@@ -104,20 +182,21 @@ impl System {
         )
     }
 
-    /// The friction the most demanding foot asks, |H_j|/V_j \[-\], with both feet down under
-    /// the total reaction (H, V) and the legs' axial forces (N_L, N_R) \[N\] (compression
-    /// positive): each foot takes its leg's force along the leg, (±s N_j, c N_j) (the left
-    /// leg's thrust on the structure points to +x), and half of what the total has beyond the
-    /// two (docs/model.md#reactions). None where a foot's V_j ≤ 0, and for a block (one
-    /// contact: the whole base's demand).
+    /// The reaction (H_j, V_j) \[N\] on the most demanding foot of an A-frame with both feet
+    /// down, whose legs carry the axial forces (N_L, N_R) \[N\] (compression positive): a leg
+    /// that carries axial force only pushes its foot along itself, so each foot's reaction is
+    /// (±s N_j, c N_j) and asks |H_j|/V_j = s/c = b/h; the less compressed foot is reported
+    /// (its V_j ≤ 0 where it is about to lift). The columns' own distributed weight and
+    /// inertia, which such a leg carries only by bending, are left out of the feet's share
+    /// (docs/model.md#reactions). (H, V) itself for a block (one contact).
     #[inline(always)]
-    pub(crate) fn foot_friction(&self, (h, v): (f64, f64), (nl, nr): (f64, f64)) -> Option<f64> {
-        let (s, c) = self.reaction.legs?;
-        let dh = 0.5 * (h - s * (nl - nr));
-        let dv = 0.5 * (v - c * (nl + nr));
-        let left = friction(s * nl + dh, c * nl + dv)?;
-        let right = friction(-s * nr + dh, c * nr + dv)?;
-        Some(left.max(right))
+    pub(crate) fn foot_reaction(&self, (h, v): (f64, f64), (nl, nr): (f64, f64)) -> (f64, f64) {
+        match self.reaction.legs {
+            // The left leg's thrust on the structure points to +x, the right one's to −x.
+            Some((s, c)) if nl <= nr => (s * nl, c * nl),
+            Some((s, c)) => (-s * nr, c * nr),
+            None => (h, v),
+        }
     }
 
     /// The legs' axial forces (N_L, N_R) \[N\] of a rigid A-frame at rest under the reaction
@@ -127,18 +206,6 @@ impl System {
         let c = self.reaction.legs.map_or(1.0, |l| l.1);
         let diff = om / self.half_width;
         (0.5 * (v - diff) / c, 0.5 * (v + diff) / c)
-    }
-
-    /// Whether the friction demand of a rigid structure rocking with θ̇ and θ̈ = `acc[0]` under
-    /// ẍg = `ah` \[m/s²\] (no vertical motion) is provably below `peak` \[-\] with V > 0: from
-    /// the reaction's formula, |H| ≤ M(|ẍg| + R_cm w) and V ≥ M(g − R_cm w), w = |θ̈| + θ̇²,
-    /// with a margin for rounding. Lets a row that raises no peak go unbuilt.
-    #[inline(always)]
-    pub(crate) fn rigid_rocking_friction_below(&self, ah: f64, state: &State, acc: &[f64; 2], peak: f64) -> bool {
-        let thd = state.qd[0];
-        let rw = self.reaction.cm_distance * (acc[0].abs() + thd * thd);
-        let (num, den) = (ah.abs() + rw, self.g - rw);
-        den > 0.0 && num * (1.0 + 1e-12) < peak * den * (1.0 - 1e-12)
     }
 
     /// The structure's momentum relative to the ground (p_x, p_y) \[N·s\] in `state`: 0 at

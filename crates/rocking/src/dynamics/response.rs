@@ -35,20 +35,10 @@ pub struct Sample {
     /// Total foot-end axial force of the right column, elastic and damping parts, compression
     /// positive \[N\] (elastic kinds only; docs/model.md#outputs).
     pub axial_force_right: Option<f64>,
-    /// The ground's total horizontal reaction on the structure H \[N\], towards +x
-    /// (docs/model.md#reactions).
-    pub reaction_h: f64,
-    /// The ground's total vertical reaction on the structure V \[N\], upward; negative where
-    /// the support would have to pull (lift-off, docs/model.md#lift-off).
-    pub reaction_v: f64,
-    /// The friction coefficient the whole support must supply, |H|/V \[-\] (≥ 0); None where
-    /// V ≤ 0.
-    pub friction_demand: Option<f64>,
-    /// The friction coefficient the most demanding foot must supply, |H_j|/V_j \[-\] (≥ 0): the
-    /// whole support's in rocking and for a block; with both feet of the A-frame down, each
-    /// foot's from its leg's axial force (about b/h; docs/model.md#reactions). None where a
-    /// foot's V_j ≤ 0.
-    pub foot_friction_demand: Option<f64>,
+    /// The ground's total reaction on the structure (docs/model.md#reactions), where the run
+    /// computes it ([`crate::analysis::Observer::wants_reactions`], and always under a
+    /// vertical motion); None otherwise.
+    pub reaction: Option<super::reaction::Reaction>,
     /// Base overturning moment OM = b(V_R − V_L) \[N·m\]; in sticking `b c (N_R − N_L)`, in
     /// rocking σ OM_cr λ, the moment of the weight under g' = λg (docs/model.md#outputs).
     pub overturning_moment: f64,
@@ -86,14 +76,10 @@ impl System {
             deck_accel: ah,
             axial_force_left: None,
             axial_force_right: None,
-            reaction_h: 0.0,
-            reaction_v: 0.0,
-            friction_demand: None,
-            foot_friction_demand: None,
+            reaction: None,
             overturning_moment: 0.0,
         };
         let lambda = ag.lambda(self.rotation.inv_g);
-        let hv = (ah, ag.v());
         match state.phase {
             Phase::Stick => {
                 out.u1 = q[0];
@@ -103,12 +89,9 @@ impl System {
                     // The total forces, damping included: b·c·(N_R − N_L) = OM to rounding.
                     let (el, er) = f.foot_deformations(q, qd);
                     let empty = f.emptying(ag);
-                    let (nl, nr) = (f.k * (empty - el), f.k * (empty - er));
-                    out.axial_force_left = Some(nl);
-                    out.axial_force_right = Some(nr);
+                    out.axial_force_left = Some(f.k * (empty - el));
+                    out.axial_force_right = Some(f.k * (empty - er));
                     out.overturning_moment = f.height * (s.k1 * q[0] + s.c1 * qd[0]);
-                    let r = self.sticking_reaction(hv, acc);
-                    out.set_reaction(r, self.foot_friction(r, (nl, nr)));
                 }
             }
             Phase::Rest => {
@@ -117,13 +100,6 @@ impl System {
                     out.axial_force_left = Some(f.n0 * lambda);
                     out.axial_force_right = Some(f.n0 * lambda);
                 }
-                let r = self.rest_reaction(hv);
-                let legs = self.rest_leg_forces(r.1, out.overturning_moment);
-                let foot = match self.reaction.legs {
-                    Some(_) => self.foot_friction(r, legs),
-                    None => super::reaction::friction(r.0, r.1),
-                };
-                out.set_reaction(r, foot);
             }
             Phase::Rock(_) | Phase::Overturned => {
                 let sigma = match state.phase {
@@ -167,15 +143,7 @@ impl System {
         // keeps the undamped rocking loop's code as it was.
         let support = if ax.cv == 0.0 { elastic } else { elastic - ax.cv * vd };
         let (left, right) = if sigma > 0.0 { (0.0, support) } else { (support, 0.0) };
-        let rigid = self.rigid_rocking_reaction(sigma, (ag.h(), ag.v()), (thd, thdd), sc);
-        let axial = self.axial_reaction(sigma, (v, vd, vdd), (thd, thdd), (sp, cp));
-        let (h, vr) = (rigid.0 + axial.0, rigid.1 + axial.1);
-        let demand = super::reaction::friction(h, vr);
         Sample {
-            reaction_h: h,
-            reaction_v: vr,
-            friction_demand: demand,
-            foot_friction_demand: demand,
             u2: base.u2 + f.u_s_over_c,
             v: Some(v),
             deck_accel: ag.h() - sigma * vdd * sp + 2.0 * vd * thd * cp + l * (thdd * cp + sigma * thd * thd * sp),
@@ -203,14 +171,8 @@ impl System {
         let (sp, cp) = self.ref_point_phi(sc);
         let l = self.ref_point_distance;
         let (thd, thdd) = (state.qd[0], acc[0]);
-        let (h, v) = self.rigid_rocking_reaction(sigma, (ag.h(), ag.v()), (thd, thdd), sc);
-        let demand = super::reaction::friction(h, v);
         Sample {
             deck_accel: ag.h() + l * (thdd * cp + sigma * thd * thd * sp),
-            reaction_h: h,
-            reaction_v: v,
-            friction_demand: demand,
-            foot_friction_demand: demand,
             ..self.rocking_sample_at(sigma, (t, ag), state, (l, sp, cp))
         }
     }
@@ -247,112 +209,8 @@ impl System {
             deck_accel: ag.h(),
             axial_force_left: None,
             axial_force_right: None,
-            reaction_h: 0.0,
-            reaction_v: 0.0,
-            friction_demand: None,
-            foot_friction_demand: None,
+            reaction: None,
             overturning_moment: sigma * self.om_cr * ag.lambda(self.rotation.inv_g),
         }
-    }
-}
-
-impl Sample {
-    /// Sets the reaction (H, V) \[N\], its friction demand and the feet's `foot` \[-\].
-    #[inline(always)]
-    fn set_reaction(&mut self, (h, v): (f64, f64), foot: Option<f64>) {
-        self.reaction_h = h;
-        self.reaction_v = v;
-        self.friction_demand = super::reaction::friction(h, v);
-        self.foot_friction_demand = foot;
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use crate::dynamics::State;
-    use crate::prelude::*;
-    use crate::samples;
-
-    /// Damped sticking and fixed-base runs: on every sticking row OM = b(V_R − V_L) with
-    /// V_j = c N_j, the vertical part of the total column force (docs/model.md#outputs):
-    /// b c (N_R − N_L) = h(K1 u1 + C1 u̇1). The two sides are computed differently (OM from
-    /// Eq. 2's restoring and damping forces, N_j from the total foot-end deformations), so
-    /// they agree to the rounding of N_j ≈ N0: 1e-14·b c (|N_R| + |N_L|).
-    #[test]
-    fn damped_moment_is_b_times_the_difference_of_the_foot_reactions() {
-        let damping = Damping {
-            sticking_horizontal: 0.05,
-            sticking_vertical: 0.02,
-            rocking_axial: 0.02,
-        };
-        let frame = samples::paper_model();
-        let (b, c) = (frame.half_width, frame.cos_cr());
-        // 0.09 g sticks throughout (a_up = 0.1009 g), 0.2 g rocks and sticks again.
-        let cases = [(Kind::Flexible, 0.09), (Kind::Flexible, 0.2), (Kind::Fixed, 0.2)];
-        for (kind, pga) in cases {
-            let ground = Harmonic::new(pga * 9.81, 3.0, 2.0, 0.0).unwrap();
-            let analysis = Analysis {
-                kind,
-                damping,
-                dt: 5e-4,
-                ..Analysis::default()
-            };
-            let sys = System::new(&Structure::AFrame(frame.clone()), &analysis).unwrap();
-            let mut history = History::default();
-            simulate(&sys, &ground, Initial::AtRest, 2.0, &mut history).unwrap();
-            let mut rows = 0;
-            let mut damped = false;
-            for x in history.samples.iter().filter(|x| x.phase == Phase::Stick) {
-                let (l, r) = (x.axial_force_left.unwrap(), x.axial_force_right.unwrap());
-                let from_forces = b * c * (r - l);
-                let tol = 1e-14 * b * c * (l.abs() + r.abs());
-                assert!(
-                    (x.overturning_moment - from_forces).abs() <= tol,
-                    "{kind:?} t = {}: OM = {}, b c (N_R − N_L) = {from_forces}",
-                    x.t,
-                    x.overturning_moment
-                );
-                // The damping part is not negligible here: the elastic forces alone miss.
-                let elastic = 2.0 * frame.column_stiffness.unwrap() * frame.sin_cr() * x.u1 * b * c;
-                damped |= (x.overturning_moment - elastic).abs() > 1e3 * tol;
-                rows += 1;
-            }
-            assert!(rows > 100, "{kind:?}: {rows} sticking rows");
-            assert!(damped, "{kind:?}: the damping force never showed");
-        }
-    }
-
-    /// The supporting column's total force in rocking includes Cv v̇
-    /// (docs/model.md#outputs): N = −k v − Cv v̇ + (P/2) cos φ, checked on a damped flexible
-    /// free-rocking row against the formula with the row's own v and the state's v̇.
-    #[test]
-    fn damped_support_force_includes_the_axial_damping_force() {
-        let analysis = Analysis {
-            damping: Damping {
-                rocking_axial: 0.05,
-                ..Damping::default()
-            },
-            ..Analysis::default()
-        };
-        let frame = samples::paper_model();
-        let sys = System::new(&Structure::AFrame(frame.clone()), &analysis).unwrap();
-        let k = frame.column_stiffness.unwrap();
-        let mv = frame.axial_mass();
-        let cv = 2.0 * 0.05 * mv * (k / mv).sqrt();
-        let (theta, v, vd) = (0.01, -2e-4, 3e-3);
-        let state = State {
-            phase: Phase::Rock(Side::Plus),
-            q: [theta, v],
-            qd: [0.0, vd],
-        };
-        let acc = sys.accel(state.phase, 0.0, &state.q, &state.qd);
-        let x = sys.sample(0.0, 0.0, &state, &acc);
-        let phi = frame.theta_cr() - theta;
-        let expected = -k * v - cv * vd + 0.5 * frame.column_weight * phi.cos();
-        assert!(
-            (x.axial_force_right.unwrap() - expected).abs() < 1e-12 * k * v.abs(),
-            "{x:?}"
-        );
-        assert_eq!(x.axial_force_left, Some(0.0));
     }
 }

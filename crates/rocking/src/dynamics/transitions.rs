@@ -285,7 +285,11 @@ impl System {
     /// model does not follow; the structure stays at rest unless a horizontal push turns it.
     #[inline(always)]
     pub(crate) fn rest_threshold<A: GroundAccel>(&self, ag: A) -> f64 {
-        self.a_up_rigid * ag.lambda(self.rotation.inv_g).max(0.0)
+        if A::VERTICAL {
+            self.a_up_rigid * ag.lambda(self.rotation.inv_g).max(0.0)
+        } else {
+            self.a_up_rigid
+        }
     }
 
     /// The side on which a rigid structure at rest uplifts at once under `ag` \[m/s²\], if any:

@@ -45,6 +45,19 @@ impl TrigCache {
         (s, c)
     }
 
+    /// (sin x, cos x) without changing the cache: the last value if it is of x, libm's
+    /// otherwise. What the outputs computed after a row use, so that a run's equations do
+    /// not depend on which outputs it asks for.
+    #[inline(always)]
+    pub fn sin_cos_unchanged(&self, x: f64) -> (f64, f64) {
+        let (a, s, c) = self.last.get();
+        if a == x {
+            (s, c)
+        } else {
+            libm::sincos(x)
+        }
+    }
+
     /// (sin x, cos x) by angle addition from the anchor, or from libm as a new anchor.
     #[inline(always)]
     fn by_anchor(&self, x: f64) -> (f64, f64) {

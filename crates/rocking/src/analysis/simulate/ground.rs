@@ -87,3 +87,24 @@ impl<G: GroundMotion + ?Sized, V: GroundMotion + ?Sized> Excitation for Both<'_,
         a.h.abs() + a.v.abs()
     }
 }
+
+/// A ground motion of any type, Sized, to be seen as a `dyn GroundMotion`.
+pub(super) struct Dyn<'a, G: ?Sized>(pub(super) &'a G);
+
+impl<G: GroundMotion + ?Sized> GroundMotion for Dyn<'_, G> {
+    fn accel(&self, t: f64) -> f64 {
+        self.0.accel(t)
+    }
+    fn end_time(&self) -> f64 {
+        self.0.end_time()
+    }
+    fn next_discontinuity(&self, t: f64) -> f64 {
+        self.0.next_discontinuity(t)
+    }
+    fn accel_step(&self, step: GridStep, memo: &mut StepMemo) -> (f64, f64) {
+        self.0.accel_step(step, memo)
+    }
+    fn vertical(&self) -> Option<&dyn GroundMotion> {
+        self.0.vertical()
+    }
+}

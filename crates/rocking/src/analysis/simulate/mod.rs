@@ -140,8 +140,11 @@ where
     match ground.vertical() {
         None => run_excitation(sys, &Horizontal(ground), initial, duration, observer),
         Some(vertical) => {
+            // Both components by dynamic dispatch: one loop for every pair of motions, so that
+            // the horizontal motion's own loop above is compiled as if the other did not exist.
+            let horizontal = ground::Dyn(ground);
             let both = Both {
-                horizontal: ground,
+                horizontal: &horizontal as &dyn GroundMotion,
                 vertical,
             };
             run_excitation(sys, &both, initial, duration, observer)
@@ -161,10 +164,12 @@ where
     E: Excitation + ?Sized,
     O: Observer + ?Sized,
 {
+    use crate::dynamics::GroundAccel;
     if !(duration.is_finite() && duration >= 0.0) {
         return Err(ModelError::out_of_range("duration", duration, "a finite number >= 0 [s]").into());
     }
     let dt = sys.analysis().dt;
+    let reactions = E::A::VERTICAL || observer.wants_reactions();
     let mut run = Run {
         sys,
         obs: observer,
@@ -173,6 +178,7 @@ where
         impacts: 0,
         uplifts: 0,
         alpha: AlphaTracker::new(sys.alpha()),
+        reactions,
     };
     let trig = TrigCache::default();
     let ag = ground.at(0.0);

@@ -5,6 +5,7 @@
 use crate::analysis::alpha::AlphaTracker;
 use crate::analysis::observer::{EventRecord, Observer};
 use crate::analysis::summary::{PeakTracker, Stats};
+use crate::dynamics::reaction::Reaction;
 use crate::dynamics::{GroundAccel, Phase, Sampler, Side, State, StepEvent, System, TrigCache};
 
 /// The loop's running state.
@@ -16,6 +17,9 @@ pub(super) struct Run<'a, O: ?Sized> {
     pub(super) impacts: u64,
     pub(super) uplifts: u64,
     pub(super) alpha: AlphaTracker,
+    /// Whether the rows get the support's reactions ([`Observer::wants_reactions`], or a
+    /// vertical motion).
+    pub(super) reactions: bool,
 }
 
 impl<O: Observer + ?Sized> Run<'_, O> {
@@ -36,16 +40,40 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             .rigid_rocking_sigma(self.sys)
             .filter(|_| !A::VERTICAL && !self.obs.wants_samples());
         if let Some(sigma) = bounded {
-            if self.peaks.rigid_rocking_below(self.sys, (sigma, ag.h()), st, acc) {
+            if self
+                .peaks
+                .rigid_rocking_below(self.sys, (sigma, ag.h(), self.reactions), st, acc)
+            {
                 return;
             }
         }
-        let s = sampler.sample(self.sys, (t, ag), st, acc, trig);
+        let mut s = sampler.sample(self.sys, (t, ag), st, acc, trig);
         self.peaks.update(&s);
+        if self.reactions {
+            let row = (s.axial_force_left, s.axial_force_right, s.overturning_moment);
+            s.reaction = Some(self.reaction(t, (st, acc, ag), row, trig));
+        }
         self.obs.sample(&s);
         if let Some(sigma) = bounded {
             self.peaks.anchor_rigid_rocking(self.sys, sigma * st.q[0]);
         }
+    }
+
+    /// The support's reaction at t \[s\] in `st` (q̈ = `acc`) under `ag`, with its row's legs'
+    /// forces and overturning moment `row`, into the peaks (docs/model.md#reactions). Out of
+    /// line, and given the row's few numbers by value, so that a run without the reactions
+    /// keeps its rows in registers.
+    #[inline(never)]
+    fn reaction<A: GroundAccel>(
+        &mut self,
+        t: f64,
+        (st, acc, ag): (&State, &[f64; 2], A),
+        row: (Option<f64>, Option<f64>, f64),
+        trig: &TrigCache,
+    ) -> Reaction {
+        let r = self.sys.reaction(st, acc, ag, row, trig);
+        self.peaks.reaction(t, &r);
+        r
     }
 
     /// Applies `event` to `before` at time t; emits the rows and the record;
@@ -59,8 +87,14 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         acc: &[f64; 2],
     ) -> (State, [f64; 2]) {
         let sys = self.sys;
-        let sample_before = sys.sample(t, ag, before, acc);
+        let trig = TrigCache::default();
+        let mut sample_before = sys.sample(t, ag, before, acc);
         self.peaks.update(&sample_before);
+        if self.reactions {
+            let s = &sample_before;
+            let row = (s.axial_force_left, s.axial_force_right, s.overturning_moment);
+            sample_before.reaction = Some(self.reaction(t, (before, acc, ag), row, &trig));
+        }
         self.obs.sample(&sample_before);
         let after = match event {
             StepEvent::UpliftPlus => {
@@ -114,8 +148,12 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         }
         let acc_after = sys.accel(after.phase, ag, &after.q, &after.qd);
         self.stats.rhs_evaluations += 1;
-        let s = sys.sample(t, ag, &after, &acc_after);
+        let mut s = sys.sample(t, ag, &after, &acc_after);
         self.peaks.update(&s);
+        if self.reactions {
+            let row = (s.axial_force_left, s.axial_force_right, s.overturning_moment);
+            s.reaction = Some(self.reaction(t, (&after, &acc_after, ag), row, &trig));
+        }
         self.obs.sample(&s);
         (after, acc_after)
     }
