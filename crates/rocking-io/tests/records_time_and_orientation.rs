@@ -114,3 +114,39 @@ fn channel_codes_and_labels_mark_vertical_channels() {
     assert_eq!(r.vertical.as_deref(), Some("label `CHAN 2: UP`"));
     assert_eq!(read("at2_nga_west2.AT2.txt").vertical, None);
 }
+
+// ---------- horizontal channels ----------
+
+/// The same fields say horizontal: channel 1 of the three-orientation file has azimuth 360
+/// in integer-header value #54 (and `360 deg` in text line 9); its vertical channels 2 and
+/// 3 are not horizontal.
+#[test]
+fn cosmos_orientation_fields_mark_horizontal_channels() {
+    let f = "cosmos_v2_three_orientations.V2c.txt";
+    let r = read_with(f, channel(1)).unwrap();
+    assert_eq!(
+        r.horizontal.as_deref(),
+        Some("orientation code 360 (azimuth) in integer-header value #54")
+    );
+    for c in [2, 3] {
+        assert_eq!(read_with(f, channel(c)).unwrap().horizontal, None, "channel {c}");
+    }
+}
+
+/// HNE (COSMOS end label), `CHAN 1: 90 DEG` (CSMIP label), the PEER component `90` (an
+/// azimuth); a two-column file says nothing of its orientation.
+#[test]
+fn channel_codes_azimuths_and_components_mark_horizontal_channels() {
+    assert_eq!(read("cosmos_v2.V2c").horizontal.as_deref(), Some("channel code HNE"));
+    assert_eq!(read_with("cosmos_v2.V2c", channel(2)).unwrap().horizontal, None);
+    assert_eq!(
+        read("csmip_v2_1983.V2.txt").horizontal.as_deref(),
+        Some("label `CHAN 1: 90 DEG`")
+    );
+    assert_eq!(
+        read("at2_nga_west2.AT2.txt").horizontal.as_deref(),
+        Some("component `90` in line 2")
+    );
+    assert_eq!(read("at2_nga_west2_up.AT2.txt").horizontal, None);
+    assert_eq!(read("two_column_header.csv").horizontal, None);
+}

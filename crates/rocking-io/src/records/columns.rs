@@ -198,6 +198,7 @@ pub(crate) fn read_two_column(file: &str, lines: &[&str], dt_given: bool) -> Res
         channels: 1,
         channel_labels: Vec::new(),
         vertical: None,
+        horizontal: None,
     })
 }
 

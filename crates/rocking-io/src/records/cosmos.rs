@@ -47,6 +47,8 @@ struct Channel {
     title: String,
     /// What says the channel is vertical, if anything does.
     vertical: Option<String>,
+    /// What says the channel is horizontal, if anything does.
+    horizontal: Option<String>,
 }
 
 /// The header line `lines[i]`, which must contain `needle`.
@@ -133,6 +135,7 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
                 dt: dh.dt,
                 units: units_in(dh.text),
                 vertical: channel_vertical(lines, start, ntext, &dh, &label),
+                horizontal: channel_horizontal(lines, start, ntext, &dh, &label),
                 label: if label.is_empty() {
                     format!("channel {}", chans.len() + 1)
                 } else {
@@ -169,6 +172,7 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
         channels: total,
         channel_labels: chans.iter().map(|c| c.label.clone()).collect(),
         vertical: ch.vertical.clone(),
+        horizontal: ch.horizontal.clone(),
     })
 }
 
@@ -192,6 +196,28 @@ fn channel_vertical(lines: &[&str], start: usize, ntext: usize, dh: &DataHeader,
     }
     let scnl = lines[dh.comments.clone()].iter().find_map(|l| scnl_channel(l))?;
     orientation::seed_code_is_vertical(scnl).then(|| format!("channel code {scnl} in the <SCNL> comment"))
+}
+
+/// What in a block says its channel is horizontal, in the places [`channel_vertical`]
+/// looks: an azimuth or horizontal code in integer-header value #54 (1 to 360, 500 to
+/// 701), an azimuth in text line 9 (`Sta Chan   1: 360 deg`), a horizontal channel code in
+/// the `End-of-data` label or the `<SCNL>` comment; the first that does.
+fn channel_horizontal(lines: &[&str], start: usize, ntext: usize, dh: &DataHeader, label: &str) -> Option<String> {
+    if let Some(why) = dh.orientation.and_then(orientation::cosmos_code_horizontal) {
+        return Some(format!("{why} in integer-header value #54"));
+    }
+    let line9 = lines
+        .get(start + 8)
+        .filter(|_| ntext >= 9)
+        .and_then(|l| station_channel(l));
+    if let Some(o) = line9.filter(|o| orientation::label_horizontal(o).is_some()) {
+        return Some(format!("orientation `{o}` in text line 9"));
+    }
+    if let Some(why) = orientation::label_horizontal(label) {
+        return Some(why);
+    }
+    let scnl = lines[dh.comments.clone()].iter().find_map(|l| scnl_channel(l))?;
+    orientation::seed_code_is_horizontal(scnl).then(|| format!("channel code {scnl} in the <SCNL> comment"))
 }
 
 /// The orientation of a `Sta Chan   3: Up   (Rcrdr Chan  3) …` line: the text between the

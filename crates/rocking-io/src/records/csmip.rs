@@ -114,6 +114,7 @@ pub(crate) fn read(file: &str, lines: &[&str], channel: usize) -> Result<Raw, Re
         channels: total,
         channel_labels: chans.iter().map(|c| c.label.clone()).collect(),
         vertical: super::orientation::label_vertical(&ch.label),
+        horizontal: super::orientation::label_horizontal(&ch.label),
     })
 }
 

@@ -15,7 +15,8 @@
 //! them the caller must, and a caller's units or time step that contradict the file are an
 //! error. Every malformed file gives one [`RecordError`] naming the file, the line and,
 //! where it helps, the column. [`GroundRecord::vertical`] says what marks the channel read
-//! as vertical (module `orientation`), [`GroundRecord::coarse_dt_warning`] a time step
+//! as vertical and [`GroundRecord::horizontal`] what marks it as horizontal (module
+//! `orientation`), [`GroundRecord::coarse_dt_warning`] a time step
 //! above [`COARSE_DT`].
 //!
 //! ```
@@ -249,6 +250,11 @@ pub struct GroundRecord {
     /// orientation code (400 up, 401 down, 402 vertical) or orientation text, a label word
     /// (`UP`, `DOWN`, `VERT…`, `Z`, `V`).
     pub vertical: Option<String>,
+    /// What in the file says that the channel read is horizontal (`channel code HNE`,
+    /// ``label `CHAN 1: 90 DEG` ``, `orientation code 360 (azimuth) in integer-header value
+    /// #54`, ``component `180` in line 2``), or `None` when nothing does; never set with
+    /// [`GroundRecord::vertical`].
+    pub horizontal: Option<String>,
 }
 
 impl GroundRecord {
@@ -310,6 +316,7 @@ pub(crate) struct Raw {
     channels: usize,
     channel_labels: Vec<String>,
     vertical: Option<String>,
+    horizontal: Option<String>,
 }
 
 /// Reads a ground-acceleration record from `reader`; `source` names it in errors (a path,
@@ -394,6 +401,7 @@ fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<
         channels,
         channel_labels,
         vertical,
+        horizontal,
     } = raw;
     if channel.is_none() {
         single_channel(format, source, opts)?;
@@ -412,6 +420,7 @@ fn finish(raw: Raw, format: Format, source: &str, opts: &ReadOptions) -> Result<
         channel,
         channels: channels.max(1),
         channel_labels,
+        horizontal: horizontal.filter(|_| vertical.is_none()),
         vertical,
     })
 }

@@ -68,6 +68,10 @@ pub(crate) fn read(file: &str, lines: &[&str]) -> Result<Raw, RecordError> {
     };
     let title = collapse(title_line);
     let vertical = component_vertical(title_line);
+    let horizontal = title_line
+        .rsplit_once(',')
+        .and_then(|(_, c)| super::orientation::component_horizontal(c))
+        .map(|why| format!("{why} in line 2"));
     Ok(Raw {
         values,
         dt: dt.map(|value| Stated { value, line: HEADER }),
@@ -78,6 +82,7 @@ pub(crate) fn read(file: &str, lines: &[&str]) -> Result<Raw, RecordError> {
         channels: 1,
         channel_labels: Vec::new(),
         vertical,
+        horizontal,
     })
 }
 
