@@ -72,7 +72,7 @@ fn simulate_free_rocking_writes_the_closed_form_impacts() {
     let (hh, hist) = csv(&dir.join("history.csv"));
     assert_eq!(
         hh.join(","),
-        "t_s,ground_accel_g,phase,theta_rad,theta_dot_rad_s,u1_m,u2_m,v_m,deck_disp_m,deck_accel_g,axial_force_left_n,axial_force_right_n,overturning_moment_n_m"
+        "t_s,ground_accel_g,ground_accel_v_g,phase,theta_rad,theta_dot_rad_s,u1_m,u2_m,v_m,deck_disp_m,deck_accel_g,axial_force_left_n,axial_force_right_n,overturning_moment_n_m"
     );
     let steps = s["stats"]["steps"].as_u64().unwrap() as usize;
     let events = rows.len();

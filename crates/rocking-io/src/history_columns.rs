@@ -11,6 +11,9 @@ pub enum Column {
     Time,
     /// `ground_accel_g`, ground acceleration \[g\].
     GroundAccel,
+    /// `ground_accel_v_g`, vertical ground acceleration a_v/g \[g\], positive upward
+    /// (0 without a vertical motion).
+    GroundAccelV,
     /// `phase`, the phase's name.
     Phase,
     /// `theta_rad` \[rad\].
@@ -36,9 +39,10 @@ pub enum Column {
 }
 
 /// Every column, in the order of the full header.
-pub const ALL: [Column; 13] = [
+pub const ALL: [Column; 14] = [
     Column::Time,
     Column::GroundAccel,
+    Column::GroundAccelV,
     Column::Phase,
     Column::Theta,
     Column::ThetaDot,
@@ -65,6 +69,7 @@ impl Column {
         match self {
             Column::Time => "t_s",
             Column::GroundAccel => "ground_accel_g",
+            Column::GroundAccelV => "ground_accel_v_g",
             Column::Phase => "phase",
             Column::Theta => "theta_rad",
             Column::ThetaDot => "theta_dot_rad_s",
@@ -85,6 +90,7 @@ impl Column {
         match self {
             Column::Time => Field::Number(s.t),
             Column::GroundAccel => Field::Number(to_g(s.ground_accel, g)),
+            Column::GroundAccelV => Field::Number(to_g(s.ground_accel_v, g)),
             Column::Phase => Field::Text(s.phase.name()),
             Column::Theta => Field::Number(s.theta),
             Column::ThetaDot => Field::Number(s.theta_dot),

@@ -22,7 +22,7 @@ use crate::history_columns::{Column, Field, ALL};
 use serde_json::{json, Value};
 
 /// The header of `history.csv`.
-pub const HISTORY_HEADER: &str = "t_s,ground_accel_g,phase,theta_rad,theta_dot_rad_s,\
+pub const HISTORY_HEADER: &str = "t_s,ground_accel_g,ground_accel_v_g,phase,theta_rad,theta_dot_rad_s,\
     u1_m,u2_m,v_m,deck_disp_m,deck_accel_g,\
     axial_force_left_n,axial_force_right_n,overturning_moment_n_m";
 
@@ -102,7 +102,8 @@ pub(crate) fn push_f64(line: &mut String, x: f64) {
 
 /// Streams `history.csv`, one row per [`Sample`], to any `W: Write` in constant memory.
 ///
-/// Columns ([`HISTORY_HEADER`]): time \[s\], ground acceleration \[g\], phase
+/// Columns ([`HISTORY_HEADER`]): time \[s\], ground acceleration \[g\], vertical ground
+/// acceleration a_v/g \[g\] (positive upward, 0 without a vertical motion), phase
 /// ([`rocking::dynamics::Phase::name`]), θ \[rad\], θ̇ \[rad/s\], u1 \[m\], u2 \[m\], v \[m\], deck
 /// displacement (= u1) \[m\], deck absolute acceleration \[g\], foot-end forces of the left
 /// and right columns (compression positive) \[N\], base overturning moment \[N·m\]. Fields
@@ -167,6 +168,8 @@ impl<W: Write> HistoryCsv<W> {
         push_f64(l, s.t);
         l.push(',');
         push_f64(l, to_g(s.ground_accel, g));
+        l.push(',');
+        push_f64(l, to_g(s.ground_accel_v, g));
         l.push(',');
         l.push_str(s.phase.name());
         for x in [s.theta, s.theta_dot, s.u1, s.u2] {

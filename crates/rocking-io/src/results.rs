@@ -64,6 +64,9 @@ pub struct History {
     pub t: Vec<f64>,
     /// Ground acceleration \[g\].
     pub ground_accel_g: Vec<f64>,
+    /// Vertical ground acceleration a_v/g \[g\], positive upward (NaN throughout in a file
+    /// written before the column existed).
+    pub ground_accel_v_g: Vec<f64>,
     /// Phases (written as `stick`, `rock+`, `rock-`, `rest`, `overturned`).
     pub phase: Vec<Phase>,
     /// θ \[rad\].
@@ -109,6 +112,7 @@ impl History {
         Some(match c {
             Column::Time => &mut self.t,
             Column::GroundAccel => &mut self.ground_accel_g,
+            Column::GroundAccelV => &mut self.ground_accel_v_g,
             Column::Phase => return None,
             Column::Theta => &mut self.theta,
             Column::ThetaDot => &mut self.theta_dot,

@@ -256,26 +256,27 @@ fn check_history(text: &str, samples: &[Sample], g: f64) {
     assert_eq!(lines.next(), Some(HISTORY_HEADER));
     assert_eq!(
         HISTORY_HEADER,
-        "t_s,ground_accel_g,phase,theta_rad,theta_dot_rad_s,u1_m,u2_m,v_m,deck_disp_m,deck_accel_g,axial_force_left_n,axial_force_right_n,overturning_moment_n_m"
+        "t_s,ground_accel_g,ground_accel_v_g,phase,theta_rad,theta_dot_rad_s,u1_m,u2_m,v_m,deck_disp_m,deck_accel_g,axial_force_left_n,axial_force_right_n,overturning_moment_n_m"
     );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), samples.len());
     for (row, s) in rows.iter().zip(samples) {
         let f: Vec<&str> = row.split(',').collect();
-        assert_eq!(f.len(), 13, "{row}");
+        assert_eq!(f.len(), 14, "{row}");
         assert!(same(f[0], Some(s.t)), "{row}");
         assert!(same(f[1], Some(s.ground_accel / g)), "{row}");
-        assert_eq!(f[2], s.phase.name());
-        assert!(same(f[3], Some(s.theta)), "{row}");
-        assert!(same(f[4], Some(s.theta_dot)), "{row}");
-        assert!(same(f[5], Some(s.u1)), "{row}");
-        assert!(same(f[6], Some(s.u2)), "{row}");
-        assert!(same(f[7], s.v), "{row}");
-        assert!(same(f[8], Some(s.u1)), "{row}");
-        assert!(same(f[9], Some(s.deck_accel / g)), "{row}");
-        assert!(same(f[10], s.axial_force_left), "{row}");
-        assert!(same(f[11], s.axial_force_right), "{row}");
-        assert!(same(f[12], Some(s.overturning_moment)), "{row}");
+        assert!(same(f[2], Some(s.ground_accel_v / g)), "{row}");
+        assert_eq!(f[3], s.phase.name());
+        assert!(same(f[4], Some(s.theta)), "{row}");
+        assert!(same(f[5], Some(s.theta_dot)), "{row}");
+        assert!(same(f[6], Some(s.u1)), "{row}");
+        assert!(same(f[7], Some(s.u2)), "{row}");
+        assert!(same(f[8], s.v), "{row}");
+        assert!(same(f[9], Some(s.u1)), "{row}");
+        assert!(same(f[10], Some(s.deck_accel / g)), "{row}");
+        assert!(same(f[11], s.axial_force_left), "{row}");
+        assert!(same(f[12], s.axial_force_right), "{row}");
+        assert!(same(f[13], Some(s.overturning_moment)), "{row}");
     }
 }
 
@@ -302,8 +303,11 @@ fn free_rocking_history_and_events_read_back_exactly() {
     // A rigid frame has no v and no column forces: empty fields.
     let first = history.lines().nth(1).unwrap();
     let f: Vec<&str> = first.split(',').collect();
-    assert_eq!((f[7], f[10], f[11]), ("", "", ""));
-    assert_eq!(f[2], "rock+");
+    assert_eq!((f[8], f[11], f[12]), ("", "", ""));
+    assert_eq!(f[3], "rock+");
+    // No vertical motion: a_v = 0 in every row.
+    let a_v = |r: &str| r.split(',').nth(2).and_then(|x| x.parse::<f64>().ok());
+    assert!(history.lines().skip(1).all(|r| a_v(r) == Some(0.0)));
 
     let mut lines = events.lines();
     assert_eq!(

@@ -40,13 +40,13 @@ pub fn time_span(traces: &[Trace]) -> (f64, f64) {
 }
 
 /// The runs whose series a panel of `q` draws: every run that defines it, but the ground
-/// of one only, the longest run's (the first of the longest), so that the ground panel
+/// (horizontal or vertical) of one only, the longest run's (the first of the longest), so that the ground panel
 /// spans the time axis when a run ended early (an overturned pier); and the column forces
 /// of the first run only, as four series would hide each other.
 pub fn shown<'a, 'b>(q: Quantity, traces: &'b [Trace<'a>]) -> Vec<&'b Trace<'a>> {
     let defined: Vec<&Trace> = traces.iter().filter(|tr| q.applies(tr.run)).collect();
     match q {
-        Quantity::GroundAccel => {
+        Quantity::GroundAccel | Quantity::GroundAccelV => {
             let longest = defined
                 .iter()
                 .copied()

@@ -23,11 +23,13 @@ pub enum Quantity {
     OmRatio,
     /// Ground acceleration \[g\].
     GroundAccel,
+    /// Vertical ground acceleration a_v/g \[g\], positive upward.
+    GroundAccelV,
 }
 
 impl Quantity {
     /// Every quantity, in the order of a history figure.
-    pub const ALL: [Quantity; 8] = [
+    pub const ALL: [Quantity; 9] = [
         Quantity::ThetaRatio,
         Quantity::ThetaDot,
         Quantity::DeckAccel,
@@ -36,6 +38,7 @@ impl Quantity {
         Quantity::AxialForces,
         Quantity::OmRatio,
         Quantity::GroundAccel,
+        Quantity::GroundAccelV,
     ];
 
     /// The machine name (index.json's `quantities`, study.json's `quantities`).
@@ -49,6 +52,7 @@ impl Quantity {
             Quantity::AxialForces => "axial_forces_kn",
             Quantity::OmRatio => "om_over_om_cr",
             Quantity::GroundAccel => "ground_accel_g",
+            Quantity::GroundAccelV => "ground_accel_v_g",
         }
     }
 
@@ -68,6 +72,7 @@ impl Quantity {
             Quantity::AxialForces => "column force [kN]",
             Quantity::OmRatio => "OM/OM_cr [-]",
             Quantity::GroundAccel => "ground accel. [g]",
+            Quantity::GroundAccelV => "vertical ground accel. [g]",
         }
     }
 
@@ -82,12 +87,14 @@ impl Quantity {
             Quantity::AxialForces => &[Column::AxialLeft, Column::AxialRight],
             Quantity::OmRatio => &[Column::OverturningMoment],
             Quantity::GroundAccel => &[Column::GroundAccel],
+            Quantity::GroundAccelV => &[Column::GroundAccelV],
         }
     }
 
     /// Whether the run's kind, structure and excitation have the quantity at all (the
     /// fixed-base pier does not rock; a rigid frame or a block has no column forces, only
-    /// the flexible frame an elongation; free rocking has no ground motion).
+    /// the flexible frame an elongation; free rocking has no ground motion, and only a run
+    /// with a vertical motion, summary.json's `excitation.vertical`, a vertical one).
     pub fn relevant(self, run: &Run) -> bool {
         let kind = run.kind();
         match self {
@@ -95,6 +102,7 @@ impl Quantity {
             Quantity::Elongation => kind == "flexible",
             Quantity::AxialForces => kind != "rigid" && run.summary["structure"].as_str() != Some("block"),
             Quantity::GroundAccel => run.summary["excitation"]["type"].as_str() != Some("free"),
+            Quantity::GroundAccelV => run.summary["excitation"]["vertical"].is_object(),
             _ => true,
         }
     }
@@ -110,7 +118,8 @@ impl Quantity {
     }
 
     /// Whether the run defines the quantity: relevant, recorded and with values (the column
-    /// forces of a rigid frame are empty; free rocking's ground is at rest throughout).
+    /// forces of a rigid frame are empty; free rocking's ground is at rest throughout, and
+    /// the vertical ground of a run without a vertical motion).
     pub fn applies(self, run: &Run) -> bool {
         let kind = run.kind();
         let defined = match self {
@@ -118,6 +127,7 @@ impl Quantity {
             Quantity::Elongation => kind == "flexible",
             Quantity::AxialForces => run.history.axial_left.iter().any(|x| x.is_finite()),
             Quantity::GroundAccel => run.history.ground_accel_g.iter().any(|x| *x != 0.0),
+            Quantity::GroundAccelV => run.history.ground_accel_v_g.iter().any(|x| *x != 0.0 && x.is_finite()),
             _ => true,
         };
         defined && self.recorded(run)
@@ -140,6 +150,7 @@ impl Quantity {
             ],
             Quantity::OmRatio => vec![("", scaled(&h.om, 1.0 / run.om_cr()))],
             Quantity::GroundAccel => vec![("", h.ground_accel_g.clone())],
+            Quantity::GroundAccelV => vec![("", h.ground_accel_v_g.clone())],
         }
     }
 }

@@ -1,5 +1,6 @@
 //! The rocking pier against its fixed-base twin at one PGA level of a comparison (the
-//! paper's Figs. 7 and 16-18): deck acceleration, deck displacement and OM/OM_cr of both.
+//! paper's Figs. 7 and 16-18): deck acceleration, deck displacement and OM/OM_cr of both,
+//! the ground acceleration, and the vertical one when the ground also moved vertically.
 
 use super::panels::{self, Trace};
 use super::quantity::Quantity;
@@ -8,11 +9,12 @@ use super::Figure;
 use crate::results::Run;
 
 /// The quantities of the figure.
-const QUANTITIES: [Quantity; 4] = [
+const QUANTITIES: [Quantity; 5] = [
     Quantity::DeckAccel,
     Quantity::DeckDisp,
     Quantity::OmRatio,
     Quantity::GroundAccel,
+    Quantity::GroundAccelV,
 ];
 
 /// The twin figure of one level (`level` names it, e.g. `PGA = 0.34 g`).
@@ -37,7 +39,10 @@ pub fn figure(file: &str, level: &str, rocking: &Run, conventional: &Run) -> Res
         file: file.to_string(),
         title,
         paper_figure: Some("Figs. 16-18".into()),
-        quantities: QUANTITIES.iter().map(|q| q.key().to_string()).collect(),
+        quantities: panels::drawable(&traces, &QUANTITIES)
+            .iter()
+            .map(|q| q.key().to_string())
+            .collect(),
     };
     Ok((fig, svg))
 }
