@@ -1,11 +1,12 @@
 //! Which options apply to which excitation: an option given for an excitation it does not
 //! apply to is an error naming it, never silently ignored.
 
-use crate::args::{ExcitationArgs, RecordArgs};
+use crate::args::{ExcitationArgs, RecordArgs, VerticalArgs};
 use crate::error::bad;
 use anyhow::Result;
 
-/// The excitations of `simulate` and `compare`.
+/// The excitations of `simulate` and `compare`: a horizontal one, or a vertical motion
+/// alone.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Excitation {
     Free,
@@ -14,6 +15,10 @@ pub enum Excitation {
     Pulse,
     Record,
     Synthetic,
+    /// A vertical record without a horizontal motion.
+    VerticalRecord,
+    /// A vertical harmonic without a horizontal motion.
+    VerticalHarmonic,
 }
 
 use Excitation::*;
@@ -28,11 +33,14 @@ impl Excitation {
             Pulse => "--pulse",
             Record => "--record",
             Synthetic => "--synthetic",
+            VerticalRecord => "--vertical alone",
+            VerticalHarmonic => "--vertical-harmonic alone",
         }
     }
 
-    /// The excitation given to `simulate`.
-    pub fn of(a: &ExcitationArgs) -> Option<Self> {
+    /// The excitation given to `simulate`: the horizontal one, else the vertical motion
+    /// `v` alone.
+    pub fn of(a: &ExcitationArgs, v: &VerticalArgs) -> Option<Self> {
         [
             (a.free.is_some(), Free),
             (a.free_rad.is_some(), FreeRad),
@@ -40,6 +48,8 @@ impl Excitation {
             (a.pulse.is_some(), Pulse),
             (a.record.is_some(), Record),
             (a.synthetic.is_some(), Synthetic),
+            (v.vertical.is_some(), VerticalRecord),
+            (v.vertical_harmonic.is_some(), VerticalHarmonic),
         ]
         .into_iter()
         .find_map(|(given, e)| given.then_some(e))
@@ -50,8 +60,11 @@ impl Excitation {
 pub const OPTIONS: [(&str, &[Excitation]); 9] = [
     ("--pga", &[Record, Synthetic]),
     ("--scale", &[Record, Synthetic]),
-    ("--time-scale", &[Record, Synthetic]),
-    ("--tail", &[Record, Synthetic, Harmonic, Pulse]),
+    ("--time-scale", &[Record, Synthetic, VerticalRecord]),
+    (
+        "--tail",
+        &[Record, Synthetic, Harmonic, Pulse, VerticalRecord, VerticalHarmonic],
+    ),
     ("--format", &[Record]),
     ("--units", &[Record]),
     ("--dt-record", &[Record]),

@@ -16,6 +16,7 @@ mod progress;
 mod range;
 mod show;
 mod timestep;
+mod vertical;
 
 use clap::Parser;
 use std::process::ExitCode;

@@ -14,20 +14,57 @@ use std::path::Path;
 /// Free vibration after a motion, by default [s].
 pub const DEFAULT_TAIL: f64 = 5.0;
 
+/// Which ground motion a record file gives: what its notes and warnings say.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// The horizontal ground motion (`--record`).
+    Horizontal,
+    /// The vertical ground motion (`--vertical`).
+    Vertical,
+}
+
+impl Role {
+    /// What the file is, in messages.
+    fn what(self) -> &'static str {
+        match self {
+            Role::Horizontal => "the record",
+            Role::Vertical => "the vertical record (--vertical)",
+        }
+    }
+
+    /// The option that chooses the channel.
+    fn channel_option(self) -> &'static str {
+        match self {
+            Role::Horizontal => "--channel",
+            Role::Vertical => "--vertical-channel",
+        }
+    }
+}
+
 /// Reads a record file with the options given; values in g are multiples of `gravity`
 /// \[m/s²\], the model's g. Says on stderr which channel of a multi-channel file was
 /// taken, and warns when it is vertical or its time step is coarse.
 pub fn read(path: &Path, a: &RecordArgs, gravity: f64) -> Result<GroundRecord> {
-    let shown = path.display().to_string();
-    let file = File::open(path).map_err(|e| bad(format!("{shown}: cannot open the record: {e}")))?;
     let opts = ReadOptions {
         channel: a.channel,
         column: a.column,
-        gravity: Some(gravity),
         ..a.file.read_options()
     };
+    read_as(path, &opts, gravity, Role::Horizontal)
+}
+
+/// Reads the record file `path` for `role` with `opts` (its g set to `gravity` \[m/s²\]):
+/// a note of the channel taken from a multi-channel file, a warning when the file says
+/// the channel's orientation is the other one, or when its time step is coarse.
+pub fn read_as(path: &Path, opts: &ReadOptions, gravity: f64, role: Role) -> Result<GroundRecord> {
+    let shown = path.display().to_string();
+    let file = File::open(path).map_err(|e| bad(format!("{shown}: cannot open {}: {e}", role.what())))?;
+    let opts = ReadOptions {
+        gravity: Some(gravity),
+        ..*opts
+    };
     let gr = read_record(BufReader::new(file), &shown, &opts)?;
-    state_channel(&gr, &shown, a.channel.is_none());
+    state_channel(&gr, &shown, opts.channel.is_none(), role);
     if let Some(w) = gr.coarse_dt_warning() {
         eprintln!("warning: {shown}: {w}");
     }
@@ -35,21 +72,30 @@ pub fn read(path: &Path, a: &RecordArgs, gravity: f64) -> Result<GroundRecord> {
 }
 
 /// The channel taken from a multi-channel file, on stderr, and a warning when the channel
-/// taken (of any file) is vertical.
-fn state_channel(gr: &GroundRecord, shown: &str, by_default: bool) {
+/// taken (of any file) is vertical and read as the horizontal motion, or horizontal and
+/// read as the vertical one.
+fn state_channel(gr: &GroundRecord, shown: &str, by_default: bool, role: Role) {
     let c = gr.channel.unwrap_or(1);
     let label = gr.channel_labels.get(c - 1).map(String::as_str).unwrap_or("no label");
     if gr.channels >= 2 {
         let how = if by_default {
-            " (the first; choose another with --channel N)"
+            format!(" (the first; choose another with {} N)", role.channel_option())
         } else {
-            ""
+            String::new()
         };
         eprintln!("note: {shown}: channel {c} of {}, `{label}`{how}", gr.channels);
     }
-    if let Some(why) = &gr.vertical {
+    let (other, why) = match role {
+        Role::Horizontal => ("vertical", &gr.vertical),
+        Role::Vertical => ("horizontal", &gr.horizontal),
+    };
+    if let Some(why) = why {
+        let used = match role {
+            Role::Horizontal => "horizontal",
+            Role::Vertical => "vertical",
+        };
         eprintln!(
-            "warning: {shown}: channel {c} (`{label}`) is vertical ({why}), used here as the horizontal ground motion"
+            "warning: {shown}: channel {c} (`{label}`) is {other} ({why}), used here as the {used} ground motion"
         );
     }
 }
@@ -95,7 +141,7 @@ pub fn record(path: &Path, a: &RecordArgs, gravity: f64) -> Result<(GroundRecord
 }
 
 /// What a record is, for summaries.
-fn describe(g: &GroundRecord, path: &Path) -> Value {
+pub fn describe(g: &GroundRecord, path: &Path) -> Value {
     json!({
         "type": "record",
         "file": path.display().to_string(),

@@ -198,14 +198,15 @@ fn overturning_is_an_outcome() {
     let s = json(&dir.join("summary.json"));
     assert_eq!(s["outcome"], "overturned");
     let t = s["overturn_time_s"].as_f64().unwrap();
-    let (_, hist) = csv(&dir.join("history.csv"));
+    let (h, hist) = csv(&dir.join("history.csv"));
+    let col = |name: &str| h.iter().position(|c| c == name).unwrap();
     let last = hist.last().unwrap();
-    assert_eq!(last[2], "overturned");
+    assert_eq!(last[col("phase")], "overturned");
     assert!(rel(last[0].parse().unwrap(), t) < 1e-15);
     // α = atan(b/y_c), y_c = (W+P)h/(W+2P) (docs/model.md#overturning).
     let yc = (1.789e4 + 171.2) * 2.0 / (1.789e4 + 2.0 * 171.2);
     let alpha = (0.2_f64 / yc).atan();
-    let theta: f64 = last[3].parse().unwrap();
+    let theta: f64 = last[col("theta_rad")].parse().unwrap();
     assert!(rel(theta.abs(), alpha) < 1e-12, "{theta} vs {alpha}");
 }
 
@@ -371,8 +372,9 @@ fn the_fall_criterion_is_the_default_and_reports_alpha() {
     assert!(t_alpha > 0.0 && t_alpha <= t_over, "{t_alpha} {t_over}");
     assert_eq!(s["alpha_came_back"], false);
     assert!(s["max_theta_over_alpha"].as_f64().unwrap() > 1.0);
-    let (_, hist) = csv(&dir.join("history.csv"));
-    let theta: f64 = hist.last().unwrap()[3].parse().unwrap();
+    let (h, hist) = csv(&dir.join("history.csv"));
+    let theta_col = h.iter().position(|c| c == "theta_rad").unwrap();
+    let theta: f64 = hist.last().unwrap()[theta_col].parse().unwrap();
     let pi2 = std::f64::consts::FRAC_PI_2;
     assert!(
         rel(theta.abs(), pi2) < 1e-12 || t_over >= 2.0,

@@ -210,8 +210,9 @@ fn arx_warns_of_rocking_and_of_an_order_at_the_limit() {
             dir.to_str().unwrap(),
         ]);
     }
-    let (_, rows) = csv(&rock.join("history.csv"));
-    let rocking_rows = rows.iter().filter(|r| r[2].starts_with("rock")).count();
+    let (h, rows) = csv(&rock.join("history.csv"));
+    let phase = h.iter().position(|c| c == "phase").unwrap();
+    let rocking_rows = rows.iter().filter(|r| r[phase].starts_with("rock")).count();
     assert!(rocking_rows > rows.len() / 2, "the run rocks");
     let (v, err) = arx(&rock);
     let c = codes(&v);

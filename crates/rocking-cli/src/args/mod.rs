@@ -1,17 +1,19 @@
 //! The command line, parsed once into these structures: the commands here, their options
-//! in one file per group (`motion`: excitations and records; `run`: single runs and
-//! their outputs; `sweep`: sweeps, spectra and fragility; `identify`: identification,
-//! calibration and similitude).
+//! in one file per group (`motion`: excitations and records; `vertical`: the vertical
+//! ground motion; `run`: single runs and their outputs; `sweep`: sweeps, spectra and
+//! fragility; `identify`: identification, calibration and similitude).
 
 mod identify;
 mod motion;
 mod run;
 mod sweep;
+mod vertical;
 
 pub use identify::*;
 pub use motion::*;
 pub use run::*;
 pub use sweep::*;
+pub use vertical::*;
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};

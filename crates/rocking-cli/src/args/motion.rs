@@ -3,9 +3,9 @@
 use clap::Args;
 use std::path::PathBuf;
 
-/// The excitation of a run: exactly one.
+/// The horizontal excitation of a run: exactly one, or none with a vertical motion alone.
 #[derive(Debug, Args)]
-#[group(required = true, multiple = false)]
+#[group(required = false, multiple = false)]
 pub struct ExcitationArgs {
     /// Free rocking released from rest at θ0 = RATIO·θcr (RATIO > 0 rocks about the right foot).
     #[arg(long, value_name = "RATIO", allow_hyphen_values = true)]

@@ -13,6 +13,8 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub excitation: ExcitationArgs,
     #[command(flatten)]
+    pub vertical: VerticalArgs,
+    #[command(flatten)]
     pub analysis: AnalysisArgs,
     #[command(flatten)]
     pub record: RecordArgs,
@@ -22,7 +24,9 @@ pub struct SimulateArgs {
     /// Multiply the record's or synthetic motion's accelerations by F (> 0).
     #[arg(long, value_name = "F")]
     pub scale: Option<f64>,
-    /// Simulated time [s]; default: the excitation's length + 5 s (free rocking: until rest, at most 60 s).
+    /// Simulated time [s]; default: the excitation's length (the later end of the horizontal
+    /// and the vertical motion) + the tail, 5 s (free rocking: until rest, at most 60 s, or
+    /// the vertical motion + 5 s if longer).
     #[arg(long, value_name = "S")]
     pub duration: Option<f64>,
     /// Write history.csv, events.csv and summary.json into this folder (the files of an
@@ -127,6 +131,8 @@ pub struct CompareArgs {
     pub model: ModelArgs,
     #[command(flatten)]
     pub motion: MotionArgs,
+    #[command(flatten)]
+    pub vertical: VerticalArgs,
     #[command(flatten)]
     pub record: RecordArgs,
     /// The PGA levels [g], comma-separated, e.g. 0.2,0.34,0.5: required with --record and

@@ -224,7 +224,7 @@ impl Runs<'_> {
     fn all(&self, out: Option<&Path>) -> Result<(Vec<Level<Option<Csv>>>, Opened)> {
         let levels = &self.motion.levels;
         let g = self.sys.gravity();
-        let motion_at = |level: f64| compare_motion::at(&self.motion.shape, level, g);
+        let motion_at = |level: f64| self.motion.at(level);
         let (observers, replacement) = open_runs(out, levels, self.history, g)?;
         let take = |i: usize, twin: Twin| observers.get(&(i, twin)).and_then(|m| m.lock().ok()?.take());
         let results = match progress::bar(self.steps) {
@@ -294,7 +294,7 @@ fn write_outputs(
 fn check_convergence(sys: &System, results: &[Level<Option<Csv>>], motion: &Motion, tail: f64) -> Result<()> {
     let dt = sys.analysis().dt;
     let half = at_dt(sys, dt / 2.0)?;
-    let motion_at = |level: f64| compare_motion::at(&motion.shape, level, sys.gravity());
+    let motion_at = |level: f64| motion.at(level);
     let fine = compare(&half, &motion.levels, motion_at, tail, |_, _| None::<NoHistory>)?;
     for (l, f) in results.iter().zip(&fine) {
         for (twin, coarse, fine) in [

@@ -7,11 +7,17 @@
 //! fixed-base twin cannot make (it has no rocking release; released instead from the same
 //! deck displacement it would start at its peak column forces, and its peaks would be
 //! those of the release, not of a response).
+//!
+//! Both piers of a level get the same vertical motion, if one is given: a vertical record
+//! scaled with the horizontal motion (by the level over the horizontal motion's own PGA or
+//! amplitude, so that V/H is kept at every level) or by `--vertical-scale`; a vertical
+//! harmonic at its own amplitude.
 
 use crate::applies::{self, Excitation};
 use crate::args::{CompareArgs, HarmonicSpec, PulseSpec};
 use crate::error::bad;
 use crate::motion;
+use crate::vertical::{self, Ground, Vertical};
 use anyhow::Result;
 use rocking::analysis::timestep::ExcitationScales;
 use rocking::excitation::{GroundMotion, PulseShape, Record};
@@ -40,20 +46,67 @@ pub struct Motion {
     details: Value,
     /// The time scales that the time step must resolve.
     pub scales: ExcitationScales,
-    /// The time \[s\] after which the ground is at rest (the same at every level).
+    /// The time \[s\] after which the ground is at rest (the same at every level), the
+    /// vertical motion's end included.
     pub end_s: f64,
+    /// The vertical motion beside the horizontal one, if any.
+    pub vertical: Option<Vertical>,
+    /// The horizontal motion's PGA (a harmonic's or a pulse's amplitude) as built \[g\]:
+    /// a level over it is the factor of the horizontal motion, and of a vertical record.
+    base_g: f64,
+    /// The model's g \[m/s²\].
+    gravity: f64,
 }
 
 impl Motion {
     /// The motion at `level` \[g\] for summary.json (`pga_g`, and `amplitude_g` for a
-    /// harmonic or a pulse).
+    /// harmonic or a pulse; `vertical`, null without a vertical motion).
     pub fn details_at(&self, level: f64) -> Value {
         let mut d = self.details.clone();
         d["pga_g"] = json!(level);
         if !matches!(self.shape, Shape::Sampled(_)) {
             d["amplitude_g"] = json!(level);
         }
+        d["vertical"] = self
+            .vertical
+            .as_ref()
+            .map_or(Value::Null, |v| v.details(self.factor(level), self.gravity));
         d
+    }
+
+    /// The factor of the horizontal motion at `level` \[g\] against the motion as built.
+    fn factor(&self, level: f64) -> f64 {
+        level / self.base_g
+    }
+
+    /// The ground at `level` \[g\] (its PGA, or its amplitude), with the vertical motion
+    /// beside it.
+    pub fn at(&self, level: f64) -> Result<Ground, rocking::ModelError> {
+        let h = at(&self.shape, level, self.gravity)?;
+        let v = self
+            .vertical
+            .as_ref()
+            .map(|v| v.motion(self.factor(level), self.gravity))
+            .transpose()?;
+        Ok(vertical::pair(h, v))
+    }
+
+    /// This motion with the vertical motion `v` beside it: its end, its time scales and its
+    /// title cover both. A vertical record that scales with a horizontal motion of
+    /// amplitude 0 is refused (its factor at a level is not defined).
+    fn with_vertical(mut self, v: Option<Vertical>) -> Result<Motion> {
+        let Some(v) = v else { return Ok(self) };
+        if self.base_g == 0.0 && v.scales_with_horizontal() {
+            return Err(bad(
+                "--vertical: the vertical record scales with the horizontal motion's amplitude, which is 0: \
+                 give a horizontal amplitude > 0 or --vertical-scale F",
+            ));
+        }
+        self.end_s = self.end_s.max(v.end_s());
+        self.scales = self.scales.with_vertical(v.scales());
+        self.what = format!("{}, with a {}", self.what, v.title());
+        self.vertical = Some(v);
+        Ok(self)
     }
 }
 
@@ -112,7 +165,7 @@ fn pulse_name(shape: PulseShape) -> &'static str {
     }
 }
 
-fn harmonic(a: &CompareArgs, h: &HarmonicSpec, tail: f64) -> Result<Motion> {
+fn harmonic(a: &CompareArgs, h: &HarmonicSpec, tail: f64, g: f64) -> Result<Motion> {
     Ok(Motion {
         shape: Shape::Harmonic(*h),
         levels: levels(a, Excitation::Harmonic, Some(h.amp_g))?,
@@ -124,10 +177,13 @@ fn harmonic(a: &CompareArgs, h: &HarmonicSpec, tail: f64) -> Result<Motion> {
             "phase_rad": h.phase_rad, "tail_s": tail}),
         scales: ExcitationScales::periodic(1.0 / h.freq_hz),
         end_s: h.duration_s,
+        vertical: None,
+        base_g: h.amp_g,
+        gravity: g,
     })
 }
 
-fn pulse(a: &CompareArgs, p: &PulseSpec, tail: f64) -> Result<Motion> {
+fn pulse(a: &CompareArgs, p: &PulseSpec, tail: f64, g: f64) -> Result<Motion> {
     let name = pulse_name(p.shape);
     let end_s = at(&Shape::Pulse(*p), 1.0, 1.0)?.end_time();
     Ok(Motion {
@@ -137,6 +193,9 @@ fn pulse(a: &CompareArgs, p: &PulseSpec, tail: f64) -> Result<Motion> {
         details: json!({"type": "pulse", "shape": name, "period_s": p.period_s, "tail_s": tail}),
         scales: ExcitationScales::periodic(p.period_s),
         end_s,
+        vertical: None,
+        base_g: p.amp_g,
+        gravity: g,
     })
 }
 
@@ -164,21 +223,26 @@ fn sampled(a: &CompareArgs, e: Excitation, g: f64, tail: f64) -> Result<Motion> 
     Ok(Motion {
         scales: ExcitationScales::sampled(played.dt()),
         end_s: played.end_time(),
+        base_g: rocking::units::to_g(played.pga(), g),
         shape: Shape::Sampled(played),
         levels,
         what,
         details,
+        vertical: None,
+        gravity: g,
     })
 }
 
 /// The motion `e` that the options chose, in a model of gravity `g` \[m/s²\], followed by
-/// `tail` \[s\] at rest.
+/// `tail` \[s\] at rest, with its vertical motion.
 pub fn build(a: &CompareArgs, e: Excitation, g: f64, tail: f64) -> Result<Motion> {
-    match (&a.motion.harmonic, &a.motion.pulse) {
-        (Some(h), _) => harmonic(a, h, tail),
-        (None, Some(p)) => pulse(a, p, tail),
+    let v = Vertical::of(&a.vertical, a.record.time_scale, g)?;
+    let m = match (&a.motion.harmonic, &a.motion.pulse) {
+        (Some(h), _) => harmonic(a, h, tail, g),
+        (None, Some(p)) => pulse(a, p, tail, g),
         (None, None) => sampled(a, e, g, tail),
-    }
+    }?;
+    m.with_vertical(v)
 }
 
 /// The motion at `level` \[g\] (its PGA, or its amplitude) in a model of gravity `g`
@@ -195,6 +259,7 @@ pub fn at(shape: &Shape, level: f64, g: f64) -> Result<Box<dyn GroundMotion + Sy
 /// Refuses the options that do not apply to the motion.
 pub fn check_options(a: &CompareArgs, e: Excitation) -> Result<()> {
     applies::check(e, &applies::record_options(&a.record))?;
+    vertical::check(&a.vertical)?;
     if let Some(spec) = a.motion.synthetic.filter(|s| s.pga_given) {
         return Err(bad(format!(
             "--synthetic {},{}: the PGA of a comparison is each --pga level; give --synthetic SEED[,,DURATION_S]",

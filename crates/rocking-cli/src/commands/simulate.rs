@@ -6,6 +6,7 @@ use crate::error::bad;
 use crate::history::HistoryPlan;
 use crate::progress::{self, Ticked};
 use crate::timestep::{self, Step};
+use crate::vertical::{self, Vertical};
 use crate::{applies, model_source, motion, outdir, show};
 use anyhow::{Context, Result};
 use indicatif::ProgressBar;
@@ -44,7 +45,13 @@ pub struct Excitation {
 /// Refuses the options that do not apply to the excitation, and `--pga`/`--scale` out of
 /// range, in the units typed.
 fn check_options(args: &SimulateArgs) -> Result<applies::Excitation> {
-    let e = applies::Excitation::of(&args.excitation).ok_or_else(|| bad("no excitation given"))?;
+    let e = applies::Excitation::of(&args.excitation, &args.vertical).ok_or_else(|| {
+        bad(
+            "no excitation given: expected one of --record, --synthetic, --harmonic, --pulse, --free, --free-rad, \
+             or a vertical motion alone (--vertical FILE or --vertical-harmonic)",
+        )
+    })?;
+    vertical::check(&args.vertical)?;
     let mut given = applies::record_options(&args.record);
     given.extend(
         [("--pga", args.pga.is_some()), ("--scale", args.scale.is_some())]
@@ -69,10 +76,17 @@ fn check_options(args: &SimulateArgs) -> Result<applies::Excitation> {
     Ok(e)
 }
 
-/// A record as played: read, time-scaled, scaled.
-fn record_excitation(args: &SimulateArgs, path: &Path, g: f64) -> Result<Excitation> {
+/// A record as played: read, time-scaled, scaled; with the factor its accelerations were
+/// multiplied by \[-\].
+fn record_excitation(args: &SimulateArgs, path: &Path, g: f64) -> Result<(Excitation, f64)> {
     let (gr, rec, mut details) = motion::record(path, &args.record, g)?;
+    let recorded_pga = rec.pga();
     let played = motion::play(rec, &args.record, args.scale, args.pga.map(|p| from_g(p, g)))?;
+    let factor = match (args.scale, args.pga) {
+        (Some(f), _) => f,
+        (None, Some(p)) => from_g(p, g) / recorded_pga,
+        (None, None) => 1.0,
+    };
     let tail = motion::tail(&args.record)?;
     let end = played.end_time();
     details["time_scale"] = json!(args.record.time_scale.unwrap_or(1.0));
@@ -100,14 +114,15 @@ fn record_excitation(args: &SimulateArgs, path: &Path, g: f64) -> Result<Excitat
         end,
         tail
     );
-    Ok(Excitation {
+    let ex = Excitation {
         scales: ExcitationScales::sampled(played.dt()),
         ground: Box::new(played),
         initial: Initial::AtRest,
         default_duration: end + tail,
         description,
         details,
-    })
+    };
+    Ok((ex, factor))
 }
 
 fn synthetic_excitation(args: &SimulateArgs, spec: &SyntheticSpec, g: f64) -> Result<Excitation> {
@@ -190,11 +205,56 @@ fn pulse_excitation(p: &PulseSpec, tail: f64, g: f64) -> Result<Excitation> {
     })
 }
 
+/// No horizontal ground motion: a vertical motion alone.
+fn no_horizontal() -> Excitation {
+    Excitation {
+        ground: Box::new(Quiet),
+        initial: Initial::AtRest,
+        default_duration: 0.0,
+        description: "no horizontal ground motion".into(),
+        details: json!({"type": "none"}),
+        scales: ExcitationScales::none(),
+    }
+}
+
+/// `ex` with the vertical motion `v` beside it (its horizontal record played at `factor`
+/// times its recorded amplitude), or `ex` as it is: the run's default length covers the
+/// later of the two ends, its step resolves both, and summary.json's `excitation.vertical`
+/// describes it (null without one).
+fn with_vertical(ex: Excitation, v: Option<&Vertical>, factor: f64, tail: f64, g: f64) -> Result<Excitation> {
+    let Some(v) = v else {
+        let mut ex = ex;
+        ex.details["vertical"] = Value::Null;
+        return Ok(ex);
+    };
+    let motion = v.motion(factor, g).context("--vertical")?;
+    let mut details = ex.details;
+    details["vertical"] = v.details(factor, g);
+    Ok(Excitation {
+        ground: vertical::pair(ex.ground, Some(motion)),
+        initial: ex.initial,
+        default_duration: ex.default_duration.max(v.end_s() + tail),
+        description: format!("{}; vertical {}", ex.description, v.description(factor, g)),
+        details,
+        scales: ex.scales.with_vertical(v.scales()),
+    })
+}
+
 /// The excitation `args` chose, built for `sys` (amplitudes in g are multiples of its
-/// gravity): after refusing the options that do not apply to it, and, for a synthetic
-/// motion, a run over the size budget before the motion is generated.
+/// gravity), with its vertical motion: after refusing the options that do not apply to
+/// it, and, for a synthetic motion, a run over the size budget before the motion is
+/// generated.
 pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
     check_options(args)?;
+    let g = sys.gravity();
+    let v = Vertical::of(&args.vertical, args.record.time_scale, g)?;
+    let (ex, factor) = horizontal(args, sys)?;
+    with_vertical(ex, v.as_ref(), factor, motion::tail(&args.record)?, g)
+}
+
+/// The horizontal excitation `args` chose, and the factor its record's (or synthetic
+/// motion's) accelerations are multiplied by \[-\] (1 for the others).
+fn horizontal(args: &SimulateArgs, sys: &System) -> Result<(Excitation, f64)> {
     let a = &args.excitation;
     let g = sys.gravity();
     if let Some(path) = &a.record {
@@ -209,29 +269,30 @@ pub fn excitation(args: &SimulateArgs, sys: &System) -> Result<Excitation> {
             &args.budget,
             "this run",
         )?;
-        return synthetic_excitation(args, spec, g);
+        return Ok((synthetic_excitation(args, spec, g)?, args.scale.unwrap_or(1.0)));
     }
     if let Some(ratio) = a.free {
-        return free_excitation(ratio, sys);
+        return Ok((free_excitation(ratio, sys)?, 1.0));
     }
     if let Some(theta0) = a.free_rad {
-        return Ok(Excitation {
+        let ex = Excitation {
             ground: Box::new(Quiet),
             initial: Initial::Free { theta0 },
             default_duration: FREE_ROCKING_LIMIT,
             description: format!("free rocking from θ0 = {theta0} rad"),
             details: json!({"type": "free", "theta0_rad": theta0}),
             scales: ExcitationScales::none(),
-        });
+        };
+        return Ok((ex, 1.0));
     }
     let tail = motion::tail(&args.record)?;
     if let Some(h) = &a.harmonic {
-        return harmonic_excitation(h, tail, g);
+        return Ok((harmonic_excitation(h, tail, g)?, 1.0));
     }
     if let Some(p) = &a.pulse {
-        return pulse_excitation(p, tail, g);
+        return Ok((pulse_excitation(p, tail, g)?, 1.0));
     }
-    Err(bad("no excitation given"))
+    Ok((no_horizontal(), 1.0))
 }
 
 /// Warns on stderr when dt is coarse for the fastest mode the kind excites (ω·dt > 0.5).

@@ -93,7 +93,8 @@ impl Quantity {
 
     /// Whether the run's kind, structure and excitation have the quantity at all (the
     /// fixed-base pier does not rock; a rigid frame or a block has no column forces, only
-    /// the flexible frame an elongation; free rocking has no ground motion, and only a run
+    /// the flexible frame an elongation; free rocking and a vertical motion alone have no
+    /// horizontal ground motion, and only a run
     /// with a vertical motion, summary.json's `excitation.vertical`, a vertical one).
     pub fn relevant(self, run: &Run) -> bool {
         let kind = run.kind();
@@ -101,7 +102,7 @@ impl Quantity {
             Quantity::ThetaRatio | Quantity::ThetaDot => kind != "fixed",
             Quantity::Elongation => kind == "flexible",
             Quantity::AxialForces => kind != "rigid" && run.summary["structure"].as_str() != Some("block"),
-            Quantity::GroundAccel => run.summary["excitation"]["type"].as_str() != Some("free"),
+            Quantity::GroundAccel => !matches!(run.summary["excitation"]["type"].as_str(), Some("free" | "none")),
             Quantity::GroundAccelV => run.summary["excitation"]["vertical"].is_object(),
             _ => true,
         }
