@@ -53,12 +53,13 @@ fn list_prints_every_case_in_the_documented_order() {
     assert!(stderr(&o).contains(&format!("{count} cases")), "{}", stderr(&o));
     assert_eq!(
         rows[0],
-        "case,kind,half_width,motion,pga_g,scale,amplitude_g,period_s,frequency_hz,seed,dt_s"
+        "case,kind,half_width,motion,pga_g,scale,amplitude_g,period_s,frequency_hz,seed,vertical_motion,vertical_pga_g,dt_s"
     );
-    // The kind varies fastest, then the half-width, then the period, the amplitude, the shape.
-    assert_eq!(rows[1], "0,rigid,0.16,sine,0.1,,0.1,0.2,,,0.0025");
-    assert_eq!(rows[2], "1,fixed,0.16,sine,0.1,,0.1,0.2,,,0.0025");
-    assert_eq!(rows[3], "2,rigid,0.2,sine,0.1,,0.1,0.2,,,0.0025");
+    // The kind varies fastest, then the half-width, then the period, the amplitude, the
+    // shape; no vertical motion.
+    assert_eq!(rows[1], "0,rigid,0.16,sine,0.1,,0.1,0.2,,,,,0.0025");
+    assert_eq!(rows[2], "1,fixed,0.16,sine,0.1,,0.1,0.2,,,,,0.0025");
+    assert_eq!(rows[3], "2,rigid,0.2,sine,0.1,,0.1,0.2,,,,,0.0025");
     // (0.2·2 + 1.0·1)/3 = 0.4666…: the second of four periods from 0.2 to 1.0.
     assert!(
         rows[5].starts_with("4,rigid,0.16,sine,0.1,,0.1,0.4666666666666"),

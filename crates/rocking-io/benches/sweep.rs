@@ -68,6 +68,7 @@ fn cases(c: &mut Criterion) {
     let case = spec.case(5010);
     let played = Played {
         pga_g: Some(0.3),
+        vertical_pga_g: None,
         dt_s: Some(sys.analysis().dt),
     };
     g.sample_size(50);

@@ -6,7 +6,9 @@
 //! `case`, `kind`, one column per `[vary]` key (named as in the spec), `motion` (the record
 //! file as named in the spec, `sine`/`cosine`/`ricker`, `harmonic` or `synthetic`), `pga_g`
 //! (the motion's peak ground acceleration \[g\]), `scale` (a record's factor), `amplitude_g`
-//! \[g\], `period_s` \[s\], `frequency_hz` \[Hz\], `seed`, `dt_s` \[s\], `outcome`
+//! \[g\], `period_s` \[s\], `frequency_hz` \[Hz\], `seed`, `vertical_motion` (the vertical
+//! record as named in the spec, `harmonic`, or empty without a vertical motion),
+//! `vertical_pga_g` (its peak as played \[g\]), `dt_s` \[s\], `outcome`
 //! (`end_of_excitation`, `duration_reached`, `at_rest`, `overturned`, or `error`), `overturn_time_s` \[s\],
 //! `impacts`, then the values of `summary.json` under the same names: `uplifts`,
 //! `rest_time_s`, every peak (`deck_accel_g`, ..., `tension_over_p_cr`),
@@ -23,7 +25,7 @@
 //! a torn line without its newline; [`read_prefix`] finds how much of it is good.
 
 use crate::output::push_f64;
-use crate::sweep_spec::{Case, CaseMotion, SweepSpec};
+use crate::sweep_spec::{Case, CaseMotion, SweepSpec, VerticalMotion};
 use rocking::analysis::Summary;
 use serde_json::{json, Value};
 use sha2::{Digest, Sha256};
@@ -31,7 +33,7 @@ use sha2::{Digest, Sha256};
 /// The columns of every `results.csv` before the `[vary]` keys.
 const LEADING: [&str; 2] = ["case", "kind"];
 /// The columns after them.
-const TRAILING: [&str; 34] = [
+const TRAILING: [&str; 36] = [
     "motion",
     "pga_g",
     "scale",
@@ -39,6 +41,8 @@ const TRAILING: [&str; 34] = [
     "period_s",
     "frequency_hz",
     "seed",
+    "vertical_motion",
+    "vertical_pga_g",
     "dt_s",
     "outcome",
     "overturn_time_s",
@@ -86,6 +90,8 @@ pub fn header(spec: &SweepSpec) -> String {
 pub struct Played {
     /// The peak ground acceleration of the motion as played \[g\].
     pub pga_g: Option<f64>,
+    /// The peak vertical ground acceleration as played \[g\], with a vertical motion.
+    pub vertical_pga_g: Option<f64>,
     /// The time step of the analysis \[s\].
     pub dt_s: Option<f64>,
 }
@@ -137,6 +143,16 @@ fn motion_fields(spec: &SweepSpec, case: &Case, pga_g: Option<f64>) -> [String; 
         ],
         CaseMotion::Synthetic { seed, .. } => ["synthetic".into(), num(pga_g), e(), e(), e(), e(), seed.to_string()],
     }
+}
+
+/// The vertical motion columns `vertical_motion`, `vertical_pga_g` of a case.
+fn vertical_fields(spec: &SweepSpec, case: &Case, vertical_pga_g: Option<f64>) -> [String; 2] {
+    let name = match (&spec.motions[case.block].vertical, case.motion) {
+        (Some(VerticalMotion::Records { files, .. }), CaseMotion::Record { file, .. }) => files[file].name.clone(),
+        (Some(VerticalMotion::Harmonic { .. }), _) => "harmonic".into(),
+        _ => String::new(),
+    };
+    [name, num(vertical_pga_g)]
 }
 
 /// The number of columns from `outcome` to `message`.
@@ -193,6 +209,7 @@ pub fn row(spec: &SweepSpec, case: &Case, played: Played, result: Result<&Summar
     let mut fields: Vec<String> = vec![case.number.to_string(), case.kind.name().into()];
     fields.extend(case.vary.iter().map(|&x| num(Some(x))));
     fields.extend(motion_fields(spec, case, played.pga_g));
+    fields.extend(vertical_fields(spec, case, played.vertical_pga_g));
     fields.push(num(played.dt_s));
     fields.extend(result_fields(result));
     let mut w = csv::WriterBuilder::new()

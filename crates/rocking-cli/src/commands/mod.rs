@@ -21,7 +21,9 @@ mod scale;
 mod simulate;
 mod spectrum;
 mod sweep;
+mod sweep_channels;
 mod sweep_plan;
+mod sweep_vertical;
 
 use crate::args::{Cli, Command};
 use anyhow::Result;

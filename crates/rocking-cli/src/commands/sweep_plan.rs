@@ -8,6 +8,7 @@
 //! under its motion (`rocking::analysis::timestep`), the variant compiled once and set to
 //! that step for each case.
 
+use super::sweep_channels::{check_named, ChannelTaken, Read};
 use crate::error::bad;
 use crate::timestep::{self, Given, Source, Step};
 use anyhow::{Context, Result};
@@ -15,15 +16,17 @@ use rocking::analysis::timestep::{auto_dt, ExcitationScales};
 use rocking::analysis::{simulate, Initial, NoHistory, Summary};
 use rocking::dynamics::System;
 use rocking::excitation::synthetic::{Synthetic, DEFAULT_DT as SYNTHETIC_DT};
-use rocking::excitation::{GroundMotion, Harmonic, Pulse, Record};
+use rocking::excitation::{GroundMotion, Harmonic, Pulse, Record, WithVertical};
 use rocking::model::Kind;
 use rocking::units::{from_g, to_g};
 use rocking_io::model_file::parse_model;
 use rocking_io::presets;
-use rocking_io::records::{read_bytes, GroundRecord, ReadOptions};
+use rocking_io::records::{read_bytes, ReadOptions};
 use rocking_io::sweep_model::{check_keys, variant};
 use rocking_io::sweep_results::{row, sha256_hex, Played};
-use rocking_io::sweep_spec::{parse_spec, Case, CaseMotion, ModelSource, Motions, NamedChannel, RecordFile, SweepSpec};
+use rocking_io::sweep_spec::{
+    parse_spec, Case, CaseMotion, ModelSource, Motions, NamedChannel, RecordFile, SweepSpec, VerticalMotion,
+};
 use std::borrow::Cow;
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -36,6 +39,9 @@ pub struct Plan {
     pub variants: Variants,
     /// Per motion block, its records played in time (empty for other blocks).
     pub records: Vec<Vec<Record>>,
+    /// Per motion block, its vertical records played in time, one for each record (empty
+    /// for a block without `vertical_records`).
+    pub verticals: Vec<Vec<Record>>,
     /// (name, SHA-256) of the spec, the model and every record.
     pub inputs: Vec<(String, String)>,
     /// The channel read of every record file of a multi-channel format, in spec order.
@@ -66,20 +72,24 @@ impl Plan {
         let base = parse_model(&model_text, &model_name)?;
         let gravity = base.structure.gravity();
         let mut channels = Vec::new();
-        let records = load_records(&mut spec, &mut inputs, &mut channels, gravity)?;
+        let Loaded {
+            horizontal: records,
+            vertical: verticals,
+        } = load_records(&mut spec, &mut inputs, &mut channels, gravity)?;
         let scales: Vec<Vec<ExcitationScales>> = spec
             .motions
             .iter()
-            .zip(&records)
-            .map(|(b, r)| block_scales(&b.motions, r))
+            .zip(records.iter().zip(&verticals))
+            .map(|(b, (r, v))| super::sweep_vertical::with_vertical(b, block_scales(&b.motions, r), v))
             .collect();
         let base_given = timestep::given(None, base.dt.as_ref());
         let variants = Variants::check(&spec, model_text, model_name, base_given, &scales)?;
-        check_length(&spec, &variants.min_dt, &records)?;
+        check_length(&spec, &variants.min_dt, &records, &verticals)?;
         Ok(Plan {
             spec,
             variants,
             records,
+            verticals,
             inputs,
             channels,
         })
@@ -96,8 +106,18 @@ impl Plan {
         }
     }
 
-    /// The time scales of case `case`'s motion, as `rocking simulate` takes them.
+    /// The time scales of case `case`'s motion, its vertical motion's included, as
+    /// `rocking simulate` takes them.
     fn scales(&self, case: &Case) -> ExcitationScales {
+        let h = self.horizontal_scales(case);
+        match self.vertical_scales(case) {
+            Some(v) => h.with_vertical(v),
+            None => h,
+        }
+    }
+
+    /// The time scales of case `case`'s horizontal motion.
+    fn horizontal_scales(&self, case: &Case) -> ExcitationScales {
         match case.motion {
             CaseMotion::Record { file, .. } => ExcitationScales::sampled(self.records[case.block][file].dt()),
             CaseMotion::Pulse { period_s, .. } => ExcitationScales::periodic(period_s),
@@ -121,12 +141,22 @@ impl Plan {
     pub fn played(&self, case: &Case, sys: &System) -> Played {
         Played {
             pga_g: Some(self.pga_g(case, sys.gravity())),
+            vertical_pga_g: self.vertical_pga_g(case, sys.gravity()),
             dt_s: Some(sys.analysis().dt),
         }
     }
 
-    /// The ground motion of a case, in m/s².
+    /// The ground motion of a case, in m/s², with its vertical motion beside it.
     fn motion(&self, case: &Case, g: f64) -> Result<Box<dyn GroundMotion>, rocking::ModelError> {
+        let h = self.horizontal_motion(case, g)?;
+        Ok(match self.vertical_motion(case, g)? {
+            Some(v) => Box::new(WithVertical::new(h, v)),
+            None => h,
+        })
+    }
+
+    /// The horizontal ground motion of a case, in m/s².
+    fn horizontal_motion(&self, case: &Case, g: f64) -> Result<Box<dyn GroundMotion>, rocking::ModelError> {
         Ok(match case.motion {
             CaseMotion::Record { file, pga_g, scale } => {
                 let mut r = self.records[case.block][file].clone();
@@ -334,9 +364,10 @@ fn block_scales(motions: &Motions, records: &[Record]) -> Vec<ExcitationScales> 
 }
 
 /// Refuses a block whose longest case would take more than [`STEP_LIMIT`] steps at the
-/// finest step of its cases (`min_dt`, per block; a typo such as `duration = 1e9`).
-fn check_length(spec: &SweepSpec, min_dt: &[f64], records: &[Vec<Record>]) -> Result<()> {
-    for ((b, recs), &dt) in spec.motions.iter().zip(records).zip(min_dt) {
+/// finest step of its cases (`min_dt`, per block; a typo such as `duration = 1e9`), its
+/// vertical motion (`verticals`: the vertical records) included.
+fn check_length(spec: &SweepSpec, min_dt: &[f64], records: &[Vec<Record>], verticals: &[Vec<Record>]) -> Result<()> {
+    for (((b, recs), vertical), &dt) in spec.motions.iter().zip(records).zip(verticals).zip(min_dt) {
         let motion = match &b.motions {
             Motions::Records { .. } => recs.iter().map(|r| r.end_time()).fold(0.0, f64::max),
             Motions::Pulse { shapes, period_s, .. } => {
@@ -350,6 +381,7 @@ fn check_length(spec: &SweepSpec, min_dt: &[f64], records: &[Vec<Record>]) -> Re
             }
             Motions::Harmonic { duration_s, .. } | Motions::Synthetic { duration_s, .. } => *duration_s,
         };
+        let motion = motion.max(super::sweep_vertical::longest(b, vertical));
         let steps = (motion + b.tail_s) / dt;
         if steps > STEP_LIMIT {
             return Err(bad(format!(
@@ -385,15 +417,26 @@ fn model_text(spec: &SweepSpec) -> Result<(String, String)> {
     }
 }
 
-/// Reads and plays in time every record of every block (listing `records_dir` folders);
-/// the channel read of each file of a multi-channel format goes to `channels`.
+/// The records of every block as played in time: the horizontal ones, and the vertical
+/// ones (`vertical_records`, one for each horizontal one; empty for a block without).
+pub struct Loaded {
+    pub horizontal: Vec<Vec<Record>>,
+    pub vertical: Vec<Vec<Record>>,
+}
+
+/// Reads and plays in time every record of every block (listing `records_dir` folders),
+/// its vertical records too; the channel read of each file of a multi-channel format goes
+/// to `channels`.
 fn load_records(
     spec: &mut SweepSpec,
     inputs: &mut Vec<(String, String)>,
     channels: &mut Vec<ChannelTaken>,
     gravity: f64,
-) -> Result<Vec<Vec<Record>>> {
-    let mut out = Vec::new();
+) -> Result<Loaded> {
+    let mut out = Loaded {
+        horizontal: Vec::new(),
+        vertical: Vec::new(),
+    };
     let source = spec.source.clone();
     for block in &mut spec.motions {
         let Motions::Records {
@@ -406,7 +449,8 @@ fn load_records(
             ..
         } = &mut block.motions
         else {
-            out.push(Vec::new());
+            out.horizontal.push(Vec::new());
+            out.vertical.push(Vec::new());
             continue;
         };
         let opts = ReadOptions {
@@ -418,117 +462,72 @@ fn load_records(
         if let Some(d) = dir {
             *files = list_records(d, &opts)?;
         }
-        check_named(&source, named, files)?;
-        let mut played = Vec::new();
-        for f in files.iter() {
-            let bytes = read(&f.path, "record")?;
-            inputs.push((f.name.clone(), sha256_hex(&bytes)));
-            let named = named.iter().find(|n| n.file == f.name);
-            let opts = ReadOptions {
-                channel: named.map(|n| n.channel),
-                ..opts
-            };
-            let shown = f.path.display().to_string();
-            let gr = read_bytes(&bytes, &shown, &opts)?;
-            if let Some(w) = gr.coarse_dt_warning() {
-                eprintln!("warning: {shown}: {w}");
+        check_named(&source, named, files, Read::Horizontal)?;
+        let mut reader = Reader {
+            source: &source,
+            line: block.line,
+            opts,
+            time_scale: *time_scale,
+            inputs,
+            channels,
+        };
+        let played = files
+            .iter()
+            .map(|f| reader.play(f, named, Read::Horizontal))
+            .collect::<Result<_>>()?;
+        out.horizontal.push(played);
+        let vertical = match &block.vertical {
+            Some(VerticalMotion::Records { files, channels }) => {
+                check_named(&source, channels, files, Read::Vertical)?;
+                files
+                    .iter()
+                    .map(|f| reader.play(f, channels, Read::Vertical))
+                    .collect::<Result<_>>()?
             }
-            if let Some(taken) = ChannelTaken::of(&gr, f, named.is_some()) {
-                taken.check(&source, block.line)?;
-                channels.push(taken);
-            }
-            let rec = gr.to_record().with_context(|| shown.clone())?;
-            played.push(rec.time_scaled(*time_scale).context("time_scale")?);
-        }
-        out.push(played);
+            _ => Vec::new(),
+        };
+        out.vertical.push(vertical);
     }
     Ok(out)
 }
 
-/// Refuses a `channels` entry that names no record of its block.
-fn check_named(source: &str, named: &[NamedChannel], files: &[RecordFile]) -> Result<()> {
-    match named.iter().find(|n| !files.iter().any(|f| f.name == n.file)) {
-        Some(n) => Err(bad(format!(
-            "{source}:{}: motion.channels names `{}`, which is not a record of this [[motion]] block: expected one of {}",
-            n.line,
-            n.file,
-            files.iter().map(|f| format!("`{}`", f.name)).collect::<Vec<_>>().join(", ")
-        ))),
-        None => Ok(()),
-    }
+/// What reading the record files of a block needs, and what it keeps of them.
+struct Reader<'a> {
+    /// The spec, as named in messages.
+    source: &'a str,
+    /// The block's line.
+    line: usize,
+    /// The block's format and units, the model's g.
+    opts: ReadOptions,
+    /// The block's `time_scale` \[-\].
+    time_scale: f64,
+    /// (name, SHA-256) of every input.
+    inputs: &'a mut Vec<(String, String)>,
+    /// The channel read of each file of several channels.
+    channels: &'a mut Vec<ChannelTaken>,
 }
 
-/// The channel a sweep reads of a record file of a multi-channel format (COSMOS, CSMIP).
-pub struct ChannelTaken {
-    /// The file, as results.csv names it.
-    pub file: String,
-    /// The channel read, numbered from 1.
-    pub channel: usize,
-    /// The number of acceleration channels in the file.
-    pub of: usize,
-    /// The channel's label, as the file writes it.
-    pub label: String,
-    /// What says the channel is vertical, if anything does.
-    pub vertical: Option<String>,
-    /// Whether the spec names the channel (else it is the first).
-    pub named: bool,
-}
-
-impl ChannelTaken {
-    /// The channel `gr` was read at from file `f`; `None` for a format of one channel,
-    /// unless that channel is vertical (a PEER vertical component: channel 1 of 1).
-    fn of(gr: &GroundRecord, f: &RecordFile, named: bool) -> Option<ChannelTaken> {
-        let channel = gr.channel.or_else(|| gr.vertical.as_ref().map(|_| 1))?;
-        Some(ChannelTaken {
-            file: f.name.clone(),
-            channel,
-            of: gr.channels.max(1),
-            label: gr.channel_labels.get(channel - 1).cloned().unwrap_or_default(),
-            vertical: gr.vertical.clone(),
-            named,
-        })
-    }
-
-    /// Says on stderr which channel is read; refuses a vertical one the spec (`source`,
-    /// the block at line `line`) does not name.
-    fn check(&self, source: &str, line: usize) -> Result<()> {
-        let (file, c, label) = (&self.file, self.channel, &self.label);
-        let how = format!("channels = {{ \"{file}\" = N }} in the [[motion]] block at {source}:{line}");
-        if let (Some(why), false) = (&self.vertical, self.named) {
-            let (of, take) = (self.of, format!("channels = {{ \"{file}\" = {c} }}"));
-            let choose = if of > 1 {
-                format!("name a horizontal channel (1 to {of}) with {how}, or take this one with {take}")
-            } else {
-                format!("to take it, name it with {take} in the [[motion]] block at {source}:{line}")
-            };
-            return Err(bad(format!(
-                "{file}: channel {c} of {of} (`{label}`) is vertical ({why}): a sweep takes a vertical channel as the horizontal ground motion only when its spec names it; {choose}"
-            )));
+impl Reader<'_> {
+    /// Reads `f` as the motion `read`, at the channel `named` gives it, and plays it in time.
+    fn play(&mut self, f: &RecordFile, named: &[NamedChannel], read: Read) -> Result<Record> {
+        let bytes = self::read(&f.path, "record")?;
+        self.inputs.push((f.name.clone(), sha256_hex(&bytes)));
+        let named = named.iter().find(|n| n.file == f.name);
+        let opts = ReadOptions {
+            channel: named.map(|n| n.channel),
+            ..self.opts
+        };
+        let shown = f.path.display().to_string();
+        let gr = read_bytes(&bytes, &shown, &opts)?;
+        if let Some(w) = gr.coarse_dt_warning() {
+            eprintln!("warning: {shown}: {w}");
         }
-        if self.of > 1 {
-            let which = if self.named {
-                " (named in the spec)".to_string()
-            } else {
-                format!(" (the first; name another with {how})")
-            };
-            eprintln!("note: sweep: {file}: channel {c} of {}, `{label}`{which}", self.of);
+        if let Some(taken) = ChannelTaken::of(&gr, f, named.is_some(), read) {
+            taken.check(self.source, self.line)?;
+            self.channels.push(taken);
         }
-        if let Some(why) = &self.vertical {
-            eprintln!("warning: sweep: {file}: channel {c} (`{label}`) is vertical ({why}), named in the spec, used as the horizontal ground motion");
-        }
-        Ok(())
-    }
-
-    /// The entry of sweep.json's `record_channels`.
-    pub fn json(&self) -> serde_json::Value {
-        serde_json::json!({
-            "file": self.file,
-            "channel": self.channel,
-            "channels": self.of,
-            "label": self.label,
-            "vertical": self.vertical,
-            "named_in_spec": self.named,
-        })
+        let rec = gr.to_record().with_context(|| shown.clone())?;
+        rec.time_scaled(self.time_scale).context("time_scale")
     }
 }
 

@@ -26,7 +26,26 @@
 //!
 //! [[motion]]
 //! synthetic = { seeds = { from = 1, to = 100 }, pga = [0.3], duration = 20 }  # -, g, s
+//!
+//! [[motion]]                      # a vertical motion beside every motion of a block
+//! records = ["a.AT2", "b.AT2"]
+//! vertical_records = ["a-up.AT2", "b-up.AT2"]   # one for each record, scaled with it
+//! vertical_channels = { "b-up.AT2" = 3 }        # optional, as channels
+//! pga = [0.2, 0.4]
+//!
+//! [[motion]]
+//! pulse = "sine"
+//! amplitude = 0.3
+//! period = 0.5
+//! vertical_harmonic = { amplitude = 0.2, frequency = 5.0, duration = 3, phase = 0 }  # g, Hz, s, rad
 //! ```
+//!
+//! A vertical motion (a_v, positive upward) goes with every case of its block:
+//! `vertical_records`, one file for each of `records` in the same order (not with
+//! `records_dir`), played in time with them and scaled by each case's factor of its record
+//! (its `scale`, or its `pga` over the record's own), so that V/H is kept; or
+//! `vertical_harmonic` (any block), played at its own amplitude. The block's `format`,
+//! `units` and `time_scale` apply to its vertical records too.
 //!
 //! A list is an array of numbers, one number, or `{ from, to, count }` (`count` values
 //! evenly spaced from `from` to `to`, both included, as decimals:
@@ -266,6 +285,32 @@ pub enum Motions {
     },
 }
 
+/// The vertical ground motion of a block's cases, a_v positive upward.
+#[derive(Debug, Clone, PartialEq)]
+pub enum VerticalMotion {
+    /// `vertical_records`: file i goes with record i of the block's `records`, scaled by
+    /// the same factor.
+    Records {
+        /// The files, as many as the block's records, in their order.
+        files: Vec<RecordFile>,
+        /// The channels the spec names (`vertical_channels = { "CE58667.V2" = 3 }`); a
+        /// file of several channels not named is read at its first.
+        channels: Vec<NamedChannel>,
+    },
+    /// `vertical_harmonic`: a_v = A·g·sin(2πft + φ) for 0 ≤ t ≤ duration, the same in every
+    /// case of the block.
+    Harmonic {
+        /// Amplitude A \[g\], finite, ≥ 0.
+        amplitude_g: f64,
+        /// Frequency f \[Hz\], finite, > 0.
+        frequency_hz: f64,
+        /// Duration \[s\], finite, > 0.
+        duration_s: f64,
+        /// Phase φ \[rad\], finite; default 0.
+        phase_rad: f64,
+    },
+}
+
 /// One `[[motion]]` block.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionBlock {
@@ -276,6 +321,8 @@ pub struct MotionBlock {
     pub motions: Motions,
     /// Free vibration after each motion \[s\], ≥ 0; default 5.
     pub tail_s: f64,
+    /// The vertical motion beside each of its motions, if any.
+    pub vertical: Option<VerticalMotion>,
 }
 
 impl MotionBlock {
@@ -551,6 +598,58 @@ synthetic = { seeds = { from = 1, to = 100 }, pga = [0.3], duration = 20 }
         assert!(matches!(last.motion, CaseMotion::Synthetic { seed: 100, .. }));
         assert_eq!(last.variant, s.variants().len() - 1);
         assert_eq!(s.variants()[last.variant], (last.vary.clone(), last.kind));
+    }
+
+    const VERTICAL: &str = "[model]\npreset = \"paper-model\"\n\n[[motion]]\nrecords = [\"a.AT2\", \"b.AT2\"]\n\
+        vertical_records = [\"a-up.AT2\", \"b-up.AT2\"]\nvertical_channels = { \"b-up.AT2\" = 3 }\npga = [0.2, 0.4]\n\n\
+        [[motion]]\npulse = \"sine\"\namplitude = 0.3\nperiod = 0.5\n\
+        vertical_harmonic = { amplitude = 0.2, frequency = 5.0, duration = 3 }\n";
+
+    #[test]
+    fn vertical_records_pair_with_records_and_a_harmonic_goes_with_any_block() {
+        let s = parse_spec(VERTICAL, "s.toml", Path::new("/d")).unwrap();
+        let Some(VerticalMotion::Records { files, channels }) = &s.motions[0].vertical else {
+            panic!("{:?}", s.motions[0].vertical)
+        };
+        let names: Vec<&str> = files.iter().map(|f| f.name.as_str()).collect();
+        assert_eq!(names, ["a-up.AT2", "b-up.AT2"]);
+        assert_eq!((channels[0].file.as_str(), channels[0].channel), ("b-up.AT2", 3));
+        assert_eq!(
+            s.motions[1].vertical,
+            Some(VerticalMotion::Harmonic {
+                amplitude_g: 0.2,
+                frequency_hz: 5.0,
+                duration_s: 3.0,
+                phase_rad: 0.0
+            })
+        );
+        // The vertical motion adds no case: 2 records × 2 PGAs + 1 pulse.
+        assert_eq!(s.count(), 5);
+    }
+
+    #[test]
+    fn a_vertical_motion_out_of_place_is_refused_at_its_line() {
+        let e = |text: String| parse_spec(&text, "s.toml", Path::new(".")).unwrap_err().to_string();
+        let one = VERTICAL.replace("[\"a-up.AT2\", \"b-up.AT2\"]", "[\"a-up.AT2\"]");
+        assert_eq!(
+            e(one),
+            "s.toml:6: motion.vertical_records has 1 file and motion.records 2 files: expected one vertical record for each record, in the same order"
+        );
+        let dir = VERTICAL.replace("records = [\"a.AT2\", \"b.AT2\"]", "records_dir = \"suite\"");
+        assert!(e(dir).contains("s.toml:6: motion.vertical_records pairs with records"));
+        let both = VERTICAL.replace(
+            "pga = [0.2, 0.4]",
+            "pga = [0.2]\nvertical_harmonic = { amplitude = 0.1, frequency = 2, duration = 1 }",
+        );
+        assert!(e(both).contains("not both"));
+        let harmonic = VERTICAL.replace("frequency = 5.0,", "frequency = -5.0,");
+        let msg = e(harmonic);
+        assert!(
+            msg.contains("s.toml:14: motion.vertical_harmonic.frequency = -5.0: expected a finite number > 0 [Hz]"),
+            "{msg}"
+        );
+        let stray = "[model]\npreset = \"paper-model\"\n[[motion]]\nharmonic = { amplitude = [0.2], frequency = [3.0], duration = 1 }\nverticl_harmonic = 1\n";
+        assert!(e(stray.into()).contains("s.toml:5: unknown key `motion.verticl_harmonic`"));
     }
 
     #[test]

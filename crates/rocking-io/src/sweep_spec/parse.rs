@@ -6,6 +6,12 @@ use rocking::model::Kind;
 use std::path::Path;
 use toml_edit::{ImDocument, Item, TableLike, Value};
 
+mod vertical;
+
+/// The keys of a block that give its vertical motion, allowed in every kind of block
+/// (each checks where it goes: `parse/vertical.rs`).
+const VERTICAL_KEYS: [&str; 3] = ["vertical_records", "vertical_channels", "vertical_harmonic"];
+
 /// Parses the sweep spec `text`; `source` names it in messages, `base` is the folder that
 /// relative paths in it are relative to.
 pub fn parse_spec(text: &str, source: &str, base: &Path) -> Result<SweepSpec, SpecError> {
@@ -362,14 +368,37 @@ impl<'a> P<'a> {
         let motions = match kinds[0] {
             "records" | "records_dir" => self.records(&keys)?,
             "pulse" => self.pulse(&keys)?,
-            "harmonic" => self.harmonic(find("harmonic").expect("found"))?,
-            _ => self.synthetic(find("synthetic").expect("found"))?,
+            kind => {
+                self.only_keys(&keys, &[kind, "tail"])?;
+                match kind {
+                    "harmonic" => self.harmonic(find("harmonic").expect("found"))?,
+                    _ => self.synthetic(find("synthetic").expect("found"))?,
+                }
+            }
         };
-        Ok(MotionBlock { line, motions, tail_s })
+        let vertical = self.vertical(&keys, &motions)?;
+        Ok(MotionBlock {
+            line,
+            motions,
+            tail_s,
+            vertical,
+        })
+    }
+
+    /// Refuses a key of a block that is not one of `allowed` or of [`VERTICAL_KEYS`].
+    fn only_keys(&self, keys: &[Key<'a>], allowed: &[&str]) -> Result<(), SpecError> {
+        let all: Vec<&str> = allowed.iter().chain(&VERTICAL_KEYS).copied().collect();
+        match keys
+            .iter()
+            .find(|k| !all.iter().any(|a| k.full == format!("motion.{a}")))
+        {
+            Some(k) => Err(self.unknown(k, &all)),
+            None => Ok(()),
+        }
     }
 
     fn records(&self, keys: &[Key<'a>]) -> Result<Motions, SpecError> {
-        const ALLOWED: [&str; 9] = [
+        const ALLOWED: [&str; 12] = [
             "records",
             "records_dir",
             "channels",
@@ -379,6 +408,9 @@ impl<'a> P<'a> {
             "format",
             "units",
             "tail",
+            "vertical_records",
+            "vertical_channels",
+            "vertical_harmonic",
         ];
         let (mut files, mut dir, mut time_scale, mut level) = (Vec::new(), None, 1.0, Level::AsRecorded);
         let (mut format, mut units, mut channels) = (None, None, Vec::new());
@@ -418,7 +450,8 @@ impl<'a> P<'a> {
                             .map_err(|e| self.err(k.line, format!("{}: {e}", self.shown(k))))?,
                     )
                 }
-                "motion.tail" => {}
+                "motion.tail" | "motion.vertical_records" | "motion.vertical_channels" | "motion.vertical_harmonic" => {
+                }
                 _ => return Err(self.unknown(k, &ALLOWED)),
             }
         }
@@ -433,10 +466,11 @@ impl<'a> P<'a> {
         })
     }
 
-    /// `channels = { "CE58667.V2" = 3 }`: the channel (1-based) to read of each file named.
+    /// `channels = { "CE58667.V2" = 3 }` (or `vertical_channels`): the channel (1-based)
+    /// to read of each file named.
     fn channels(&self, k: &Key<'a>) -> Result<Vec<NamedChannel>, SpecError> {
         let what = "a whole number >= 1 (a channel, numbered from 1)";
-        let prefix = "motion.channels.";
+        let prefix = &format!("{}.", k.full);
         let mut out = Vec::new();
         for e in self.keys(prefix, self.table(k)?, k.line) {
             let channel = match e.item.as_integer() {
@@ -493,8 +527,8 @@ impl<'a> P<'a> {
                 }
                 "motion.amplitude" => amplitude_g = Some(self.checked(k, "amplitudes >= 0 [g]", |x| x >= 0.0)?),
                 "motion.period" => period_s = Some(self.checked(k, "periods > 0 [s]", |x| x > 0.0)?),
-                "motion.tail" => {}
-                _ => return Err(self.unknown(k, &["pulse", "amplitude", "period", "tail"])),
+                "motion.tail" | "motion.vertical_harmonic" => {}
+                _ => return Err(self.unknown(k, &["pulse", "amplitude", "period", "tail", "vertical_harmonic"])),
             }
         }
         let line = keys.first().map_or(1, |k| k.line);

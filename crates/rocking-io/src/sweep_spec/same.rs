@@ -15,6 +15,12 @@ impl SweepSpec {
         }
         for b in &mut s.motions {
             b.line = 0;
+            if let super::Motions::Records { channels, .. } = &mut b.motions {
+                channels.iter_mut().for_each(|c| c.line = 0);
+            }
+            if let Some(super::VerticalMotion::Records { channels, .. }) = &mut b.vertical {
+                channels.iter_mut().for_each(|c| c.line = 0);
+            }
         }
         s
     }
