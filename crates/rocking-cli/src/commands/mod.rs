@@ -6,6 +6,7 @@ mod compare;
 mod compare_motion;
 mod compare_print;
 mod demo;
+mod excitation;
 mod fragility;
 mod identify;
 mod identify_restitution;
