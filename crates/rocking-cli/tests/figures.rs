@@ -268,6 +268,28 @@ fn demo_draws_the_papers_figures_and_a_report() {
     assert!(html.len() < 5_000_000, "{} bytes", html.len());
     // Both piers of the comparison are animated.
     assert!(html.contains("rocking pier, PGA 0.34 g") && html.contains("conventional, PGA 0.34 g"));
+    demo_has_the_comparison_with_a_vertical_motion(&dir, &out, &html);
+}
+
+/// The demo's comparison again with a vertical component at 2/3 of each level's PGA, as
+/// it says: both piers under it at every level, each level's line printed without and
+/// with it, and the report's sentence naming it.
+fn demo_has_the_comparison_with_a_vertical_motion(dir: &Path, out: &str, html: &str) {
+    for level in [0.2, 0.34, 0.5] {
+        for pier in ["conventional", "rocking"] {
+            let s = json(&dir.join(format!("6-table2/synthetic-vertical/{level}/{pier}/summary.json")));
+            let v = s["excitation"]["vertical"]["pga_g"].as_f64().unwrap();
+            assert!((v - 2.0 / 3.0 * level).abs() < 1e-12, "{level} g {pier}: {v}");
+        }
+        for with in ["horizontal only", "with the vertical"] {
+            let line = format!("PGA {level} g, {with}:");
+            assert!(
+                out.lines().any(|l| l.trim_start().starts_with(&line)),
+                "{line} not in {out}"
+            );
+        }
+    }
+    assert!(html.contains("Both piers also under a vertical ground motion"));
 }
 
 /// The column-force rows of the report and of the Table II figure are the changes from the

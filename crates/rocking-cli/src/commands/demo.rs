@@ -13,9 +13,13 @@
 //! 5. a frame with h/b = 5 under a harmonic of 2 s period, below and above the amplitude that
 //!    overturns it (Fig. 9);
 //! 6. the Table II comparison at 0.2, 0.34 and 0.5 g on a synthetic earthquake (seed 1,
-//!    played 8× faster as for the shake-table model), and on `--record` too.
+//!    played 8× faster as for the shake-table model), again with a vertical component at
+//!    2/3 of each level's PGA (`demo_vertical`: a synthetic motion of seed 2 and a ground
+//!    filter of twice the frequency), and on `--record` too; the levels with and without
+//!    the vertical component are printed side by side.
 
-use crate::args::{Cli, Command, DemoArgs};
+use super::demo_vertical;
+use crate::args::{Cli, Command, DemoArgs, SYNTHETIC_DURATION_S, SYNTHETIC_PGA_G};
 use crate::commands::simulate::{run_and_write, Excitation, Plan};
 use crate::commands::{compare, plot, report};
 use crate::error::bad;
@@ -286,22 +290,11 @@ fn overturning(dir: &Path) -> Result<String> {
 fn table2(dir: &Path, record: Option<&PathBuf>) -> Result<String> {
     let levels = LEVELS.map(|l| l.to_string()).join(",");
     let time_scale = TIME_SCALE.to_string();
-    let run = |motion: [&str; 2], out: &Path| -> Result<()> {
+    let run = |motion: &[&str], out: &Path| -> Result<()> {
         let out = out.display().to_string();
-        let argv = [
-            "rocking",
-            "compare",
-            "--preset",
-            "paper-model",
-            motion[0],
-            motion[1],
-            "--time-scale",
-            &time_scale,
-            "--pga",
-            &levels,
-            "--out",
-            &out,
-        ];
+        let mut argv = vec!["rocking", "compare", "--preset", "paper-model"];
+        argv.extend_from_slice(motion);
+        argv.extend_from_slice(&["--time-scale", &time_scale, "--pga", &levels, "--out", &out]);
         match Cli::try_parse_from(argv)
             .map_err(|e| bad(format!("the demo's comparison: {e}")))?
             .command
@@ -310,15 +303,25 @@ fn table2(dir: &Path, record: Option<&PathBuf>) -> Result<String> {
             _ => Err(bad("the demo's comparison did not parse as compare")),
         }
     };
-    run(["--synthetic", "1"], &dir.join("synthetic"))?;
-    let mut what =
-        "Table II comparison at 0.2, 0.34, 0.5 g on a synthetic earthquake (seed 1, ×0.125 in time)".to_string();
+    run(&["--synthetic", "1"], &dir.join("synthetic"))?;
+    let vertical = dir.join(format!("vertical-seed{}.csv", demo_vertical::SEED));
+    let g = presets::preset("paper-model").map_or(rocking::units::DEFAULT_GRAVITY, |m| m.structure.gravity());
+    demo_vertical::write_record(&vertical, SYNTHETIC_PGA_G, SYNTHETIC_DURATION_S, g)?;
+    let shown = vertical.display().to_string();
+    run(&["--synthetic", "1", "--vertical", &shown], &dir.join(VERTICAL_DIR))?;
+    let mut what = format!(
+        "Table II comparison at 0.2, 0.34, 0.5 g on a synthetic earthquake (seed 1, ×0.125 in time), alone and with {}",
+        demo_vertical::what()
+    );
     if let Some(r) = record {
-        run(["--record", &r.display().to_string()], &dir.join("record"))?;
-        what += &format!(" and on {}", r.display());
+        run(&["--record", &r.display().to_string()], &dir.join("record"))?;
+        what += &format!(", and on {}", r.display());
     }
     Ok(what)
 }
+
+/// The folder of the comparison with the vertical component, in the study's.
+const VERTICAL_DIR: &str = "synthetic-vertical";
 
 /// The time steps of the runs under `dir`, as their `summary.json` files give them:
 /// `, dt 2.5e-4 s`; with several, each with its kinds of model (`, dt 3.125e-4 s
@@ -386,6 +389,10 @@ pub fn run(a: &DemoArgs) -> Result<()> {
             i + 1,
             time_steps(&out.join(sub))
         ));
+    }
+    let table2 = out.join("6-table2");
+    for line in demo_vertical::effect(&table2.join("synthetic"), &table2.join(VERTICAL_DIR))? {
+        say(&format!("      {line}"));
     }
     let t = Instant::now();
     let drawn = plot::draw_and_write(out)?;

@@ -6,6 +6,7 @@ mod compare;
 mod compare_motion;
 mod compare_print;
 mod demo;
+mod demo_vertical;
 mod excitation;
 mod fragility;
 mod identify;

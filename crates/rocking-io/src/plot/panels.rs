@@ -251,6 +251,23 @@ mod tests {
         assert_eq!(shown(Quantity::DeckAccel, &traces).len(), 2);
     }
 
+    /// The vertical ground's panel: only for a run whose summary has a vertical motion and
+    /// whose column is not all zero; the longest run's, as the horizontal ground's.
+    #[test]
+    fn the_vertical_ground_is_drawn_for_a_run_with_a_vertical_motion() {
+        let (mut rk, mut cv) = (run("flexible", 1.07), run("fixed", 11.0));
+        assert!(!Quantity::GroundAccelV.applies(&rk), "no vertical motion");
+        for r in [&mut rk, &mut cv] {
+            r.history.ground_accel_v_g = vec![0.5; r.history.t.len()];
+            r.summary["excitation"]["vertical"] = serde_json::json!({"type": "harmonic"});
+        }
+        let traces = [trace(&rk), trace(&cv)];
+        let v = shown(Quantity::GroundAccelV, &traces);
+        assert_eq!((v.len(), v[0].run.kind()), (1, "fixed"));
+        rk.history.ground_accel_v_g.iter_mut().for_each(|x| *x = 0.0);
+        assert!(!Quantity::GroundAccelV.applies(&rk), "a vertical motion of amplitude 0");
+    }
+
     #[test]
     fn a_long_note_is_wrapped_at_spaces() {
         let lines = wrap("aa bb cc dddd e", 5);

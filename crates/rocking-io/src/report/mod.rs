@@ -63,6 +63,21 @@ fn animated(dir: &Path, drawn: &Drawn, compares: &[PathBuf]) -> Vec<(String, Pat
         .unwrap_or_default()
 }
 
+/// The rocking pier's summary.json of every level of the comparison in `dir` whose
+/// `table.json` is `table`, with its level \[g\]; a level whose summary cannot be read is
+/// left out.
+fn level_summaries(dir: &Path, table: &serde_json::Value) -> Vec<(f64, serde_json::Value)> {
+    let levels = table.as_array().map(Vec::as_slice).unwrap_or_default();
+    levels
+        .iter()
+        .filter_map(|l| {
+            let level = l["pga_g"].as_f64()?;
+            let path = dir.join(format!("{level}")).join("rocking").join("summary.json");
+            Some((level, crate::results::read_summary(&path).ok()?))
+        })
+        .collect()
+}
+
 /// The animation's section.
 fn animation_section(runs: &[(String, &Run)]) -> String {
     let data = animation::animation_json(runs);
@@ -181,9 +196,10 @@ pub fn build(dir: &Path, drawn: &Drawn, meta: &Meta) -> Result<String, ResultsEr
     }
     for c in &found.compares {
         let table = read_json(&c.join("table.json"))?;
+        let vertical = tables::vertical_note(&level_summaries(c, &table)).unwrap_or_default();
         let _ = writeln!(
             h,
-            "<section><h2>Comparison {} (Table II layout)</h2>{}</section>",
+            "<section><h2>Comparison {} (Table II layout)</h2>{vertical}{}</section>",
             esc(&c.strip_prefix(dir).unwrap_or(c).display().to_string()),
             tables::comparison(&table)
         );

@@ -192,7 +192,8 @@ pub fn models(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
     h
 }
 
-/// Every run's analysis, excitation and command line.
+/// Every run's analysis, excitation (its vertical motion beside it, when it has one) and
+/// command line.
 pub fn inputs(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
     let mut h = String::new();
     for (dir, run) in runs {
@@ -201,15 +202,89 @@ pub fn inputs(root: &Path, runs: &BTreeMap<PathBuf, Run>) -> String {
             "kind": s["kind"], "law": s["law"], "overturn_angle": s["overturn_angle"],
             "dt_s": s["dt_s"], "restitution": s["restitution"], "gravity_m_s2": s["gravity_m_s2"],
         });
+        let mut excitation = s["excitation"].clone();
+        let vertical = excitation.as_object_mut().and_then(|e| e.remove("vertical"));
+        let vertical = match vertical {
+            Some(v @ Value::Object(_)) => format!("<div><h4>vertical excitation</h4>{}</div>", object(&v)),
+            _ => String::new(),
+        };
         let _ = writeln!(
             h,
-            "<details><summary>{}</summary><p>command line: <code>{}</code>; written by rocking {}</p><div class=\"cols\"><div><h4>analysis</h4>{}</div><div><h4>excitation</h4>{}</div></div></details>",
+            "<details><summary>{}</summary><p>command line: <code>{}</code>; written by rocking {}</p><div class=\"cols\"><div><h4>analysis</h4>{}</div><div><h4>excitation</h4>{}</div>{vertical}</div></details>",
             esc(&rel(root, dir)),
             esc(s["command_line"].as_str().unwrap_or("(not recorded)")),
             esc(s["rocking_version"].as_str().unwrap_or("?")),
             object(&analysis),
-            object(&s["excitation"])
+            object(&excitation)
         );
     }
     h
+}
+
+/// The vertical ground motion of a comparison, from the rocking runs' summaries of its
+/// levels (`summaries`: (level \[g\], summary.json)), as a sentence: what it is and its
+/// PGA at each level; `None` when the comparison has none.
+pub fn vertical_note(summaries: &[(f64, Value)]) -> Option<String> {
+    let first = summaries
+        .iter()
+        .map(|(_, s)| &s["excitation"]["vertical"])
+        .find(|v| v.is_object())?;
+    let what = match first["type"].as_str() {
+        Some("record") => {
+            let scaled = if first["scale_with_horizontal"] == Value::Bool(true) {
+                "scaled with the horizontal motion".to_string()
+            } else {
+                format!("×{}", cell(&first["scale"]))
+            };
+            format!(
+                "the record <code>{}</code>, {scaled}",
+                esc(first["file"].as_str().unwrap_or("?"))
+            )
+        }
+        _ => format!(
+            "a harmonic of {} g at {} Hz for {} s",
+            cell(&first["amplitude_g"]),
+            cell(&first["frequency_hz"]),
+            cell(&first["duration_s"])
+        ),
+    };
+    let at: Vec<String> = summaries
+        .iter()
+        .map(|(level, s)| {
+            format!(
+                "{} g at PGA {} g",
+                cell(&s["excitation"]["vertical"]["pga_g"]),
+                cell(&serde_json::json!(level))
+            )
+        })
+        .collect();
+    Some(format!(
+        "<p>Both piers also under a vertical ground motion (positive upward): {what}; its PGA {}.</p>",
+        at.join(", ")
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    /// The sentence of a comparison with a vertical record scaled with the horizontal
+    /// motion: the file and its PGA at each level, as the summaries give them; none
+    /// without a vertical motion.
+    #[test]
+    fn a_comparison_with_a_vertical_motion_says_what_it_is_at_each_level() {
+        let at = |level: f64, pga: f64| {
+            let v = json!({"type": "record", "file": "up.csv", "scale_with_horizontal": true, "pga_g": pga});
+            (level, json!({"excitation": {"type": "synthetic", "vertical": v}}))
+        };
+        let note = vertical_note(&[at(0.2, 0.1333), at(0.5, 0.3333)]).unwrap();
+        assert_eq!(
+            note,
+            "<p>Both piers also under a vertical ground motion (positive upward): the record <code>up.csv</code>, \
+             scaled with the horizontal motion; its PGA 0.1333 g at PGA 0.2000 g, 0.3333 g at PGA 0.5000 g.</p>"
+        );
+        let none = (0.2, json!({"excitation": {"type": "synthetic", "vertical": null}}));
+        assert_eq!(vertical_note(&[none]), None);
+    }
 }
