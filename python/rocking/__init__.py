@@ -7,6 +7,11 @@ SI units inside; accelerations of motions are given in g (multiples of the model
     >>> r = rocking.simulate(model, rocking.Harmonic(0.2, 3.0, 10.0))
     >>> r.summary["outcome"]
 
+A vertical ground motion (a_v positive upward) goes beside the horizontal one, or alone:
+
+    >>> r = rocking.simulate(model, rocking.Harmonic(0.2, 3.0, 10.0), vertical=rocking.Harmonic(0.1, 5.0, 10.0))
+    >>> r.history["ground_accel_v_g"]
+
 Bad input raises ValueError (a parameter or option) or OSError (a file); a computation
 that fails raises RuntimeError; the messages are those of the command line.
 """

@@ -52,9 +52,11 @@ class Result:
     summary: Dict[str, Any]
     """The structure of summary.json (outcome, peaks, stats, time_step, excitation, ...)."""
     history: Optional[Dict[str, Any]]
-    """history.csv's columns as float arrays (t_s [s], theta_rad [rad], u1_m [m], deck_accel_g
-    [g], axial_force_left_n [N], ...; missing values NaN), "phase" as uint8 codes into
-    "phase_labels". None with history=False."""
+    """history.csv's columns as float arrays (t_s [s], ground_accel_g [g], ground_accel_v_g
+    [g] (the vertical ground acceleration a_v/g, positive upward; 0 without a vertical
+    motion), theta_rad [rad], u1_m [m], deck_accel_g [g], axial_force_left_n [N], ...;
+    missing values NaN), "phase" as uint8 codes into "phase_labels". None with
+    history=False."""
     events: Optional[List[Dict[str, Any]]]
     """events.csv's rows: t_s, event, theta_dot_before_rad_s, theta_dot_after_rad_s, outcome."""
     def to_pandas(self) -> Tuple[Any, Any]:
@@ -73,15 +75,23 @@ def simulate(
     free: Optional[float] = None,
     duration: Optional[float] = None,
     history: bool = True,
+    vertical: Optional[Motion] = None,
 ) -> Result:
     """One run of model under motion, or free rocking from free·θcr (free a ratio, 0 <
-    |free| < θ_ov/θcr). duration [s] defaults to the motion's end + 5 s (60 s free).
-    Releases the GIL while it runs."""
+    |free| < θ_ov/θcr), with the vertical ground motion vertical beside it, or alone
+    (a_v positive upward, g' = g + a_v; any Motion, played as given: its own scaled() and
+    time_scaled(); summary["excitation"]["vertical"] describes it, None without one).
+    duration [s] defaults to the later end of the motions + 5 s (free: 60 s, or the
+    vertical motion's end + 5 s if later). Releases the GIL while it runs."""
 def sweep(cases: Sequence[Tuple[Model, Motion]], threads: Optional[int] = None) -> List[Dict[str, Any]]:
     """The summaries of (model, motion) cases in their order, run in parallel on threads
     threads (default one a core) without the GIL."""
-def compare(model: Model, motion: Motion, pga: Sequence[float], tail: float = 5.0) -> List[Dict[str, Any]]:
+def compare(
+    model: Model, motion: Motion, pga: Sequence[float], tail: float = 5.0, vertical: Optional[Motion] = None
+) -> List[Dict[str, Any]]:
     """The table.json of `rocking compare`: the fixed-base twin against the rocking pier
     (kind flexible or rigid) under a Record or Synthetic scaled to each PGA [g], then tail
     [s] at rest; at a level where the rocking pier overturned every reduction is None.
+    Both piers get the vertical motion vertical, if given: a Record or Synthetic scaled
+    with the horizontal motion to each level (V/H kept), a Harmonic or Pulse as given.
     Releases the GIL."""

@@ -1,6 +1,7 @@
 //! Python bindings of `rocking`: the native module `rocking._rocking`, wrapped by the
 //! Python package `rocking` (python/rocking). Models, motions (parameters in g), `simulate`
-//! with its summary (the structure of summary.json), history (numpy arrays) and events,
+//! (with a vertical motion, `vertical=`) with its summary (the structure of summary.json),
+//! history (numpy arrays) and events,
 //! and `sweep` in parallel. Runs release the GIL. Bad input raises `ValueError`, a file
 //! that cannot be opened `OSError`, a failed computation `RuntimeError`, with the
 //! messages of the command line.
@@ -12,6 +13,7 @@ mod model;
 mod motion;
 mod run;
 mod timestep;
+mod vertical;
 
 use pyo3::prelude::*;
 

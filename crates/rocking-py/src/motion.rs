@@ -57,6 +57,23 @@ pub struct Motion {
     pub pga_g: Option<f64>,
 }
 
+/// A motion given by a formula, as the library plays it.
+#[derive(Debug, Clone, Copy)]
+pub enum Formula {
+    Harmonic(HarmonicMotion),
+    Pulse(PulseMotion),
+}
+
+impl Formula {
+    /// The motion, boxed.
+    pub fn ground(self) -> Box<dyn GroundMotion + Sync + Send> {
+        match self {
+            Formula::Harmonic(m) => Box::new(m),
+            Formula::Pulse(m) => Box::new(m),
+        }
+    }
+}
+
 /// The library's motion for a model of gravity `g`, and how a run of it starts and ends.
 pub struct Built {
     pub ground: Box<dyn GroundMotion + Sync + Send>,
@@ -101,14 +118,8 @@ impl Motion {
     /// Builds the motion for a model of gravity `g` \[m/s²\].
     pub fn build(&self, g: f64) -> PyResult<Built> {
         match &self.kind {
-            Kind::Harmonic {
-                amp_g,
-                freq_hz,
-                duration_s,
-                phase,
-            } => {
-                let f = self.time_scale.unwrap_or(1.0);
-                let (amp, freq, dur) = (self.pga_g.unwrap_or(*amp_g), freq_hz / f, duration_s * f);
+            Kind::Harmonic { phase, .. } => {
+                let (amp, freq, dur) = self.harmonic_played();
                 let m = HarmonicMotion::new(from_g(amp, g), freq, dur, *phase).map_err(|e| bad_in("harmonic", e))?;
                 Ok(Built {
                     ground: Box::new(m),
@@ -119,13 +130,8 @@ impl Motion {
                         "duration_s": dur, "phase_rad": phase, "tail_s": DEFAULT_TAIL}),
                 })
             }
-            Kind::Pulse {
-                shape: s,
-                amp_g,
-                period_s,
-            } => {
-                let amp = self.pga_g.unwrap_or(*amp_g);
-                let period = period_s * self.time_scale.unwrap_or(1.0);
+            Kind::Pulse { shape: s, .. } => {
+                let (amp, period) = self.pulse_played();
                 let m = PulseMotion::new(*s, from_g(amp, g), period).map_err(|e| bad_in("pulse", e))?;
                 let name = match s {
                     PulseShape::Sine => "one-sine",
@@ -141,6 +147,70 @@ impl Motion {
                     details: json!({"type": "pulse", "shape": name, "amplitude_g": amp, "period_s": period, "tail_s": DEFAULT_TAIL}),
                 })
             }
+            Kind::Synthetic { seed, .. } => {
+                let played = self.played_record(g)?;
+                let end = played.end_time();
+                let details = json!({"type": "synthetic", "seed": seed, "pga_g": to_g(played.pga(), g), "end_s": end,
+                    "tail_s": DEFAULT_TAIL, "time_scale": self.time_scale.unwrap_or(1.0)});
+                Ok(sampled(played, details))
+            }
+            Kind::Samples { .. } => {
+                let played = self.played_record(g)?;
+                let details = json!({"type": "record", "time_scale": self.time_scale.unwrap_or(1.0),
+                    "played_dt_s": played.dt(), "pga_g": to_g(played.pga(), g), "end_s": played.end_time(),
+                    "tail_s": DEFAULT_TAIL});
+                Ok(sampled(played, details))
+            }
+        }
+    }
+
+    /// A harmonic's amplitude \[g\], frequency \[Hz\] and duration \[s\] as played (its
+    /// time scale and amplitude applied); NaN for another motion.
+    fn harmonic_played(&self) -> (f64, f64, f64) {
+        let Kind::Harmonic {
+            amp_g,
+            freq_hz,
+            duration_s,
+            ..
+        } = &self.kind
+        else {
+            return (f64::NAN, f64::NAN, f64::NAN);
+        };
+        let f = self.time_scale.unwrap_or(1.0);
+        (self.pga_g.unwrap_or(*amp_g), freq_hz / f, duration_s * f)
+    }
+
+    /// A pulse's amplitude \[g\] and period \[s\] as played; NaN for another motion.
+    fn pulse_played(&self) -> (f64, f64) {
+        let Kind::Pulse { amp_g, period_s, .. } = &self.kind else {
+            return (f64::NAN, f64::NAN);
+        };
+        (self.pga_g.unwrap_or(*amp_g), period_s * self.time_scale.unwrap_or(1.0))
+    }
+
+    /// The library's harmonic or pulse for a model of gravity `g` \[m/s²\], to be played
+    /// again as it is (a comparison's vertical motion at each level); `None` for a sampled
+    /// motion.
+    pub fn formula(&self, g: f64) -> PyResult<Option<Formula>> {
+        Ok(match &self.kind {
+            Kind::Harmonic { phase, .. } => {
+                let (amp, freq, dur) = self.harmonic_played();
+                let m = HarmonicMotion::new(from_g(amp, g), freq, dur, *phase).map_err(|e| bad_in("harmonic", e))?;
+                Some(Formula::Harmonic(m))
+            }
+            Kind::Pulse { shape, .. } => {
+                let (amp, period) = self.pulse_played();
+                let m = PulseMotion::new(*shape, from_g(amp, g), period).map_err(|e| bad_in("pulse", e))?;
+                Some(Formula::Pulse(m))
+            }
+            _ => None,
+        })
+    }
+
+    /// A recorded or synthetic motion as played for a model of gravity `g` \[m/s²\]: time-scaled,
+    /// and at its PGA when [`Motion::scaled`] gave one.
+    pub fn played_record(&self, g: f64) -> PyResult<RecordMotion> {
+        match &self.kind {
             Kind::Synthetic {
                 seed,
                 pga_g,
@@ -150,20 +220,10 @@ impl Motion {
                 let rec = SyntheticMotion::new(*seed, from_g(pga, g), *duration_s)
                     .and_then(|s| s.generate())
                     .map_err(|e| bad_in("synthetic", e))?;
-                let played = self.play(rec, None)?;
-                let end = played.end_time();
-                let details = json!({"type": "synthetic", "seed": seed, "pga_g": to_g(played.pga(), g), "end_s": end,
-                    "tail_s": DEFAULT_TAIL, "time_scale": self.time_scale.unwrap_or(1.0)});
-                Ok(sampled(played, details))
+                self.play(rec, None)
             }
-            Kind::Samples { .. } => {
-                let rec = self.samples(g)?;
-                let played = self.play(rec, self.pga_g.map(|p| from_g(p, g)))?;
-                let details = json!({"type": "record", "time_scale": self.time_scale.unwrap_or(1.0),
-                    "played_dt_s": played.dt(), "pga_g": to_g(played.pga(), g), "end_s": played.end_time(),
-                    "tail_s": DEFAULT_TAIL});
-                Ok(sampled(played, details))
-            }
+            Kind::Samples { .. } => self.play(self.samples(g)?, self.pga_g.map(|p| from_g(p, g))),
+            _ => Err(bad("a Record or a Synthetic motion was expected")),
         }
     }
 

@@ -27,8 +27,8 @@ const MAX_STEPS: f64 = 1e8;
 /// The most bytes of history a run keeps in memory \[B\] (the command line's 2 GB).
 const MAX_HISTORY_BYTES: f64 = 2e9;
 
-/// Bytes a history row takes in the arrays: 12 f64 columns and a u8 phase \[B\].
-const ROW_BYTES: f64 = 97.0;
+/// Bytes a history row takes in the arrays: 13 f64 columns and a u8 phase \[B\].
+const ROW_BYTES: f64 = 105.0;
 
 /// Refuses a run over the size limits: bad input naming what to change.
 fn check_size(case: &Case, history: bool) -> PyResult<()> {
@@ -81,15 +81,42 @@ fn free_rocking(ratio: f64, sys: &System) -> PyResult<Built> {
     })
 }
 
+/// No horizontal ground motion: a vertical motion alone.
+fn no_horizontal() -> Built {
+    Built {
+        ground: Box::new(Quiet),
+        initial: Initial::AtRest,
+        default_duration: 0.0,
+        scales: ExcitationScales::none(),
+        details: json!({"type": "none"}),
+    }
+}
+
+/// The excitation of a run: what it is, and its vertical motion.
+pub struct Excitation<'a> {
+    /// The horizontal ground motion.
+    pub motion: Option<&'a Motion>,
+    /// Free rocking from `free`·θcr.
+    pub free: Option<f64>,
+    /// The vertical ground motion, a_v positive upward.
+    pub vertical: Option<&'a Motion>,
+}
+
 /// Checks the inputs of a run and resolves its step (with the GIL: no long work here).
-pub fn prepare(model: &Model, motion: Option<&Motion>, free: Option<f64>, duration: Option<f64>) -> PyResult<Case> {
+pub fn prepare(model: &Model, ex: Excitation, duration: Option<f64>) -> PyResult<Case> {
     let sys = model.system()?;
-    let built = match (motion, free) {
-        (Some(m), None) => m.build(sys.gravity())?,
-        (None, Some(r)) => free_rocking(r, &sys)?,
-        (Some(_), Some(_)) => return Err(bad("give a motion or free=RATIO, not both")),
-        (None, None) => return Err(bad("no excitation given: give a motion or free=RATIO")),
+    let built = match (ex.motion, ex.free, ex.vertical) {
+        (Some(m), None, _) => m.build(sys.gravity())?,
+        (None, Some(r), _) => free_rocking(r, &sys)?,
+        (Some(_), Some(_), _) => return Err(bad("give a motion or free=RATIO, not both")),
+        (None, None, Some(_)) => no_horizontal(),
+        (None, None, None) => {
+            return Err(bad(
+                "no excitation given: give a motion, free=RATIO, or a vertical motion alone (vertical=)",
+            ))
+        }
     };
+    let built = crate::vertical::pair(built, ex.vertical, sys.gravity())?;
     let (sys, step) = crate::timestep::resolve(model, &sys, &built.scales)?;
     let duration = duration.unwrap_or(built.default_duration);
     if !(duration.is_finite() && duration >= 0.0) {
@@ -164,9 +191,10 @@ fn phase_code(p: Phase) -> u8 {
 type Col = (&'static str, fn(&Sample, f64) -> f64);
 
 /// The numeric columns of history.csv, missing values as NaN; accelerations in g.
-const COLUMNS: [Col; 12] = [
+const COLUMNS: [Col; 13] = [
     ("t_s", |s, _| s.t),
     ("ground_accel_g", |s, g| to_g(s.ground_accel, g)),
+    ("ground_accel_v_g", |s, g| to_g(s.ground_accel_v, g)),
     ("theta_rad", |s, _| s.theta),
     ("theta_dot_rad_s", |s, _| s.theta_dot),
     ("u1_m", |s, _| s.u1),
@@ -184,7 +212,8 @@ fn history_dict<'py>(py: Python<'py>, h: &History, g: f64) -> PyResult<Bound<'py
     for (i, (name, f)) in COLUMNS.iter().enumerate() {
         let col: Vec<f64> = h.samples.iter().map(|s| f(s, g)).collect();
         d.set_item(name, col.into_pyarray(py))?;
-        if i == 1 {
+        // The phase after the ground's two columns, as in history.csv.
+        if i == 2 {
             let codes: Vec<u8> = h.samples.iter().map(|s| phase_code(s.phase)).collect();
             d.set_item("phase", codes.into_pyarray(py))?;
         }
@@ -203,9 +232,10 @@ fn events_list<'py>(py: Python<'py>, h: &History) -> PyResult<Bound<'py, PyList>
     Ok(l)
 }
 
-/// One run of `model` under `motion` (or free rocking from `free`·θcr).
+/// One run of `model` under `motion` (or free rocking from `free`·θcr), with the vertical
+/// motion `vertical` beside it (or alone).
 #[pyfunction]
-#[pyo3(signature = (model, motion=None, free=None, duration=None, history=true))]
+#[pyo3(signature = (model, motion=None, free=None, duration=None, history=true, vertical=None))]
 pub fn simulate(
     py: Python<'_>,
     model: &Model,
@@ -213,8 +243,10 @@ pub fn simulate(
     free: Option<f64>,
     duration: Option<f64>,
     history: bool,
+    vertical: Option<&Motion>,
 ) -> PyResult<RunResult> {
-    let case = prepare(model, motion, free, duration)?;
+    let ex = Excitation { motion, free, vertical };
+    let case = prepare(model, ex, duration)?;
     check_size(&case, history)?;
     let mut h: Option<History> = history.then(History::default);
     let s = py.allow_threads(|| case.run(&mut h)).map_err(sim)?;
@@ -248,7 +280,12 @@ pub fn sweep<'py>(
         .iter()
         .enumerate()
         .map(|(i, (m, g))| {
-            prepare(m, Some(g), None, None)
+            let ex = Excitation {
+                motion: Some(g),
+                free: None,
+                vertical: None,
+            };
+            prepare(m, ex, None)
                 .and_then(|c| check_size(&c, false).map(|_| c))
                 .map_err(|e| PyErr::from_type(e.get_type(py), format!("case {i}: {}", e.value(py))))
         })
