@@ -60,10 +60,10 @@ pub fn check(a: &VerticalArgs) -> Result<()> {
 }
 
 impl Vertical {
-    /// The vertical motion of `a`, if one is given: a record read with values in g as
-    /// multiples of `g` \[m/s²\] and played `time_scale` times faster in time.
+    /// The vertical motion of `a` (its options [`check`]ed), if one is given: a record
+    /// read with values in g as multiples of `g` \[m/s²\] and played `time_scale` times
+    /// faster in time.
     pub fn of(a: &VerticalArgs, time_scale: Option<f64>, g: f64) -> Result<Option<Vertical>> {
-        check(a)?;
         if let Some(h) = a.vertical_harmonic {
             Harmonic::new(from_g(h.amp_g, g), h.freq_hz, h.duration_s, h.phase_rad).context("--vertical-harmonic")?;
             return Ok(Some(Vertical::Harmonic(h)));

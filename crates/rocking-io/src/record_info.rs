@@ -1,7 +1,7 @@
 //! The JSON of `rocking record-info --json`: what a ground-motion record holds and its
 //! intensity measures (PGA in multiples of `g` and in m/s², PGV, PGD, Arias intensity,
 //! D5-95), with the record's format, units, channels (and what says the channel read is
-//! vertical) and title; with `--spectrum`, its elastic response spectrum (the `spectrum`
+//! vertical, or horizontal) and title; with `--spectrum`, its elastic response spectrum (the `spectrum`
 //! object and `spectrum.csv`).
 
 use rocking::excitation::response_spectrum::ResponseSpectrum;
@@ -34,6 +34,7 @@ pub fn record_info_json(file: &str, rec: &GroundRecord, g: f64) -> Value {
         "channels": rec.channels,
         "channel_labels": rec.channel_labels,
         "vertical": rec.vertical,
+        "horizontal": rec.horizontal,
         "title": rec.title,
         "integration": "trapezoidal, from rest, no baseline correction",
     })

@@ -5,14 +5,14 @@ use crate::convert::to_py;
 use crate::errors::{bad, sim};
 use crate::model::Model;
 use crate::motion::Motion;
+use crate::vertical::AtLevels;
 use pyo3::prelude::*;
 use rocking::analysis::timestep::ExcitationScales;
 use rocking::analysis::{compare as run_compare, NoHistory};
-use rocking::model::Kind;
 use rocking::excitation::{GroundMotion, WithVertical};
+use rocking::model::Kind;
 use rocking::units::{from_g, to_g};
 use rocking::ModelError;
-use crate::vertical::AtLevels;
 use rocking_io::compare_table::table_value;
 
 /// The table of `rocking compare` for `model` (flexible or rigid) under `motion` (a Record

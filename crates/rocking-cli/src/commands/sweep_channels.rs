@@ -162,6 +162,7 @@ impl ChannelTaken {
             "channels": self.of,
             "label": self.label,
             "vertical": self.vertical,
+            "horizontal": self.horizontal,
             "named_in_spec": self.named,
             "read_as": self.read.name(),
         })
