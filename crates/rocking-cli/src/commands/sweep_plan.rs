@@ -419,9 +419,11 @@ fn model_text(spec: &SweepSpec) -> Result<(String, String)> {
 
 /// The records of every block as played in time: the horizontal ones, and the vertical
 /// ones (`vertical_records`, one for each horizontal one; empty for a block without).
-pub struct Loaded {
-    pub horizontal: Vec<Vec<Record>>,
-    pub vertical: Vec<Vec<Record>>,
+struct Loaded {
+    /// Per block, its records \[m/s²\] (empty for a block of another motion).
+    horizontal: Vec<Vec<Record>>,
+    /// Per block, its vertical records \[m/s²\], positive upward (empty without).
+    vertical: Vec<Vec<Record>>,
 }
 
 /// Reads and plays in time every record of every block (listing `records_dir` folders),
