@@ -6,6 +6,8 @@ mod compare;
 mod compare_motion;
 mod compare_print;
 mod demo;
+mod demo_vertical;
+mod excitation;
 mod fragility;
 mod identify;
 mod identify_restitution;
@@ -21,7 +23,9 @@ mod scale;
 mod simulate;
 mod spectrum;
 mod sweep;
+mod sweep_channels;
 mod sweep_plan;
+mod sweep_vertical;
 
 use crate::args::{Cli, Command};
 use anyhow::Result;

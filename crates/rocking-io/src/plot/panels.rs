@@ -40,13 +40,13 @@ pub fn time_span(traces: &[Trace]) -> (f64, f64) {
 }
 
 /// The runs whose series a panel of `q` draws: every run that defines it, but the ground
-/// of one only, the longest run's (the first of the longest), so that the ground panel
+/// (horizontal or vertical) of one only, the longest run's (the first of the longest), so that the ground panel
 /// spans the time axis when a run ended early (an overturned pier); and the column forces
 /// of the first run only, as four series would hide each other.
 pub fn shown<'a, 'b>(q: Quantity, traces: &'b [Trace<'a>]) -> Vec<&'b Trace<'a>> {
     let defined: Vec<&Trace> = traces.iter().filter(|tr| q.applies(tr.run)).collect();
     match q {
-        Quantity::GroundAccel => {
+        Quantity::GroundAccel | Quantity::GroundAccelV => {
             let longest = defined
                 .iter()
                 .copied()
@@ -249,6 +249,23 @@ mod tests {
         // The column forces of the first run only; the deck of both.
         assert_eq!(shown(Quantity::AxialForces, &traces).len(), 1);
         assert_eq!(shown(Quantity::DeckAccel, &traces).len(), 2);
+    }
+
+    /// The vertical ground's panel: only for a run whose summary has a vertical motion and
+    /// whose column is not all zero; the longest run's, as the horizontal ground's.
+    #[test]
+    fn the_vertical_ground_is_drawn_for_a_run_with_a_vertical_motion() {
+        let (mut rk, mut cv) = (run("flexible", 1.07), run("fixed", 11.0));
+        assert!(!Quantity::GroundAccelV.applies(&rk), "no vertical motion");
+        for r in [&mut rk, &mut cv] {
+            r.history.ground_accel_v_g = vec![0.5; r.history.t.len()];
+            r.summary["excitation"]["vertical"] = serde_json::json!({"type": "harmonic"});
+        }
+        let traces = [trace(&rk), trace(&cv)];
+        let v = shown(Quantity::GroundAccelV, &traces);
+        assert_eq!((v.len(), v[0].run.kind()), (1, "fixed"));
+        rk.history.ground_accel_v_g.iter_mut().for_each(|x| *x = 0.0);
+        assert!(!Quantity::GroundAccelV.applies(&rk), "a vertical motion of amplitude 0");
     }
 
     #[test]
