@@ -91,7 +91,8 @@ def test_history_columns_and_phases():
     assert n > 100
     for name in ["t_s", "ground_accel_g", "phase", "theta_rad", "theta_dot_rad_s", "u1_m", "u2_m", "v_m",
                  "deck_disp_m", "deck_accel_g", "axial_force_left_n", "axial_force_right_n",
-                 "overturning_moment_n_m"]:
+                 "overturning_moment_n_m", "reaction_h_n", "reaction_v_n", "friction_demand",
+                 "foot_friction_demand"]:
         assert len(h[name]) == n, name
     assert list(h["phase_labels"]) == list(rocking.PHASES)
     assert h["phase"].max() < len(rocking.PHASES)

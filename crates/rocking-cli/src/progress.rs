@@ -64,4 +64,7 @@ impl<O: Observer> Observer for Ticked<O> {
     fn extremum(&mut self, t: f64, theta: f64) {
         self.inner.extremum(t, theta);
     }
+    fn wants_reactions(&self) -> bool {
+        self.inner.wants_reactions()
+    }
 }

@@ -46,8 +46,25 @@ fn simulate_free_rocking_writes_the_closed_form_impacts() {
     let (header, rows) = csv(&dir.join("events.csv"));
     assert_eq!(
         header.join(","),
-        "t_s,event,theta_dot_before_rad_s,theta_dot_after_rad_s,outcome"
+        "t_s,event,theta_dot_before_rad_s,theta_dot_after_rad_s,outcome,impulse_h_n_s,impulse_v_n_s"
     );
+    // docs/model.md#reactions: a rigid impact's impulses |J_h| = M y_c |θ̇⁻|(1 − γ) and
+    // J_v = M b |θ̇⁻|(1 + γ), with paper-model-wide's W = 1.789e4 N, P = 171.2 N, h = 2 m,
+    // b = 0.32 m, g = 9.81 m/s² (M = (W + 2P)/g, y_c = (W + P)h/(W + 2P)).
+    let (w, p, h, b, g) = (1.789e4, 171.2, 2.0, 0.32, 9.81);
+    let (m, y_c, gamma) = ((w + 2.0 * p) / g, (w + p) * h / (w + 2.0 * p), 0.949469050859521);
+    for row in &rows {
+        let before: f64 = row[2].parse().unwrap();
+        if row[1] == "impact" {
+            // The last impact ends at rest: θ̇⁺ = 0, as if γ were 0.
+            let gamma = if row[4] == "rest" { 0.0 } else { gamma };
+            let (jh, jv): (f64, f64) = (row[5].parse().unwrap(), row[6].parse().unwrap());
+            assert!(rel(jh.abs(), m * y_c * before.abs() * (1.0 - gamma)) < 1e-9, "{row:?}");
+            assert!(rel(jv, m * b * before.abs() * (1.0 + gamma)) < 1e-9, "{row:?}");
+        } else {
+            assert_eq!((row[5].as_str(), row[6].as_str()), ("", ""), "{row:?}");
+        }
+    }
     let table = [
         (0.362071201297421, -0.280440331723285, "rock-"),
         (1.04962200097628, 0.266269415584036, "rock+"),
@@ -72,7 +89,7 @@ fn simulate_free_rocking_writes_the_closed_form_impacts() {
     let (hh, hist) = csv(&dir.join("history.csv"));
     assert_eq!(
         hh.join(","),
-        "t_s,ground_accel_g,ground_accel_v_g,phase,theta_rad,theta_dot_rad_s,u1_m,u2_m,v_m,deck_disp_m,deck_accel_g,axial_force_left_n,axial_force_right_n,overturning_moment_n_m"
+        "t_s,ground_accel_g,ground_accel_v_g,phase,theta_rad,theta_dot_rad_s,u1_m,u2_m,v_m,deck_disp_m,deck_accel_g,axial_force_left_n,axial_force_right_n,overturning_moment_n_m,reaction_h_n,reaction_v_n,friction_demand,foot_friction_demand"
     );
     let steps = s["stats"]["steps"].as_u64().unwrap() as usize;
     let events = rows.len();

@@ -255,7 +255,9 @@ fn check_convergence_prints_both_runs_and_warns_above_one_percent() {
         "0.2,3,2",
         "--check-convergence",
     ]);
-    assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
+    // (The flexible pier's supporting column dips into tension after a landing here, which
+    // is warned of as a lift-off; that is not about the step.)
+    assert!(!stderr(&o).contains("when dt is halved"), "{}", stderr(&o));
     let out = String::from_utf8_lossy(&o.stdout).into_owned();
     assert!(row(&out, "(N0−N_min)/P_cr").2 < 1.0, "{out}");
 }

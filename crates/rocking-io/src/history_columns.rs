@@ -36,10 +36,21 @@ pub enum Column {
     AxialRight,
     /// `overturning_moment_n_m` \[N·m\].
     OverturningMoment,
+    /// `reaction_h_n`, the ground's total horizontal reaction on the structure H \[N\],
+    /// towards +x (docs/model.md#reactions).
+    ReactionH,
+    /// `reaction_v_n`, the ground's total vertical reaction V \[N\], upward (negative where
+    /// the support would have to pull).
+    ReactionV,
+    /// `friction_demand`, |H|/V \[-\] (empty where V ≤ 0).
+    FrictionDemand,
+    /// `foot_friction_demand`, |H_j|/V_j of the most demanding foot \[-\] (empty where its
+    /// V_j ≤ 0).
+    FootFrictionDemand,
 }
 
 /// Every column, in the order of the full header.
-pub const ALL: [Column; 14] = [
+pub const ALL: [Column; 18] = [
     Column::Time,
     Column::GroundAccel,
     Column::GroundAccelV,
@@ -54,6 +65,10 @@ pub const ALL: [Column; 14] = [
     Column::AxialLeft,
     Column::AxialRight,
     Column::OverturningMoment,
+    Column::ReactionH,
+    Column::ReactionV,
+    Column::FrictionDemand,
+    Column::FootFrictionDemand,
 ];
 
 /// One value of a row: a number, an undefined number, or a name.
@@ -81,6 +96,10 @@ impl Column {
             Column::AxialLeft => "axial_force_left_n",
             Column::AxialRight => "axial_force_right_n",
             Column::OverturningMoment => "overturning_moment_n_m",
+            Column::ReactionH => "reaction_h_n",
+            Column::ReactionV => "reaction_v_n",
+            Column::FrictionDemand => "friction_demand",
+            Column::FootFrictionDemand => "foot_friction_demand",
         }
     }
 
@@ -101,6 +120,10 @@ impl Column {
             Column::AxialLeft => opt(s.axial_force_left),
             Column::AxialRight => opt(s.axial_force_right),
             Column::OverturningMoment => Field::Number(s.overturning_moment),
+            Column::ReactionH => opt(s.reaction.map(|r| r.h)),
+            Column::ReactionV => opt(s.reaction.map(|r| r.v)),
+            Column::FrictionDemand => opt(s.reaction.and_then(|r| r.friction_demand())),
+            Column::FootFrictionDemand => opt(s.reaction.and_then(|r| r.foot_friction_demand())),
         }
     }
 }

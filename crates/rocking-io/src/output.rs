@@ -24,14 +24,19 @@ use serde_json::{json, Value};
 /// The header of `history.csv`.
 pub const HISTORY_HEADER: &str = "t_s,ground_accel_g,ground_accel_v_g,phase,theta_rad,theta_dot_rad_s,\
     u1_m,u2_m,v_m,deck_disp_m,deck_accel_g,\
-    axial_force_left_n,axial_force_right_n,overturning_moment_n_m";
+    axial_force_left_n,axial_force_right_n,overturning_moment_n_m,\
+    reaction_h_n,reaction_v_n,friction_demand,foot_friction_demand";
 
 /// The version of the layout of `summary.json` (its key `format_version`); readers refuse
 /// another. Bumped whenever a key changes meaning.
 pub const SUMMARY_FORMAT_VERSION: u64 = 1;
 
 /// The header of `events.csv`.
-pub const EVENTS_HEADER: &str = "t_s,event,theta_dot_before_rad_s,theta_dot_after_rad_s,outcome";
+pub const EVENTS_HEADER: &str =
+    "t_s,event,theta_dot_before_rad_s,theta_dot_after_rad_s,outcome,impulse_h_n_s,impulse_v_n_s";
+
+/// The header of `events.csv` before the impulses were written, still read.
+pub const EVENTS_HEADER_WITHOUT_IMPULSES: &str = "t_s,event,theta_dot_before_rad_s,theta_dot_after_rad_s,outcome";
 
 /// A CSV sink that keeps the first I/O error and writes nothing after it.
 #[derive(Debug)]
@@ -111,8 +116,10 @@ pub(crate) fn push_f64(line: &mut String, x: f64) {
 /// acceleration a_v/g \[g\] (positive upward, 0 without a vertical motion), phase
 /// ([`rocking::dynamics::Phase::name`]), θ \[rad\], θ̇ \[rad/s\], u1 \[m\], u2 \[m\], v \[m\], deck
 /// displacement (= u1) \[m\], deck absolute acceleration \[g\], foot-end forces of the left
-/// and right columns (compression positive) \[N\], base overturning moment \[N·m\]. Fields
-/// that are `None` are empty. Wrap a file in a `BufWriter`: each row is one `write_all`.
+/// and right columns (compression positive) \[N\], base overturning moment \[N·m\], the
+/// ground's total reaction H (towards +x) and V (upward) \[N\], and the friction demands of
+/// the whole support |H|/V and of the most demanding foot \[-\] (docs/model.md#reactions).
+/// Fields that are `None` are empty. Wrap a file in a `BufWriter`: each row is one `write_all`.
 #[derive(Debug)]
 pub struct HistoryCsv<W: Write> {
     sink: Sink<W>,
@@ -193,6 +200,16 @@ impl<W: Write> HistoryCsv<W> {
         opt(l, s.axial_force_right);
         l.push(',');
         push_f64(l, s.overturning_moment);
+        let r = s.reaction;
+        for x in [
+            r.map(|r| r.h),
+            r.map(|r| r.v),
+            r.and_then(|r| r.friction_demand()),
+            r.and_then(|r| r.foot_friction_demand()),
+        ] {
+            l.push(',');
+            opt(l, x);
+        }
         self.sink.emit();
     }
 
@@ -206,13 +223,18 @@ impl<W: Write> Observer for HistoryCsv<W> {
     fn sample(&mut self, sample: &Sample) {
         self.write_sample(sample);
     }
+    fn wants_reactions(&self) -> bool {
+        true
+    }
 }
 
 /// Streams `events.csv`, one row per [`EventRecord`], to any `W: Write`.
 ///
 /// Columns ([`EVENTS_HEADER`]): time \[s\], event ([`rocking::dynamics::EventKind::name`]),
 /// θ̇ just before and just after \[rad/s\], the phase entered
-/// ([`rocking::dynamics::Phase::name`]).
+/// ([`rocking::dynamics::Phase::name`]), and at an impact the support's impulses J_h
+/// (towards +x) and J_v (upward) \[N·s\], the jump of the structure's momentum
+/// (docs/model.md#reactions); empty for the other events.
 #[derive(Debug)]
 pub struct EventsCsv<W: Write> {
     sink: Sink<W>,
@@ -238,6 +260,14 @@ impl<W: Write> EventsCsv<W> {
         push_f64(l, e.theta_dot_after);
         l.push(',');
         l.push_str(e.outcome.name());
+        l.push(',');
+        if e.kind == rocking::dynamics::EventKind::Impact {
+            push_f64(l, e.impulse_h);
+            l.push(',');
+            push_f64(l, e.impulse_v);
+        } else {
+            l.push(',');
+        }
         self.sink.emit();
     }
 
@@ -296,6 +326,9 @@ impl<H: Write, E: Write> Observer for CsvObserver<H, E> {
     }
     fn event(&mut self, event: &EventRecord) {
         self.events.write_event(event);
+    }
+    fn wants_reactions(&self) -> bool {
+        true
     }
 }
 

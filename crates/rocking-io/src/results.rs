@@ -13,7 +13,7 @@ use rocking::dynamics::{Phase, Side};
 use serde_json::Value;
 
 use crate::history_columns::{Column, ALL as ALL_COLUMNS};
-use crate::output::{EVENTS_HEADER, SUMMARY_FORMAT_VERSION};
+use crate::output::{EVENTS_HEADER, EVENTS_HEADER_WITHOUT_IMPULSES, SUMMARY_FORMAT_VERSION};
 
 /// A file of a run's outputs that cannot be read or does not hold what it should.
 #[derive(Debug, Clone, PartialEq)]
@@ -89,6 +89,14 @@ pub struct History {
     pub axial_right: Vec<f64>,
     /// Base overturning moment \[N·m\].
     pub om: Vec<f64>,
+    /// The ground's total horizontal reaction H \[N\] (NaN where not written).
+    pub reaction_h: Vec<f64>,
+    /// The ground's total vertical reaction V \[N\].
+    pub reaction_v: Vec<f64>,
+    /// |H|/V \[-\] (NaN where V ≤ 0).
+    pub friction_demand: Vec<f64>,
+    /// The most demanding foot's |H_j|/V_j \[-\].
+    pub foot_friction_demand: Vec<f64>,
 }
 
 impl History {
@@ -124,6 +132,10 @@ impl History {
             Column::AxialLeft => &mut self.axial_left,
             Column::AxialRight => &mut self.axial_right,
             Column::OverturningMoment => &mut self.om,
+            Column::ReactionH => &mut self.reaction_h,
+            Column::ReactionV => &mut self.reaction_v,
+            Column::FrictionDemand => &mut self.friction_demand,
+            Column::FootFrictionDemand => &mut self.foot_friction_demand,
         })
     }
 }
@@ -308,7 +320,7 @@ pub fn read_history(path: &Path) -> Result<History, ResultsError> {
 pub fn read_events(path: &Path) -> Result<Vec<Event>, ResultsError> {
     let mut out = Vec::new();
     let header = |first: &str| {
-        if first == EVENTS_HEADER {
+        if first == EVENTS_HEADER || first == EVENTS_HEADER_WITHOUT_IMPULSES {
             Ok(())
         } else {
             Err(header_error(path, first, EVENTS_HEADER))

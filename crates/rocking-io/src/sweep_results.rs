@@ -12,6 +12,7 @@
 //! (`end_of_excitation`, `duration_reached`, `at_rest`, `overturned`, or `error`), `overturn_time_s` \[s\],
 //! `impacts`, then the values of `summary.json` under the same names: `uplifts`,
 //! `rest_time_s`, every peak (`deck_accel_g`, ..., `tension_over_p_cr`),
+//! `friction_demand`, `foot_friction_demand` (docs/model.md#reactions),
 //! `rocking_time_fraction`, `lift_off_first_s`, `restitution`, `simulated_time_s`,
 //! `excitation_end_s`, `alpha_passed_first_s`, `alpha_came_back`, `max_theta_over_alpha`,
 //! and `message` (why a case failed). A field that does not apply
@@ -33,7 +34,7 @@ use sha2::{Digest, Sha256};
 /// The columns of every `results.csv` before the `[vary]` keys.
 const LEADING: [&str; 2] = ["case", "kind"];
 /// The columns after them.
-const TRAILING: [&str; 36] = [
+const TRAILING: [&str; 38] = [
     "motion",
     "pga_g",
     "scale",
@@ -61,6 +62,8 @@ const TRAILING: [&str; 36] = [
     "axial_force_max_n",
     "p_over_p_cr",
     "tension_over_p_cr",
+    "friction_demand",
+    "foot_friction_demand",
     "rocking_time_fraction",
     "lift_off_first_s",
     "restitution",
@@ -156,7 +159,7 @@ fn vertical_fields(spec: &SweepSpec, case: &Case, vertical_pga_g: Option<f64>) -
 }
 
 /// The number of columns from `outcome` to `message`.
-const RESULT_FIELDS: usize = 26;
+const RESULT_FIELDS: usize = 28;
 
 /// The result columns `outcome` .. `message` of a finished or failed case.
 fn result_fields(result: Result<&Summary, &str>) -> Vec<String> {
@@ -192,6 +195,8 @@ fn result_fields(result: Result<&Summary, &str>) -> Vec<String> {
         num(p.axial_force_max_n),
         num(p.p_over_p_cr),
         num(p.tension_over_p_cr),
+        num(p.friction_demand),
+        num(p.foot_friction_demand),
         num(Some(s.rocking_time_fraction)),
         num(s.lift_off_first_s),
         num(Some(s.restitution)),

@@ -256,13 +256,13 @@ fn check_history(text: &str, samples: &[Sample], g: f64) {
     assert_eq!(lines.next(), Some(HISTORY_HEADER));
     assert_eq!(
         HISTORY_HEADER,
-        "t_s,ground_accel_g,ground_accel_v_g,phase,theta_rad,theta_dot_rad_s,u1_m,u2_m,v_m,deck_disp_m,deck_accel_g,axial_force_left_n,axial_force_right_n,overturning_moment_n_m"
+        "t_s,ground_accel_g,ground_accel_v_g,phase,theta_rad,theta_dot_rad_s,u1_m,u2_m,v_m,deck_disp_m,deck_accel_g,axial_force_left_n,axial_force_right_n,overturning_moment_n_m,reaction_h_n,reaction_v_n,friction_demand,foot_friction_demand"
     );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), samples.len());
     for (row, s) in rows.iter().zip(samples) {
         let f: Vec<&str> = row.split(',').collect();
-        assert_eq!(f.len(), 14, "{row}");
+        assert_eq!(f.len(), 18, "{row}");
         assert!(same(f[0], Some(s.t)), "{row}");
         assert!(same(f[1], Some(s.ground_accel / g)), "{row}");
         assert!(same(f[2], Some(s.ground_accel_v / g)), "{row}");
@@ -277,6 +277,11 @@ fn check_history(text: &str, samples: &[Sample], g: f64) {
         assert!(same(f[11], s.axial_force_left), "{row}");
         assert!(same(f[12], s.axial_force_right), "{row}");
         assert!(same(f[13], Some(s.overturning_moment)), "{row}");
+        let r = s.reaction;
+        assert!(same(f[14], r.map(|r| r.h)), "{row}");
+        assert!(same(f[15], r.map(|r| r.v)), "{row}");
+        assert!(same(f[16], r.and_then(|r| r.friction_demand())), "{row}");
+        assert!(same(f[17], r.and_then(|r| r.foot_friction_demand())), "{row}");
     }
 }
 
@@ -310,13 +315,10 @@ fn free_rocking_history_and_events_read_back_exactly() {
     assert!(history.lines().skip(1).all(|r| a_v(r) == Some(0.0)));
 
     let mut lines = events.lines();
-    assert_eq!(
-        lines.next(),
-        Some("t_s,event,theta_dot_before_rad_s,theta_dot_after_rad_s,outcome")
-    );
+    assert_eq!(lines.next(), Some(EVENTS_HEADER));
     assert_eq!(
         EVENTS_HEADER,
-        "t_s,event,theta_dot_before_rad_s,theta_dot_after_rad_s,outcome"
+        "t_s,event,theta_dot_before_rad_s,theta_dot_after_rad_s,outcome,impulse_h_n_s,impulse_v_n_s"
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), memory.events.len());
@@ -326,6 +328,10 @@ fn free_rocking_history_and_events_read_back_exactly() {
         assert!(same(row[2], Some(e.theta_dot_before)));
         assert!(same(row[3], Some(e.theta_dot_after)));
         assert_eq!(row[4], e.outcome.name());
+        // The impulses on the impacts' rows, bit for bit; empty on the others.
+        let impact = e.kind == EventKind::Impact;
+        assert!(same(row[5], impact.then_some(e.impulse_h)), "{row:?}");
+        assert!(same(row[6], impact.then_some(e.impulse_v)), "{row:?}");
     }
     // docs/model.md#cf-linear-rocking, MODEL_B032: impacts at t1 = 0.362071201297421 s and
     // t2 = 1.04962200097628 s with θ̇⁻ = −0.280440331723285 and +0.266269415584036 rad/s;

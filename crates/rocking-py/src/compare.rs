@@ -7,6 +7,7 @@ use crate::model::Model;
 use crate::motion::Motion;
 use crate::vertical::AtLevels;
 use pyo3::prelude::*;
+use rocking::analysis::observer::WithReactions;
 use rocking::analysis::timestep::ExcitationScales;
 use rocking::analysis::{compare as run_compare, NoHistory};
 use rocking::excitation::{GroundMotion, WithVertical};
@@ -61,7 +62,7 @@ pub fn compare<'py>(
                 None => h,
             })
         };
-        run_compare(&sys, &pga, motion_at, tail, |_, _| NoHistory).map(|levels| table_value(&levels))
+        run_compare(&sys, &pga, motion_at, tail, |_, _| WithReactions(NoHistory)).map(|levels| table_value(&levels))
     });
     to_py(py, &value.map_err(sim)?)
 }

@@ -9,6 +9,7 @@ use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use rayon::prelude::*;
+use rocking::analysis::observer::WithReactions;
 use rocking::analysis::timestep::ExcitationScales;
 use rocking::analysis::{simulate as run, History, Initial, NoHistory, Observer, Summary};
 use rocking::dynamics::{Phase, Sample, Side, System};
@@ -191,7 +192,7 @@ fn phase_code(p: Phase) -> u8 {
 type Col = (&'static str, fn(&Sample, f64) -> f64);
 
 /// The numeric columns of history.csv, missing values as NaN; accelerations in g.
-const COLUMNS: [Col; 13] = [
+const COLUMNS: [Col; 17] = [
     ("t_s", |s, _| s.t),
     ("ground_accel_g", |s, g| to_g(s.ground_accel, g)),
     ("ground_accel_v_g", |s, g| to_g(s.ground_accel_v, g)),
@@ -205,6 +206,14 @@ const COLUMNS: [Col; 13] = [
     ("axial_force_left_n", |s, _| s.axial_force_left.unwrap_or(f64::NAN)),
     ("axial_force_right_n", |s, _| s.axial_force_right.unwrap_or(f64::NAN)),
     ("overturning_moment_n_m", |s, _| s.overturning_moment),
+    ("reaction_h_n", |s, _| s.reaction.map_or(f64::NAN, |r| r.h)),
+    ("reaction_v_n", |s, _| s.reaction.map_or(f64::NAN, |r| r.v)),
+    ("friction_demand", |s, _| {
+        s.reaction.and_then(|r| r.friction_demand()).unwrap_or(f64::NAN)
+    }),
+    ("foot_friction_demand", |s, _| {
+        s.reaction.and_then(|r| r.foot_friction_demand()).unwrap_or(f64::NAN)
+    }),
 ];
 
 fn history_dict<'py>(py: Python<'py>, h: &History, g: f64) -> PyResult<Bound<'py, PyDict>> {
@@ -225,8 +234,10 @@ fn history_dict<'py>(py: Python<'py>, h: &History, g: f64) -> PyResult<Bound<'py
 fn events_list<'py>(py: Python<'py>, h: &History) -> PyResult<Bound<'py, PyList>> {
     let l = PyList::empty(py);
     for e in &h.events {
+        let impact = e.kind == rocking::dynamics::EventKind::Impact;
         let v = json!({"t_s": e.t, "event": e.kind.name(), "theta_dot_before_rad_s": e.theta_dot_before,
-            "theta_dot_after_rad_s": e.theta_dot_after, "outcome": e.outcome.name()});
+            "theta_dot_after_rad_s": e.theta_dot_after, "outcome": e.outcome.name(),
+            "impulse_h_n_s": impact.then_some(e.impulse_h), "impulse_v_n_s": impact.then_some(e.impulse_v)});
         l.append(to_py(py, &v)?)?;
     }
     Ok(l)
@@ -248,9 +259,10 @@ pub fn simulate(
     let ex = Excitation { motion, free, vertical };
     let case = prepare(model, ex, duration)?;
     check_size(&case, history)?;
-    let mut h: Option<History> = history.then(History::default);
-    let s = py.allow_threads(|| case.run(&mut h)).map_err(sim)?;
-    let h = h.unwrap_or_default();
+    // The reactions whether or not the rows are kept: the summary is the binary's.
+    let mut obs = WithReactions(history.then(History::default));
+    let s = py.allow_threads(|| case.run(&mut obs)).map_err(sim)?;
+    let h = obs.0.unwrap_or_default();
     let g = case.sys.gravity();
     Ok(RunResult {
         summary: to_py(py, &case.summary(&s))?.unbind(),
@@ -303,7 +315,7 @@ pub fn sweep<'py>(
                 .par_iter()
                 .enumerate()
                 .map(|(i, c)| {
-                    c.run(&mut NoHistory)
+                    c.run(&mut WithReactions(NoHistory))
                         .map(|s| c.summary(&s))
                         .map_err(|e| format!("case {i}: {e}"))
                 })

@@ -11,6 +11,7 @@ use crate::{model_source, outdir, show};
 use anyhow::{Context, Result};
 use indicatif::ProgressBar;
 use rocking::analysis::convergence::peak_changes;
+use rocking::analysis::observer::WithReactions;
 use rocking::analysis::timestep::at_dt;
 use rocking::analysis::{simulate, NoHistory, Observer, Peaks, Summary};
 use rocking::dynamics::System;
@@ -87,7 +88,8 @@ pub struct Plan<'a> {
 /// the folder, when it is finished.
 pub fn run_and_write(sys: &System, ex: &Excitation, duration: f64, plan: Plan) -> Result<Summary> {
     let Some(dir) = plan.out else {
-        return Ok(simulate_with(sys, ex, duration, NoHistory, plan.bar)?.0);
+        // The summary of a run with its files: the support's reactions too.
+        return Ok(simulate_with(sys, ex, duration, WithReactions(NoHistory), plan.bar)?.0);
     };
     let (hist, events, summary_path) = (
         dir.join("history.csv"),
@@ -248,6 +250,22 @@ fn print_summary(name: &str, sys: &System, excitation: &str, s: &Summary) {
         println!("peak θ̇                  {:>12.5} rad/s", p.theta_dot_rad_s);
     }
     println!("peak OM/OM_cr           {:>12.5}", p.om_over_om_cr);
+    if let (Some(f), Some(t)) = (p.friction_demand, p.friction_demand_t_s) {
+        println!(
+            "peak friction |H|/V     {:>12.5}   at t = {} s (whole support)",
+            f,
+            crate::show::num(t)
+        );
+    }
+    if let Some(f) = p.foot_friction_demand {
+        println!("peak foot friction      {:>12.5}   (most demanding foot)", f);
+    }
+    if let (Some(jh), Some(jv)) = (p.impulse_h_n_s, p.impulse_v_n_s) {
+        println!(
+            "largest impact impulse  {:>12.5} N·s vertical, {:.5} N·s horizontal",
+            jv, jh
+        );
+    }
     if let Some(v) = p.v_over_v_cr {
         println!("peak v_p/v_cr           {:>12.5}", v);
     }

@@ -12,6 +12,7 @@ use super::sweep_channels::{check_named, ChannelTaken, Read};
 use crate::error::bad;
 use crate::timestep::{self, Given, Source, Step};
 use anyhow::{Context, Result};
+use rocking::analysis::observer::WithReactions;
 use rocking::analysis::timestep::{auto_dt, ExcitationScales};
 use rocking::analysis::{simulate, Initial, NoHistory, Summary};
 use rocking::dynamics::System;
@@ -191,7 +192,9 @@ impl Plan {
     pub fn run(&self, case: &Case, sys: &System) -> Result<Summary, String> {
         let ground = self.motion(case, sys.gravity()).map_err(|e| e.to_string())?;
         let duration = ground.end_time() + self.spec.motions[case.block].tail_s;
-        simulate(sys, &ground, Initial::AtRest, duration, &mut NoHistory).map_err(|e| e.to_string())
+        // With the support's reactions, as `rocking simulate` computes them: the same summary.
+        let mut obs = WithReactions(NoHistory);
+        simulate(sys, &ground, Initial::AtRest, duration, &mut obs).map_err(|e| e.to_string())
     }
 
     /// Runs case `n` and returns its row and whether it failed.

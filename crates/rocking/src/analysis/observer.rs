@@ -128,4 +128,7 @@ impl<O: Observer> Observer for Option<O> {
     fn wants_samples(&self) -> bool {
         self.as_ref().is_some_and(O::wants_samples)
     }
+    fn wants_reactions(&self) -> bool {
+        self.as_ref().is_some_and(O::wants_reactions)
+    }
 }

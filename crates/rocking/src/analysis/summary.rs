@@ -71,10 +71,10 @@ pub struct Summary {
     /// Fraction of the simulated time spent rocking \[-\], in [0, 1].
     pub rocking_time_fraction: f64,
     /// The time \[s\] of the first row at which the support would have had to pull: the
-    /// flexible frame's supporting column in tension, or, where the run computes the
-    /// reactions ([`crate::analysis::Observer::wants_reactions`], always under a vertical
-    /// motion), the total vertical reaction V < 0 (g' < 0 at rest, the pivot's reaction in
-    /// rocking). Within dt after the true time; None if never. The model keeps the contact
+    /// flexible frame's supporting column in tension, or, for a rigid structure where the run
+    /// computes the reactions ([`crate::analysis::Observer::wants_reactions`], always under a
+    /// vertical motion), the total vertical reaction V < 0 (g' < 0 at rest, the pivot's
+    /// reaction in rocking). Within dt after the true time; None if never. The model keeps the contact
     /// regardless (docs/model.md#lift-off).
     pub lift_off_first_s: Option<f64>,
     /// The coefficient of restitution used \[-\]: the rule's value, ≤ 0 where
@@ -174,16 +174,17 @@ impl PeakTracker {
     }
 
     /// The reaction `r` of the row at t \[s\]: the friction peaks, compared as |H| > f V
-    /// (V > 0), a division only for a new peak; lift-off where V < 0.
+    /// (V > 0), a division only for a new peak; lift-off where V < 0 and `contact_by_v` (a
+    /// rigid structure).
     #[inline(always)]
-    pub fn reaction(&mut self, t: f64, r: &Reaction) {
+    pub fn reaction(&mut self, t: f64, r: &Reaction, contact_by_v: bool) {
         if r.v > 0.0 && r.h.abs() > self.friction.0 * r.v {
             self.friction = (r.h.abs() / r.v, t);
         }
         if r.foot_v > 0.0 && r.foot_h.abs() > self.foot_friction * r.foot_v {
             self.foot_friction = r.foot_h.abs() / r.foot_v;
         }
-        if r.v < 0.0 && self.lift_off.is_none_or(|t0| t < t0) {
+        if contact_by_v && r.v < 0.0 && self.lift_off.is_none_or(|t0| t < t0) {
             self.lift_off = Some(t);
         }
     }

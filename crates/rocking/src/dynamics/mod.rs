@@ -508,6 +508,7 @@ impl System {
                 Structure::AFrame(f) => Some((f.sin_cr(), f.cos_cr())),
                 Structure::Block(_) => None,
             },
+            contact_by_v: analysis.kind == Kind::Rigid,
         };
         let sys = System {
             structure: structure.clone(),

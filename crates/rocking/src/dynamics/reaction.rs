@@ -71,6 +71,11 @@ pub(crate) struct ReactionConstants {
     /// (sin θcr, cos θcr) of the A-frame's legs, for the share of each foot; None for a block,
     /// whose base is one contact.
     pub legs: Option<(f64, f64)>,
+    /// Whether V < 0 means lift-off: for a rigid structure, whose contact is its pivot or
+    /// its base. The flexible frame's contact is its supporting column's foot force (its V
+    /// also holds the columns' own inertia, and dips below 0 by some P/W of the weight as a
+    /// column lands with no force); the fixed-base pier is bolted down (docs/model.md#lift-off).
+    pub contact_by_v: bool,
 }
 
 impl System {

@@ -72,7 +72,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         trig: &TrigCache,
     ) -> Reaction {
         let r = self.sys.reaction(st, acc, ag, row, trig);
-        self.peaks.reaction(t, &r);
+        self.peaks.reaction(t, &r, self.sys.reaction.contact_by_v);
         r
     }
 
