@@ -93,3 +93,17 @@ def test_compare_scales_a_vertical_record_with_the_horizontal_one(tmp_path, reco
     py = rocking.compare(model, record, [0.2, 0.4], vertical=record)
     assert py == cli
     assert py != rocking.compare(model, record, [0.2, 0.4])
+
+
+def test_reactions_of_a_block_at_rest_are_the_grounds():
+    # docs/model.md#reactions: at rest H = M a_h and V = M(g + a_v), so |H|/V = |a_h/g|/(1 + a_v/g)
+    # on every row; M = 1000 kg and g = 9.81 m/s² for the block preset.
+    model = rocking.Model.preset("block")
+    r = rocking.simulate(model, rocking.Harmonic(0.1, 1.3, 2.0), vertical=rocking.Harmonic(0.3, 4.1, 2.0, 0.4))
+    h = r.history
+    ah, av = h["ground_accel_g"], h["ground_accel_v_g"]
+    assert len(ah) > 200
+    np.testing.assert_allclose(h["friction_demand"], np.abs(ah) / (1 + av), rtol=1e-14, atol=0)
+    np.testing.assert_allclose(h["reaction_v_n"], 1000 * 9.81 * (1 + av), rtol=1e-12, atol=0)
+    assert r.summary["peaks"]["friction_demand"] == h["friction_demand"].max()
+    assert r.summary["lift_off_first_s"] is None

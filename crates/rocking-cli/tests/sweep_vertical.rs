@@ -79,6 +79,8 @@ fn a_sweep_case_with_a_vertical_motion_is_simulate_bit_for_bit() {
             "om_over_om_cr",
             "v_over_v_cr",
             "p_over_p_cr",
+            "friction_demand",
+            "foot_friction_demand",
         ] {
             match r[col(peak)].parse::<f64>() {
                 Ok(x) => assert_eq!(x.to_bits(), written(peaks, peak).to_bits(), "{case} {peak}"),
