@@ -261,12 +261,13 @@ impl<W: Write> EventsCsv<W> {
         l.push(',');
         l.push_str(e.outcome.name());
         l.push(',');
-        if e.kind == rocking::dynamics::EventKind::Impact {
-            push_f64(l, e.impulse_h);
-            l.push(',');
-            push_f64(l, e.impulse_v);
-        } else {
-            l.push(',');
+        match (e.kind, e.impulse_h, e.impulse_v) {
+            (rocking::dynamics::EventKind::Impact, Some(jh), Some(jv)) => {
+                push_f64(l, jh);
+                l.push(',');
+                push_f64(l, jv);
+            }
+            _ => l.push(','),
         }
         self.sink.emit();
     }

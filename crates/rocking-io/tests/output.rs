@@ -330,8 +330,8 @@ fn free_rocking_history_and_events_read_back_exactly() {
         assert_eq!(row[4], e.outcome.name());
         // The impulses on the impacts' rows, bit for bit; empty on the others.
         let impact = e.kind == EventKind::Impact;
-        assert!(same(row[5], impact.then_some(e.impulse_h)), "{row:?}");
-        assert!(same(row[6], impact.then_some(e.impulse_v)), "{row:?}");
+        assert!(same(row[5], e.impulse_h.filter(|_| impact)), "{row:?}");
+        assert!(same(row[6], e.impulse_v.filter(|_| impact)), "{row:?}");
     }
     // docs/model.md#cf-linear-rocking, MODEL_B032: impacts at t1 = 0.362071201297421 s and
     // t2 = 1.04962200097628 s with θ̇⁻ = −0.280440331723285 and +0.266269415584036 rad/s;

@@ -237,7 +237,7 @@ fn events_list<'py>(py: Python<'py>, h: &History) -> PyResult<Bound<'py, PyList>
         let impact = e.kind == rocking::dynamics::EventKind::Impact;
         let v = json!({"t_s": e.t, "event": e.kind.name(), "theta_dot_before_rad_s": e.theta_dot_before,
             "theta_dot_after_rad_s": e.theta_dot_after, "outcome": e.outcome.name(),
-            "impulse_h_n_s": impact.then_some(e.impulse_h), "impulse_v_n_s": impact.then_some(e.impulse_v)});
+            "impulse_h_n_s": e.impulse_h.filter(|_| impact), "impulse_v_n_s": e.impulse_v.filter(|_| impact)});
         l.append(to_py(py, &v)?)?;
     }
     Ok(l)

@@ -118,16 +118,17 @@ fn impact_impulses_are_the_closed_forms() {
         let mut largest: f64 = 0.0;
         for e in &impacts {
             let w = e.theta_dot_before.abs();
-            assert!(rel(e.impulse_h.abs(), m * y_c * w * (1.0 - gamma)) < 1e-12, "{e:?}");
-            assert!(rel(e.impulse_v, m * b * w * (1.0 + gamma)) < 1e-12, "{e:?}");
-            largest = largest.max(e.impulse_v);
+            let (jh, jv) = (e.impulse_h.unwrap(), e.impulse_v.unwrap());
+            assert!(rel(jh.abs(), m * y_c * w * (1.0 - gamma)) < 1e-12, "{e:?}");
+            assert!(rel(jv, m * b * w * (1.0 + gamma)) < 1e-12, "{e:?}");
+            largest = largest.max(jv);
         }
         assert_eq!(summary.peaks.impulse_v_n_s, Some(largest));
         // Uplift and rest rows carry no impact: the free release has none but impacts.
         assert!(h
             .events
             .iter()
-            .all(|e| e.kind == EventKind::Impact || e.impulse_v == 0.0));
+            .all(|e| e.kind == EventKind::Impact || e.impulse_v == Some(0.0)));
     }
 }
 
@@ -234,10 +235,9 @@ fn reactions_balance_the_momentum_over_a_run() {
         let s = simulate(&sys, &WithVertical::new(ah, av), Initial::AtRest, 20.0, &mut h).unwrap();
         assert!(matches!(s.outcome, Outcome::AtRest { .. }), "{:?}", s.outcome);
         assert!(s.impacts > 0, "{s:?}");
-        let (jh, jv): (f64, f64) = h
-            .events
-            .iter()
-            .fold((0.0, 0.0), |a, e| (a.0 + e.impulse_h, a.1 + e.impulse_v));
+        let (jh, jv): (f64, f64) = h.events.iter().fold((0.0, 0.0), |a, e| {
+            (a.0 + e.impulse_h.unwrap(), a.1 + e.impulse_v.unwrap())
+        });
         let (ih, scale_h) = integral(&h, |x| x.reaction.unwrap().h - m * x.ground_accel);
         let (iv, scale_v) = integral(&h, |x| x.reaction.unwrap().v - m * (G + x.ground_accel_v));
         let kind = sys.analysis().kind;

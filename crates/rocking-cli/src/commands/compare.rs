@@ -158,7 +158,7 @@ pub fn execute(a: &CompareArgs, show: bool) -> Result<()> {
         history.every,
     );
     budget::check(&estimate, &a.budget, "this comparison")?;
-    warn_if_coarse(&sys);
+    warn_if_coarse(&sys, &mo.scales);
     let run = Runs {
         sys: &sys,
         motion: &mo,

@@ -21,10 +21,11 @@ use serde_json::json;
 use std::io::Write;
 use std::path::Path;
 
-/// Warns on stderr when dt is coarse for the fastest mode the kind excites (ω·dt > 0.5).
-pub fn warn_if_coarse(sys: &System) {
+/// Warns on stderr when dt is coarse for the fastest mode the kind excites under an
+/// excitation of `scales` (ω·dt > 0.5; a vertical motion excites the fixed-base pier's f2).
+pub fn warn_if_coarse(sys: &System, scales: &rocking::analysis::timestep::ExcitationScales) {
     let dt = sys.analysis().dt;
-    let w = sys.fastest_omega();
+    let w = rocking::analysis::timestep::fastest_mode_under(sys, scales).omega;
     if w * dt > 0.5 {
         let suggest = 0.5 / w;
         let mag = 10f64.powf(suggest.log10().floor());
@@ -152,7 +153,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     let row_bytes = if a.out.is_some() { history.row_bytes() } else { 0.0 };
     let estimate = Estimate::new(1, duration, sys.analysis().dt, row_bytes, history.every);
     budget::check(&estimate, &a.budget, "this run")?;
-    warn_if_coarse(&sys);
+    warn_if_coarse(&sys, &ex.scales);
     warn_if_impact_ends_rocking(&sys, &name);
     // The run replaces an earlier one in the folder only once complete.
     let replacement = a.out.as_deref().map(outdir::Replacement::begin).transpose()?;

@@ -276,7 +276,13 @@ impl Variants {
     /// Refuses the given step `g` of `sys` if it is refused for one of the motions, notes
     /// it for the warnings and the blocks' finest steps.
     fn check_given(&mut self, sys: &System, g: &Given, scales: &[Vec<ExcitationScales>]) -> Result<()> {
-        let (dt, w) = (g.step.dt, sys.fastest_omega());
+        // The fastest mode under any of the motions (a vertical one excites f2 of the fixed-base pier).
+        let w = scales
+            .iter()
+            .flatten()
+            .map(|s| rocking::analysis::timestep::fastest_mode_under(sys, s).omega)
+            .fold(sys.fastest_omega(), f64::max);
+        let dt = g.step.dt;
         if w * dt > 0.5 {
             self.coarse.0 += 1;
             self.coarse

@@ -118,8 +118,8 @@ mod tests {
                     theta_dot_before: 0.0,
                     theta_dot_after: 0.0,
                     outcome: Phase::Stick,
-                    impulse_h: 0.0,
-                    impulse_v: 0.0,
+                    impulse_h: Some(0.0),
+                    impulse_v: Some(0.0),
                 });
                 d.sample(&at(4.5));
             }

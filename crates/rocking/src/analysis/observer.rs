@@ -20,10 +20,12 @@ pub struct EventRecord {
     pub outcome: Phase,
     /// The horizontal impulse of the support in the event's map, the jump of the structure's
     /// momentum p_x⁺ − p_x⁻ \[N·s\] (docs/model.md#reactions): at an impact the impulse the
-    /// ground delivers (M y_c θ̇⁻(1 − γ) for a rigid body); 0 for overturning and coming to rest.
-    pub impulse_h: f64,
-    /// The vertical impulse p_y⁺ − p_y⁻ \[N·s\] (M b θ̇⁻(1 + γ) in magnitude at a rigid impact).
-    pub impulse_v: f64,
+    /// ground delivers (M y_c θ̇⁻(1 − γ) in magnitude for a rigid body); 0 for overturning and
+    /// coming to rest. Where the run computes the reactions
+    /// ([`Observer::wants_reactions`]); None otherwise.
+    pub impulse_h: Option<f64>,
+    /// The vertical impulse p_y⁺ − p_y⁻ \[N·s\] (M b |θ̇⁻|(1 + γ), upward, at a rigid impact).
+    pub impulse_v: Option<f64>,
 }
 
 /// Receives what a run produces.

@@ -51,9 +51,10 @@ pub struct Peaks {
     pub friction_demand_t_s: Option<f64>,
     /// max |H_j|/V_j of the most demanding foot \[-\] (≥ 0) (docs/model.md#reactions).
     pub foot_friction_demand: Option<f64>,
-    /// The largest |horizontal impulse| of an impact \[N·s\]; None without an impact.
+    /// The largest |horizontal impulse| of an impact \[N·s\]; None without an impact, or where
+    /// the run did not compute the reactions ([`crate::analysis::Observer::wants_reactions`]).
     pub impulse_h_n_s: Option<f64>,
-    /// The largest |vertical impulse| of an impact \[N·s\]; None without an impact.
+    /// The largest |vertical impulse| of an impact \[N·s\]; None as `impulse_h_n_s`.
     pub impulse_v_n_s: Option<f64>,
 }
 
@@ -235,8 +236,8 @@ impl PeakTracker {
     }
 
     /// Anchors the bound on rigid rocking rows at σθ = `x` \[rad\], with the peaks as they are.
-    pub fn anchor_rigid_rocking(&mut self, sys: &System, x: f64) {
-        self.rock_bound = RigidRockingBound::at(sys, x, self.deck_disp);
+    pub fn anchor_rigid_rocking(&mut self, sys: &System, x: f64, reactions: bool) {
+        self.rock_bound = RigidRockingBound::at(sys, x, self.deck_disp, reactions);
     }
 
     #[inline]

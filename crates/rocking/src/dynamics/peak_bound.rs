@@ -57,21 +57,28 @@ impl Default for RigidRockingBound {
 impl RigidRockingBound {
     /// The anchor at σθ = `x` \[rad\] (sin and cos by libm), for the peak deck displacement
     /// `peak_disp` \[m\] reached so far.
-    pub(crate) fn at(sys: &System, x: f64, peak_disp: f64) -> Self {
+    /// With `reactions`, the centre of mass's anchor for [`RigidRockingBound::reaction_below`]
+    /// too (NaN otherwise: it is not asked).
+    pub(crate) fn at(sys: &System, x: f64, peak_disp: f64, reactions: bool) -> Self {
         let sc = libm::sincos(x);
         let (sp, cp) = sys.ref_point_phi(sc);
         let (r, b) = (sys.ref_point_distance, sys.half_width);
         let disp_at_anchor = (b - r * sp).abs() + ROUNDING * (b + r);
-        let (sa, ca) = sys.reaction.cm_angle_sin_cos;
-        let cm_r = sys.reaction.cm_distance;
+        let (cm_cos, cm_sin, cm_r) = if reactions {
+            let (sa, ca) = sys.reaction.cm_angle_sin_cos;
+            let cm_r = sys.reaction.cm_distance;
+            (cm_r * (ca * sc.1 + sa * sc.0), cm_r * (sa * sc.1 - ca * sc.0), cm_r)
+        } else {
+            (f64::NAN, f64::NAN, f64::NAN)
+        };
         RigidRockingBound {
             xa: x,
             r_cos: r * cp,
             r_sin: r * sp,
             r,
             delta_disp: (peak_disp - disp_at_anchor) / r,
-            cm_cos: cm_r * (ca * sc.1 + sa * sc.0),
-            cm_sin: cm_r * (sa * sc.1 - ca * sc.0),
+            cm_cos,
+            cm_sin,
             cm_r,
         }
     }
@@ -143,7 +150,7 @@ mod tests {
                 };
                 let (_, at) = row(sigma * xa, 0.1, -2.0, 1.5);
                 let (peak_accel, peak_disp) = (at.deck_accel.abs() * (1.0 + 1e-6), at.u1.abs() * (1.0 + 1e-6));
-                let bound = RigidRockingBound::at(&sys, xa, peak_disp);
+                let bound = RigidRockingBound::at(&sys, xa, peak_disp, true);
                 for i in -40..=40 {
                     let theta = sigma * (xa + i as f64 * 2.5e-5).max(0.0);
                     for (thd, thdd, ag) in [(0.1, -2.0, 1.5), (-0.3, 1.0, -0.5), (0.0, -2.0, 1.5), (0.12, -2.1, 1.6)] {

@@ -83,8 +83,8 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                     theta_dot_before: 0.0,
                     theta_dot_after: 0.0,
                     outcome: Phase::Rest,
-                    impulse_h: 0.0,
-                    impulse_v: 0.0,
+                    impulse_h: Some(0.0),
+                    impulse_v: Some(0.0),
                 });
                 return Ok(Some(Outcome::AtRest { t: t_rest }));
             }

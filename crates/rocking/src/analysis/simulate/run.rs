@@ -55,7 +55,8 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         }
         self.obs.sample(&s);
         if let Some(sigma) = bounded {
-            self.peaks.anchor_rigid_rocking(self.sys, sigma * st.q[0]);
+            self.peaks
+                .anchor_rigid_rocking(self.sys, sigma * st.q[0], self.reactions);
         }
     }
 
@@ -122,15 +123,20 @@ impl<O: Observer + ?Sized> Run<'_, O> {
             }
         };
         // The support's impulse: the momentum's jump in the map (none in overturning).
-        let (impulse_h, impulse_v) = if after.phase == Phase::Overturned {
-            (0.0, 0.0)
-        } else {
-            let (p0, p1) = (sys.momentum(before), sys.momentum(&after));
-            (p1.0 - p0.0, p1.1 - p0.1)
+        // The support's impulse, where the run computes the reactions: the momentum's jump in
+        // the map (none in overturning).
+        let (impulse_h, impulse_v) = match (self.reactions, after.phase) {
+            (false, _) => (None, None),
+            (true, Phase::Overturned) => (Some(0.0), Some(0.0)),
+            (true, _) => {
+                let (p0, p1) = (sys.momentum(before), sys.momentum(&after));
+                let j = (p1.0 - p0.0, p1.1 - p0.1);
+                if event == StepEvent::Impact {
+                    self.peaks.impulse(j.0, j.1);
+                }
+                (Some(j.0), Some(j.1))
+            }
         };
-        if event == StepEvent::Impact {
-            self.peaks.impulse(impulse_h, impulse_v);
-        }
         self.obs.event(&EventRecord {
             t,
             kind: event.kind(),
