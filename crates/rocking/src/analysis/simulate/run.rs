@@ -6,7 +6,7 @@ use crate::analysis::alpha::AlphaTracker;
 use crate::analysis::observer::{EventRecord, Observer};
 use crate::analysis::summary::{PeakTracker, Stats};
 use crate::dynamics::reaction::Reaction;
-use crate::dynamics::{GroundAccel, Phase, Sampler, Side, State, StepEvent, System, TrigCache};
+use crate::dynamics::{GroundAccel, Phase, Sample, Sampler, Side, State, StepEvent, System, TrigCache};
 
 /// The loop's running state.
 pub(super) struct Run<'a, O: ?Sized> {
@@ -77,6 +77,44 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         r
     }
 
+    /// The row at t \[s\] of `st` (q̈ = `acc`) under `ag`, raised into the peaks, with its
+    /// reaction where the run computes them: a transition's rows.
+    #[inline(always)]
+    fn transition_row<A: GroundAccel>(&mut self, t: f64, ag: A, st: &State, acc: &[f64; 2]) -> Sample {
+        let s = self.sys.sample(t, ag, st, acc);
+        self.peaks.update(&s);
+        if self.reactions {
+            self.with_reaction(s, (st, acc, ag))
+        } else {
+            s
+        }
+    }
+
+    /// `s` with its reaction ([`Run::reaction`]).
+    #[cold]
+    #[inline(never)]
+    fn with_reaction<A: GroundAccel>(&mut self, mut s: Sample, (st, acc, ag): (&State, &[f64; 2], A)) -> Sample {
+        let row = (s.axial_force_left, s.axial_force_right, s.overturning_moment);
+        s.reaction = Some(self.reaction(s.t, (st, acc, ag), row, &TrigCache::default()));
+        s
+    }
+
+    /// The support's impulses (J_h, J_v) \[N·s\] in the map of `event` from `before` to `after`,
+    /// the momentum's jump (none in overturning), into the peaks at an impact.
+    #[cold]
+    #[inline(never)]
+    fn impulses(&mut self, event: StepEvent, before: &State, after: &State) -> (Option<f64>, Option<f64>) {
+        if after.phase == Phase::Overturned {
+            return (Some(0.0), Some(0.0));
+        }
+        let (p0, p1) = (self.sys.momentum(before), self.sys.momentum(after));
+        let j = (p1.0 - p0.0, p1.1 - p0.1);
+        if event == StepEvent::Impact {
+            self.peaks.impulse(j.0, j.1);
+        }
+        (Some(j.0), Some(j.1))
+    }
+
     /// Applies `event` to `before` at time t; emits the rows and the record;
     /// returns the state after and its accelerations.
     pub(super) fn transition<A: GroundAccel>(
@@ -88,14 +126,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         acc: &[f64; 2],
     ) -> (State, [f64; 2]) {
         let sys = self.sys;
-        let trig = TrigCache::default();
-        let mut sample_before = sys.sample(t, ag, before, acc);
-        self.peaks.update(&sample_before);
-        if self.reactions {
-            let s = &sample_before;
-            let row = (s.axial_force_left, s.axial_force_right, s.overturning_moment);
-            sample_before.reaction = Some(self.reaction(t, (before, acc, ag), row, &trig));
-        }
+        let sample_before = self.transition_row(t, ag, before, acc);
         self.obs.sample(&sample_before);
         let after = match event {
             StepEvent::UpliftPlus => {
@@ -122,20 +153,11 @@ impl<O: Observer + ?Sized> Run<'_, O> {
                 0.0
             }
         };
-        // The support's impulse: the momentum's jump in the map (none in overturning).
-        // The support's impulse, where the run computes the reactions: the momentum's jump in
-        // the map (none in overturning).
-        let (impulse_h, impulse_v) = match (self.reactions, after.phase) {
-            (false, _) => (None, None),
-            (true, Phase::Overturned) => (Some(0.0), Some(0.0)),
-            (true, _) => {
-                let (p0, p1) = (sys.momentum(before), sys.momentum(&after));
-                let j = (p1.0 - p0.0, p1.1 - p0.1);
-                if event == StepEvent::Impact {
-                    self.peaks.impulse(j.0, j.1);
-                }
-                (Some(j.0), Some(j.1))
-            }
+        // The support's impulses, where the run computes the reactions.
+        let (impulse_h, impulse_v) = if self.reactions {
+            self.impulses(event, before, &after)
+        } else {
+            (None, None)
         };
         self.obs.event(&EventRecord {
             t,
@@ -154,12 +176,7 @@ impl<O: Observer + ?Sized> Run<'_, O> {
         }
         let acc_after = sys.accel(after.phase, ag, &after.q, &after.qd);
         self.stats.rhs_evaluations += 1;
-        let mut s = sys.sample(t, ag, &after, &acc_after);
-        self.peaks.update(&s);
-        if self.reactions {
-            let row = (s.axial_force_left, s.axial_force_right, s.overturning_moment);
-            s.reaction = Some(self.reaction(t, (&after, &acc_after, ag), row, &trig));
-        }
+        let s = self.transition_row(t, ag, &after, &acc_after);
         self.obs.sample(&s);
         (after, acc_after)
     }
