@@ -17,23 +17,35 @@ pub(crate) fn seed_code_is_vertical(code: &str) -> bool {
     b.len() == 3 && b[0].is_ascii_alphabetic() && b[1].is_ascii_alphabetic() && b[2].eq_ignore_ascii_case(&b'Z')
 }
 
+/// The words of a channel label, in upper case: its runs of letters and digits.
+fn label_words(label: &str) -> Vec<String> {
+    label
+        .to_ascii_uppercase()
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .filter(|w| !w.is_empty())
+        .map(str::to_string)
+        .collect()
+}
+
+/// The first word of `words` that is a SEED channel code by `is_code`, alone or after
+/// `CHAN`.
+fn seed_code(words: &[String], is_code: fn(&str) -> bool) -> Option<&str> {
+    words
+        .iter()
+        .map(|w| w.strip_prefix("CHAN").unwrap_or(w))
+        .find(|code| is_code(code))
+}
+
 /// What in a channel label says it is vertical: an orientation word (`label CHAN 2: UP`)
 /// or a SEED code, alone or after `Chan` (`channel code HNZ` for `ChanHNZ`, `HNZ`).
 pub(crate) fn label_vertical(label: &str) -> Option<String> {
-    let upper = label.to_ascii_uppercase();
-    let words: Vec<&str> = upper
-        .split(|c: char| !c.is_ascii_alphanumeric())
-        .filter(|w| !w.is_empty())
-        .collect();
-    for w in &words {
-        let code = w.strip_prefix("CHAN").unwrap_or(w);
-        if seed_code_is_vertical(code) {
-            return Some(format!("channel code {code}"));
-        }
+    let words = label_words(label);
+    if let Some(code) = seed_code(&words, seed_code_is_vertical) {
+        return Some(format!("channel code {code}"));
     }
     words
         .iter()
-        .any(|w| matches!(*w, "UP" | "DOWN" | "DN" | "DWN" | "Z" | "V") || w.starts_with("VERT"))
+        .any(|w| matches!(w.as_str(), "UP" | "DOWN" | "DN" | "DWN" | "Z" | "V") || w.starts_with("VERT"))
         .then(|| format!("label `{}`", label.trim()))
 }
 
@@ -62,23 +74,16 @@ pub(crate) fn label_horizontal(label: &str) -> Option<String> {
     if label_vertical(label).is_some() {
         return None;
     }
-    let upper = label.to_ascii_uppercase();
-    let words: Vec<&str> = upper
-        .split(|c: char| !c.is_ascii_alphanumeric())
-        .filter(|w| !w.is_empty())
-        .collect();
-    for w in &words {
-        let code = w.strip_prefix("CHAN").unwrap_or(w);
-        if seed_code_is_horizontal(code) {
-            return Some(format!("channel code {code}"));
-        }
+    let words = label_words(label);
+    if let Some(code) = seed_code(&words, seed_code_is_horizontal) {
+        return Some(format!("channel code {code}"));
     }
     let degrees = words
         .windows(2)
-        .any(|p| is_azimuth(p[0]) && (p[1] == "DEG" || p[1].starts_with("DEGREE")));
+        .any(|p| is_azimuth(&p[0]) && (p[1] == "DEG" || p[1].starts_with("DEGREE")));
     let word = words
         .iter()
-        .any(|w| matches!(*w, "H1" | "H2") || w.starts_with("HORIZ"));
+        .any(|w| matches!(w.as_str(), "H1" | "H2") || w.starts_with("HORIZ"));
     (degrees || word).then(|| format!("label `{}`", label.trim()))
 }
 
