@@ -49,15 +49,6 @@ fn line_of(path: &PathBuf, key: &str) -> usize {
         .expect("the key is in the file")
 }
 
-/// The `warning:` lines of a run.
-fn warnings(o: &std::process::Output) -> Vec<String> {
-    stderr(o)
-        .lines()
-        .filter(|l| l.starts_with("warning:"))
-        .map(String::from)
-        .collect()
-}
-
 /// γ of the squat pier h = b = 1 m, W/P = 20 by the corrected Eq. 9 with r = h/b = 1
 /// (docs/model.md#restitution): [(W/P)(r² − 1) + (2/3)(r² − 2)] / [(W/P)(r² + 1) + (1/3)(2r² + 8)]
 /// = (−2/3)/(40 + 10/3) = −1/65.

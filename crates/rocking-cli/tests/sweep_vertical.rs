@@ -158,11 +158,7 @@ fn vertical_channels_name_the_channel_of_a_vertical_record() {
 
     fs::write(&sp, spec(1)).unwrap();
     let o = rocking_ok(&["sweep", s(&sp), "--out", s(&dir.join("o1"))]);
-    let warned: Vec<String> = stderr(&o)
-        .lines()
-        .filter(|l| l.starts_with("warning:"))
-        .map(String::from)
-        .collect();
+    let warned = warnings(&o);
     assert_eq!(warned.len(), 1, "{warned:?}");
     assert!(
         warned[0].contains("is horizontal") && warned[0].contains("as the vertical"),

@@ -292,11 +292,7 @@ fn a_cosmos_file_gives_both_components() {
         "--vertical-channel",
         "1",
     ]);
-    let warned: Vec<String> = stderr(&o)
-        .lines()
-        .filter(|l| l.starts_with("warning:"))
-        .map(String::from)
-        .collect();
+    let warned = warnings(&o);
     assert_eq!(warned.len(), 1, "{warned:?}");
     assert!(
         warned[0].contains("channel 1") && warned[0].contains("is horizontal") && warned[0].contains("as the vertical"),
